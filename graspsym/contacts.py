@@ -1,0 +1,210 @@
+"""Contact models (PwoF, HF, SF) as selection matrices, and the ``Contact`` value.
+
+A maintained contact constrains some components of the relative contact twist
+``v_cc,i = v_i,hnd − v_i,obj`` expressed in the contact frame {C_i}, whose
+components are ordered ``[v_n, v_t, v_o, ω_n, ω_t, ω_o]``.  The selection
+matrix ``H_i`` keeps the constrained ones: ``H_i v_cc,i = 0``.
+
+>>> ContactModel.HF.H()
+Matrix([
+[1, 0, 0, 0, 0, 0],
+[0, 1, 0, 0, 0, 0],
+[0, 0, 1, 0, 0, 0]])
+>>> ContactModel.HF.H(planar=True)
+Matrix([
+[1, 0, 0],
+[0, 1, 0]])
+>>> ContactModel.parse("soft finger").constrained(planar=False)
+('v_n', 'v_t', 'v_o', 'ω_n')
+"""
+from __future__ import annotations
+
+import enum
+
+import sympy as sp
+from sympy.printing.defaults import Printable
+
+from ._checks import as_vector, describe
+from .exact import is_zero
+from .spatial import contact_frame, default_tangent, embed_point
+
+__all__ = ["ContactModel", "Contact", "PwoF", "HF", "SF", "COMPONENTS", "PLANAR_COMPONENTS"]
+
+COMPONENTS = ("v_n", "v_t", "v_o", "ω_n", "ω_t", "ω_o")
+PLANAR_COMPONENTS = ("v_n", "v_t", "ω_o")
+
+_ALIASES = {
+    "pwof": "PwoF", "point without friction": "PwoF", "frictionless": "PwoF", "point": "PwoF",
+    "hf": "HF", "hard finger": "HF", "point with friction": "HF", "hard": "HF",
+    "sf": "SF", "soft finger": "SF", "soft": "SF",
+}
+
+
+class ContactModel(enum.Enum):
+    """The three standard contact models of the lecture (and the Handbook)."""
+
+    PwoF = "point without friction"
+    HF = "hard finger"
+    SF = "soft finger"
+
+    @classmethod
+    def parse(cls, value, name: str = "model") -> "ContactModel":
+        """A ``ContactModel`` from itself or from a name such as ``"HF"`` or ``"soft finger"``."""
+        if isinstance(value, cls):
+            return value
+        if isinstance(value, str) and value.strip().lower() in _ALIASES:
+            return cls[_ALIASES[value.strip().lower()]]
+        raise ValueError(f"{name}: expected a contact model (ContactModel.PwoF, .HF, .SF or one of "
+                         f"{sorted(_ALIASES)}), got {describe(value)}")
+
+    @property
+    def spatial_l(self) -> int:
+        """l_i: number of constrained twist components in space (1, 3, 4)."""
+        return {"PwoF": 1, "HF": 3, "SF": 4}[self.name]
+
+    def l(self, planar: bool = False) -> int:
+        """Number of constraint equations the model enforces (rows of H_i)."""
+        return self.H(planar).shape[0]
+
+    def freedoms(self, planar: bool = False) -> int:
+        """Freedoms of the contact seen as a joint: m − l_i (planar 2, 1; spatial 5, 3, 2)."""
+        return (3 if planar else 6) - self.l(planar)
+
+    def H(self, planar: bool = False) -> sp.Matrix:
+        """Selection matrix H_i: l_i x 6 in space, l_i x 3 in the plane (after L)."""
+        if planar:
+            if self is ContactModel.SF:
+                raise ValueError("model: a soft finger makes no sense in the plane: it constrains the "
+                                 "rotation ω_n about the contact normal, and no such rotation exists when "
+                                 "n̂ lies in the plane (only ω_o about ẑ remains)")
+            return sp.eye(3)[: {"PwoF": 1, "HF": 2}[self.name], :]
+        return sp.eye(6)[: self.spatial_l, :]
+
+    def constrained(self, planar: bool = False) -> tuple:
+        """Names of the constrained components, in order."""
+        names = PLANAR_COMPONENTS if planar else COMPONENTS
+        return names[: self.l(planar)]
+
+    def _latex(self, printer=None) -> str:
+        return r"\mathrm{%s}" % self.name
+
+
+PwoF, HF, SF = ContactModel.PwoF, ContactModel.HF, ContactModel.SF
+
+
+class Contact(Printable):
+    """One contact between the hand and the object.
+
+    Parameters
+    ----------
+    point : 2- or 3-vector
+        The contact point c_i in {N}.  Planar data (2-vectors) make a planar contact.
+    normal : vector of the same length
+        Unit normal n̂_i pointing *into the object*.
+    model : ContactModel or str
+        PwoF, HF or SF.
+    tangent : vector, optional
+        Unit t̂_i orthogonal to n̂_i.  Default: ẑ × n̂ (normalised; x̂ when n̂ ∥ ẑ),
+        which is the conventions' planar rule.
+    on : ``"palm"`` or ``(finger, link)``
+        The hand body touching the object: the palm, or link ``link`` (1-based,
+        moved by that finger's joints 1..link) of finger ``finger`` (index or name).
+    name : str, optional
+
+    Attributes: ``c`` (3x1), ``n``, ``t``, ``o``, ``R`` = [n̂ t̂ ô] (3x3, right-handed,
+    orthonormal), ``model``, ``planar``, ``on``.
+
+    >>> c = Contact([1, 0], [-1, 0], "HF", on=(0, 2))
+    >>> c.R
+    Matrix([
+    [-1,  0, 0],
+    [ 0, -1, 0],
+    [ 0,  0, 1]])
+    >>> c.H
+    Matrix([
+    [1, 0, 0],
+    [0, 1, 0]])
+    """
+
+    def __init__(self, point, normal, model="HF", tangent=None, on="palm", name=None):
+        p = as_vector(point, "point", (2, 3))
+        n = as_vector(normal, "normal", (2, 3))
+        if len(n) != len(p):
+            raise ValueError(f"normal: expected length {len(p)} like point (planar and spatial data "
+                             f"cannot be mixed), got length {len(n)}")
+        self.planar = len(p) == 2
+        self.model = ContactModel.parse(model)
+        if self.planar and self.model is ContactModel.SF:
+            self.model.H(planar=True)          # raises the lecture's reason
+        self.c = embed_point(p)
+        n3 = embed_point(n)
+        if all(is_zero(x) for x in n3):
+            raise ValueError(f"normal: expected a unit vector pointing into the object, got the zero vector {list(n)}")
+        if not is_zero(n3.dot(n3) - 1):
+            raise ValueError(f"normal: expected a unit vector (|n|² = 1), got {list(n)} with |n|² = {sp.expand(n3.dot(n3))}")
+        if tangent is None:
+            t3 = default_tangent(n3)
+        else:
+            t = as_vector(tangent, "tangent", (2, 3))
+            if len(t) != len(p):
+                raise ValueError(f"tangent: expected length {len(p)} like point, got length {len(t)}")
+            t3 = embed_point(t)
+            if not is_zero(t3.dot(t3) - 1):
+                raise ValueError(f"tangent: expected a unit vector, got {list(t)} with |t|² = {sp.expand(t3.dot(t3))}")
+            if not is_zero(t3.dot(n3)):
+                raise ValueError(f"tangent: expected a vector orthogonal to the normal {list(n)}, "
+                                 f"got {list(t)} with t·n = {sp.expand(t3.dot(n3))}")
+            if self.planar and not is_zero(t3.dot(sp.Matrix([0, 0, 1]).cross(n3)) - 1):
+                raise ValueError(f"tangent: in the plane t̂ must be ẑ × n̂ = {list(sp.Matrix([0, 0, 1]).cross(n3))[:2]} "
+                                 f"so that ô = ẑ, got {list(t)}")
+        self.n, self.t = n3, t3
+        self.o = n3.cross(t3)
+        self.R = contact_frame(n3, t3)
+        self.on = _parse_on(on)
+        self.name = name
+
+    @property
+    def H(self) -> sp.Matrix:
+        """H_i of this contact (planar H_i for planar contacts)."""
+        return self.model.H(self.planar)
+
+    @property
+    def l(self) -> int:
+        return self.H.shape[0]
+
+    def point(self):
+        """c_i as given (2-vector for planar contacts)."""
+        return self.c[:2, :] if self.planar else self.c
+
+    def normal(self):
+        return self.n[:2, :] if self.planar else self.n
+
+    def _where(self) -> str:
+        return "palm" if self.on == "palm" else f"finger {self.on[0]}, link {self.on[1]}"
+
+    def _sympystr(self, printer) -> str:
+        label = f"{self.name}: " if self.name else ""
+        return (f"{label}{self.model.name} contact at {printer.doprint(list(self.point()))}, "
+                f"n = {printer.doprint(list(self.normal()))}, on {self._where()}")
+
+    def _latex(self, printer) -> str:
+        c = printer.doprint(self.point().T)
+        n = printer.doprint(self.normal().T)
+        return (r"\text{%s%s on %s: } c = %s^{T},\ \hat n = %s^{T}"
+                % ((self.name + ", ") if self.name else "", self.model.name, self._where(), c, n))
+
+    def moved(self, T) -> "Contact":
+        """The same contact after a rigid motion T (4x4) of the whole grasp (spatial result)."""
+        Rm, pm = T[:3, :3], T[:3, 3]
+        return Contact(Rm * self.c + pm, Rm * self.n, self.model, tangent=Rm * self.t, on=self.on, name=self.name)
+
+
+def _parse_on(on):
+    if on is None or (isinstance(on, str) and on.lower() == "palm"):
+        return "palm"
+    if isinstance(on, tuple) and len(on) == 2 and isinstance(on[1], int) and not isinstance(on[1], bool) \
+            and isinstance(on[0], (int, str)) and not isinstance(on[0], bool):
+        if on[1] < 1:
+            raise ValueError(f"on: link numbers start at 1 (link k is moved by joints 1..k), got {on}")
+        return on
+    raise TypeError(f"on: expected 'palm' or a (finger, link) pair such as (0, 2), got {describe(on)}")

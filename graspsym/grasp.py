@@ -1,0 +1,228 @@
+"""The grasp: object, contacts and hand → G̃, J̃, H, G, J and [J −G^T].
+
+Conventions (Prattichizzo & Trinkle; see ``CONVENTIONS.md``):
+
+* object twist ν = [v; ω] (v: velocity of the reference point p);
+* ``G_tilde`` (6 x 6n_c): G̃_i = P_i R̄_i, so G̃_i^T ν is the object's twist at
+  c_i in {C_i};
+* ``J_tilde`` (6n_c x n_q): J̃_i = R̄_i^T Z_i, the hand's twist at c_i in {C_i};
+* ``H`` = blkdiag(H_1 … H_nc); ``G`` = G̃ H^T; ``J`` = H J̃;
+* contact constraints ``[J −G^T] [q̇; ν] = 0``; rows are stacked contact by
+  contact.
+
+A planar grasp (2-D contact data) has ν = (v_x, v_y, ω_z); its G̃_i^T (3x3) and
+J̃_i (3 x n_q) are built directly in the plane and equal L G̃_i^T L^T and L J̃_i of
+the spatial construction (a tested identity).
+
+>>> import sympy as sp
+>>> from graspsym import Contact, Finger, Hand, Grasp
+>>> q1, q2 = sp.symbols('q1 q2')
+>>> hand = Hand([Finger.planar([1], [q1], base=(-2, 0)), Finger.planar([1], [q2], base=(2, 0), base_angle=sp.pi)])
+>>> g = Grasp(hand, [Contact(hand.fingers[0].tip()[:2, 0], (1, 0), "HF", on=(0, 1)),
+...                  Contact(hand.fingers[1].tip()[:2, 0], (-1, 0), "HF", on=(1, 1))])
+>>> g.G.shape, g.J.shape, g.A.shape
+((3, 4), (4, 2), (4, 5))
+"""
+from __future__ import annotations
+
+import sympy as sp
+from sympy.printing.defaults import Printable
+
+from ._checks import as_vector, describe
+from .contacts import Contact
+from .hands import Hand
+from .spatial import L_select, P_matrix, R_bar, embed_point
+
+__all__ = ["Grasp"]
+
+
+class Grasp(Printable):
+    """A hand holding an object through contacts.
+
+    Parameters
+    ----------
+    hand : Hand
+    contacts : sequence of Contact
+        All planar (2-D data) or all spatial.
+    p : vector, optional
+        Object reference point (default: the origin).
+    R_obj : 3x3, optional
+        Object orientation (kept for display and drawing; G̃ and J̃ are in {N}).
+
+    Attributes (all ``sympy.Matrix``, exact, never simplified)
+    ----------------------------------------------------------
+    G_tilde : complete grasp matrix, 6 x 6n_c (planar 3 x 3n_c)
+    J_tilde : complete hand Jacobian, 6n_c x n_q (planar 3n_c x n_q)
+    H : selection, Σl_i x 6n_c (planar Σl_i x 3n_c)
+    G : grasp matrix G̃ H^T, 6 x Σl_i (planar 3 x Σl_i)
+    J : hand Jacobian H J̃, Σl_i x n_q
+    A : constraint matrix [J, −G^T], Σl_i x (n_q + 6) (planar n_q + 3)
+    """
+
+    def __init__(self, hand, contacts, p=None, R_obj=None, name=None):
+        if hand is None:
+            hand = Hand([])
+        if not isinstance(hand, Hand):
+            raise TypeError(f"hand: expected a Hand, got {describe(hand)}")
+        contacts = list(contacts)
+        if not contacts:
+            raise ValueError("contacts: expected at least one Contact, got none")
+        for k, c in enumerate(contacts):
+            if not isinstance(c, Contact):
+                raise TypeError(f"contacts[{k}]: expected a Contact, got {describe(c)}")
+        planar = {c.planar for c in contacts}
+        if len(planar) != 1:
+            raise ValueError("contacts: planar (2-D) and spatial (3-D) contacts cannot be mixed in one grasp; "
+                             f"got planar flags {[c.planar for c in contacts]}")
+        self.planar = planar.pop()
+        if self.planar and not hand.planar:
+            raise ValueError("hand: a planar grasp needs a planar hand (fingers built with Finger.planar or "
+                             "planar=True); got a spatial hand")
+        dims = 2 if self.planar else 3
+        self.p = embed_point(as_vector(p if p is not None else [0] * dims, "p", dims))
+        self.R_obj = sp.eye(3) if R_obj is None else sp.Matrix(R_obj)
+        if self.R_obj.shape != (3, 3):
+            raise ValueError(f"R_obj: expected a 3x3 rotation, got shape {self.R_obj.shape}")
+        self.hand, self.contacts, self.name = hand, contacts, name
+        for k, c in enumerate(contacts):
+            if c.on != "palm":
+                try:
+                    fi = hand.finger_index(c.on[0])
+                except ValueError as exc:
+                    raise ValueError(f"contacts[{k}].{exc}") from None
+                if c.on[1] > hand.fingers[fi].n:
+                    raise ValueError(f"contacts[{k}].on: finger {c.on[0]!r} has links 1..{hand.fingers[fi].n}, "
+                                     f"got link {c.on[1]}")
+        self._build()
+
+    # -- per-contact blocks -------------------------------------------------
+    def G_tilde_i(self, i: int) -> sp.Matrix:
+        """G̃_i: 6x6 (P_i R̄_i), planar 3x3."""
+        c = self.contacts[i]
+        if self.planar:
+            return self._planar_Gt_T(c).T
+        return P_matrix(c.c, self.p) * R_bar(c.R)
+
+    def J_tilde_i(self, i: int) -> sp.Matrix:
+        """J̃_i: 6 x n_q (R̄_i^T Z_i), planar 3 x n_q."""
+        c = self.contacts[i]
+        if self.planar:
+            return self._planar_Jt(c)
+        return R_bar(c.R).T * self.hand.Z(c.on, c.c)
+
+    def G_i(self, i: int) -> sp.Matrix:
+        """G_i = G̃_i H_i^T."""
+        return self.G_tilde_i(i) * self.contacts[i].H.T
+
+    def J_i(self, i: int) -> sp.Matrix:
+        """J_i = H_i J̃_i."""
+        return self.contacts[i].H * self.J_tilde_i(i)
+
+    def _planar_Gt_T(self, c) -> sp.Matrix:
+        r = c.c - self.p
+        zr = (-r[1], r[0])                          # ẑ × r
+        n, t = c.n, c.t
+        return sp.Matrix([[n[0], n[1], n[0] * zr[0] + n[1] * zr[1]],
+                          [t[0], t[1], t[0] * zr[0] + t[1] * zr[1]],
+                          [0, 0, 1]])
+
+    def _planar_Jt(self, c) -> sp.Matrix:
+        Z = self.hand.Z(c.on, c.c)                   # world-frame d (rows 0..2) and l (rows 3..5)
+        n, t = c.n, c.t
+        rows = [[n[0] * Z[0, j] + n[1] * Z[1, j] for j in range(Z.cols)],
+                [t[0] * Z[0, j] + t[1] * Z[1, j] for j in range(Z.cols)],
+                [Z[5, j] for j in range(Z.cols)]]
+        return sp.Matrix(rows) if Z.cols else sp.zeros(3, 0)
+
+    def _build(self):
+        nc = len(self.contacts)
+        self.G_tilde = sp.Matrix.hstack(*[self.G_tilde_i(i) for i in range(nc)])
+        self.J_tilde = sp.Matrix.vstack(*[self.J_tilde_i(i) for i in range(nc)])
+        self.H = sp.diag(*[c.H for c in self.contacts])
+        self.G = self.G_tilde * self.H.T
+        self.J = self.H * self.J_tilde
+        self.A = sp.Matrix.hstack(self.J, -self.G.T)
+
+    # -- sizes and labels ---------------------------------------------------
+    @property
+    def nc(self) -> int:
+        return len(self.contacts)
+
+    @property
+    def nq(self) -> int:
+        return self.hand.nq
+
+    @property
+    def n_nu(self) -> int:
+        """Dimension of the object twist: 3 planar, 6 spatial."""
+        return 3 if self.planar else 6
+
+    @property
+    def l(self) -> list:
+        """Rows per contact, l_i."""
+        return [c.l for c in self.contacts]
+
+    def twist_labels(self) -> list:
+        return ["v_x", "v_y", "ω_z"] if self.planar else ["v_x", "v_y", "v_z", "ω_x", "ω_y", "ω_z"]
+
+    def constraint_labels(self) -> list:
+        """Row labels of J, G^T and A: the constrained component and its contact."""
+        return [f"{name},{i + 1}" for i, c in enumerate(self.contacts) for name in c.model.constrained(self.planar)]
+
+    def constraint_count(self):
+        """Grübler count with each contact as a joint (fingers' joints + contacts)."""
+        from .dof import GrublerCount
+        m = self.n_nu
+        links = sum(f.n for f in self.hand.fingers)
+        kinds = ["R" if k == "R" else "P" for f in self.hand.fingers for k in f.kinds]
+        freedoms = [1] * len(kinds) + [c.model.freedoms(self.planar) for c in self.contacts]
+        return GrublerCount(m, 2 + links, freedoms, kinds + [c.model for c in self.contacts])
+
+    def moved(self, T) -> "Grasp":
+        """The grasp after moving everything by the rigid transform T (spatial result)."""
+        from .hands import Finger
+        T = sp.Matrix(T)
+        fingers = [Finger(list((*r, k) for r, k in zip(f.dh, f.kinds)), base=T * f.base, name=f.name)
+                   for f in self.hand.fingers]
+        return Grasp(Hand(fingers), [c.moved(T) for c in self.contacts], p=T[:3, :3] * self.p + T[:3, 3],
+                     R_obj=T[:3, :3] * self.R_obj)
+
+    # -- display --------------------------------------------------------------
+    def _blocks(self, M, by_rows: bool, printer) -> str:
+        """LaTeX array of M with bars between contact blocks (columns or rows)."""
+        sizes = self.l
+        if by_rows:
+            cols = "c" * M.cols
+            lines = []
+            r = 0
+            for k, s in enumerate(sizes):
+                for _ in range(s):
+                    lines.append(" & ".join(printer.doprint(M[r, j]) for j in range(M.cols)))
+                    r += 1
+                if k < len(sizes) - 1:
+                    lines[-1] += r" \\ \hline"
+            body = r" \\ ".join(lines).replace(r"\\ \hline \\", r"\\ \hline")
+            return r"\left[\begin{array}{%s}%s\end{array}\right]" % (cols, body)
+        spec = "|".join("c" * s for s in sizes)
+        body = r" \\ ".join(" & ".join(printer.doprint(M[i, j]) for j in range(M.cols)) for i in range(M.rows))
+        return r"\left[\begin{array}{%s}%s\end{array}\right]" % (spec, body)
+
+    def _latex(self, printer) -> str:
+        kind = "Planar" if self.planar else "Spatial"
+        lines = [r"\text{%s grasp: } n_c = %d,\ n_q = %d,\ p = %s^T" % (kind, self.nc, self.nq,
+                                                                         printer.doprint(self.p[: (2 if self.planar else 3), :].T))]
+        for i, c in enumerate(self.contacts):
+            lines.append(r"%d:\ " % (i + 1) + printer.doprint(c))
+        lines.append(r"G = " + self._blocks(self.G, False, printer))
+        lines.append(r"J = " + self._blocks(self.J, True, printer))
+        return r"\begin{array}{l}" + r" \\[4pt] ".join(lines) + r"\end{array}"
+
+    def _sympystr(self, printer) -> str:
+        kind = "Planar" if self.planar else "Spatial"
+        out = [f"{kind} grasp: {self.nc} contacts, n_q = {self.nq}, p = {list(self.p[: (2 if self.planar else 3), 0])}"]
+        out += [f"  {i + 1}. {printer.doprint(c)}" for i, c in enumerate(self.contacts)]
+        out.append("G (columns by contact: " + " | ".join(f"{c.model.name}×{c.l}" for c in self.contacts) + ")")
+        out.append(sp.pretty(self.G, use_unicode=True))
+        out.append("J (rows " + ", ".join(self.constraint_labels()) + ")")
+        out.append(sp.pretty(self.J, use_unicode=True))
+        return "\n".join(out)

@@ -1,0 +1,177 @@
+"""Spatial algebra: rotations, S(·), homogeneous transforms, twist transforms.
+
+Conventions (see ``CONVENTIONS.md`` and Prattichizzo & Trinkle, Handbook of
+Robotics): twists are ``[v; ω]`` with the translational part first; every
+matrix is a ``sympy.Matrix`` with exact entries.  Nothing is simplified.
+
+>>> import sympy as sp
+>>> skew([1, 2, 3]) * sp.Matrix([4, 5, 6]) == sp.Matrix([1, 2, 3]).cross(sp.Matrix([4, 5, 6]))
+True
+>>> rot_z(sp.pi/2)
+Matrix([
+[0, -1, 0],
+[1,  0, 0],
+[0,  0, 1]])
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from ._checks import as_expr, as_vector
+
+__all__ = [
+    "skew", "rot_x", "rot_y", "rot_z", "rot_axis", "transform", "transform_parts",
+    "apply_transform", "P_matrix", "R_bar", "embed_point", "embed_direction",
+    "L_select", "perpendicular_pair", "default_tangent", "contact_frame",
+]
+
+E3 = sp.eye(3)
+Z3 = sp.zeros(3)
+
+
+def skew(r) -> sp.Matrix:
+    """The 3x3 skew matrix S(r) with S(r) x = r × x."""
+    x, y, z = as_vector(r, "r", 3)
+    return sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+
+
+def rot_x(theta) -> sp.Matrix:
+    """Rotation by ``theta`` about x̂ (3x3)."""
+    t = as_expr(theta, "theta")
+    c, s = sp.cos(t), sp.sin(t)
+    return sp.Matrix([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def rot_y(theta) -> sp.Matrix:
+    """Rotation by ``theta`` about ŷ (3x3)."""
+    t = as_expr(theta, "theta")
+    c, s = sp.cos(t), sp.sin(t)
+    return sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def rot_z(theta) -> sp.Matrix:
+    """Rotation by ``theta`` about ẑ (3x3)."""
+    t = as_expr(theta, "theta")
+    c, s = sp.cos(t), sp.sin(t)
+    return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def rot_axis(axis, theta) -> sp.Matrix:
+    """Rotation by ``theta`` about the unit vector ``axis`` (Rodrigues' formula)."""
+    u = as_vector(axis, "axis", 3)
+    t = as_expr(theta, "theta")
+    K = skew(u)
+    return E3 + sp.sin(t) * K + (1 - sp.cos(t)) * K * K
+
+
+def transform(R=None, p=(0, 0, 0)) -> sp.Matrix:
+    """Homogeneous transform [[R, p], [0, 1]] (4x4)."""
+    R = E3 if R is None else sp.Matrix(R)
+    if R.shape != (3, 3):
+        raise ValueError(f"R: expected a 3x3 rotation matrix, got shape {R.shape}")
+    p = as_vector(p, "p", 3)
+    T = sp.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = p
+    return T
+
+
+def transform_parts(T) -> tuple:
+    """``(R, p)`` of a 4x4 homogeneous transform."""
+    T = sp.Matrix(T)
+    if T.shape != (4, 4):
+        raise ValueError(f"T: expected a 4x4 homogeneous transform, got shape {T.shape}")
+    return T[:3, :3], T[:3, 3]
+
+
+def apply_transform(T, point) -> sp.Matrix:
+    """The image of a 3-D ``point`` under the homogeneous transform ``T``."""
+    R, p = transform_parts(T)
+    return R * as_vector(point, "point", 3) + p
+
+
+def P_matrix(c, p) -> sp.Matrix:
+    """P_i = [[I, 0], [S(c − p), I]] (6x6): a contact load at c to a wrench about p.
+
+    ``P_matrix(c, p).T * [v; ω]`` is the twist ``[v + ω × (c − p); ω]`` of the
+    same rigid motion referred to the point c.
+    """
+    r = as_vector(c, "c", 3) - as_vector(p, "p", 3)
+    return sp.BlockMatrix([[E3, Z3], [skew(r), E3]]).as_explicit()
+
+
+def R_bar(R) -> sp.Matrix:
+    """R̄_i = blkdiag(R_i, R_i) (6x6)."""
+    R = sp.Matrix(R)
+    if R.shape != (3, 3):
+        raise ValueError(f"R: expected a 3x3 rotation matrix, got shape {R.shape}")
+    return sp.diag(R, R)
+
+
+def embed_point(p2) -> sp.Matrix:
+    """A planar point (x, y) as the spatial point (x, y, 0); 3-vectors pass through."""
+    p = as_vector(p2, "point", (2, 3))
+    return p if len(p) == 3 else sp.Matrix([p[0], p[1], 0])
+
+
+def embed_direction(d2) -> sp.Matrix:
+    """A planar direction (x, y) as (x, y, 0)."""
+    return embed_point(d2)
+
+
+def L_select() -> sp.Matrix:
+    """The planar selection L (3x6): keeps (v_n, v_t, ω_o) of a contact twist.
+
+    The lecture writes its shape as 6x3; acting on a 6-vector it is 3x6, and
+    its transpose embeds a planar twist (v_x, v_y, ω_z) in space.
+    """
+    L = sp.zeros(3, 6)
+    L[0, 0] = L[1, 1] = L[2, 5] = 1
+    return L
+
+
+def _norm_exact(v: sp.Matrix) -> sp.Expr:
+    """|v| with the square reduced exactly (so |(cos a, sin a, 0)| is 1, not a sqrt)."""
+    from .exact import TrigContext
+    sq = sp.expand(v.dot(v))
+    ctx = TrigContext.from_exprs([sq])
+    if ctx.pairs:
+        R = ctx.ring()
+        sq = ctx.from_poly_expr(R.to_sympy(ctx.reduce(R.from_sympy(sp.expand(ctx.to_poly_expr(sq))))))
+    return sp.sqrt(sq)
+
+
+def default_tangent(n) -> sp.Matrix:
+    """The default tangent t̂ for a unit normal n̂.
+
+    t̂ = ẑ × n̂ / |ẑ × n̂|, which is the planar rule t̂ = ẑ × n̂ for normals in the
+    xy-plane; where n̂ is parallel to ẑ, t̂ = x̂.
+    """
+    from .exact import is_zero
+    n = as_vector(n, "normal", 3)
+    if is_zero(n[0]) and is_zero(n[1]):
+        return sp.Matrix([1, 0, 0])
+    t = sp.Matrix([0, 0, 1]).cross(n)
+    norm = _norm_exact(t)
+    return t if norm == 1 else t / norm
+
+
+def perpendicular_pair(u) -> tuple:
+    """Two vectors spanning the plane orthogonal to the (non-zero) vector ``u``.
+
+    Not normalised: they serve as constraint directions, where only the span matters.
+    """
+    from .exact import is_zero
+    u = as_vector(u, "axis", 3)
+    if is_zero(u[0]) and is_zero(u[1]):
+        a = sp.Matrix([1, 0, 0])
+    else:
+        a = sp.Matrix([0, 0, 1]).cross(u)
+    return a, u.cross(a)
+
+
+def contact_frame(n, t) -> sp.Matrix:
+    """R_i = [n̂ t̂ ô] with ô = n̂ × t̂ (columns in {N})."""
+    n = as_vector(n, "normal", 3)
+    t = as_vector(t, "tangent", 3)
+    return sp.Matrix.hstack(n, t, n.cross(t))
