@@ -66,3 +66,17 @@ def as_nonneg_int(value, name: str) -> int:
     if value < 0:
         raise ValueError(f"{name}: expected a non-negative integer, got {value}")
     return int(value)
+
+
+#: Tolerance for validating floating-point input (measured geometry): a float
+#: quantity that should vanish (|n|² − 1, t·n) may be off by this much.
+FLOAT_TOL = 1e-9
+
+
+def vanishes(expr) -> bool:
+    """Does ``expr`` vanish?  Exact for exact input; within FLOAT_TOL for floats."""
+    from .exact import is_zero
+    expr = sp.sympify(expr)
+    if expr.has(sp.Float) and not expr.free_symbols:
+        return abs(complex(expr.evalf())) <= FLOAT_TOL
+    return is_zero(expr)

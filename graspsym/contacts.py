@@ -24,8 +24,7 @@ import enum
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import as_vector, describe
-from .exact import is_zero
+from ._checks import as_vector, describe, vanishes
 from .spatial import contact_frame, default_tangent, embed_point
 
 __all__ = ["ContactModel", "Contact", "PwoF", "HF", "SF", "COMPONENTS", "PLANAR_COMPONENTS"]
@@ -138,9 +137,9 @@ class Contact(Printable):
             self.model.H(planar=True)          # raises the lecture's reason
         self.c = embed_point(p)
         n3 = embed_point(n)
-        if all(is_zero(x) for x in n3):
+        if all(vanishes(x) for x in n3):
             raise ValueError(f"normal: expected a unit vector pointing into the object, got the zero vector {list(n)}")
-        if not is_zero(n3.dot(n3) - 1):
+        if not vanishes(n3.dot(n3) - 1):
             raise ValueError(f"normal: expected a unit vector (|n|² = 1), got {list(n)} with |n|² = {sp.expand(n3.dot(n3))}")
         if tangent is None:
             t3 = default_tangent(n3)
@@ -149,17 +148,17 @@ class Contact(Printable):
             if len(t) != len(p):
                 raise ValueError(f"tangent: expected length {len(p)} like point, got length {len(t)}")
             t3 = embed_point(t)
-            if not is_zero(t3.dot(t3) - 1):
+            if not vanishes(t3.dot(t3) - 1):
                 raise ValueError(f"tangent: expected a unit vector, got {list(t)} with |t|² = {sp.expand(t3.dot(t3))}")
-            if not is_zero(t3.dot(n3)):
+            if not vanishes(t3.dot(n3)):
                 raise ValueError(f"tangent: expected a vector orthogonal to the normal {list(n)}, "
                                  f"got {list(t)} with t·n = {sp.expand(t3.dot(n3))}")
-            if self.planar and not is_zero(t3.dot(sp.Matrix([0, 0, 1]).cross(n3)) - 1):
+            if self.planar and not vanishes(t3.dot(sp.Matrix([0, 0, 1]).cross(n3)) - 1):
                 raise ValueError(f"tangent: in the plane t̂ must be ẑ × n̂ = {list(sp.Matrix([0, 0, 1]).cross(n3))[:2]} "
                                  f"so that ô = ẑ, got {list(t)}")
         self.n, self.t = n3, t3
-        self.o = n3.cross(t3)
         self.R = contact_frame(n3, t3)
+        self.o = self.R[:, 2]
         self.on = _parse_on(on)
         self.name = name
 
@@ -180,7 +179,10 @@ class Contact(Printable):
         return self.n[:2, :] if self.planar else self.n
 
     def _where(self) -> str:
-        return "palm" if self.on == "palm" else f"finger {self.on[0]}, link {self.on[1]}"
+        if self.on == "palm":
+            return "palm"
+        finger = self.on[0] if isinstance(self.on[0], str) else f"finger {self.on[0]}"
+        return f"{finger}, link {self.on[1]}"
 
     def _sympystr(self, printer) -> str:
         label = f"{self.name}: " if self.name else ""

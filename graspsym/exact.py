@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-__all__ = ["TrigContext", "is_zero", "circle_points", "algebraic_constants"]
+__all__ = ["TrigContext", "is_zero", "reduce_trig", "circle_points", "algebraic_constants"]
 
 
 def algebraic_constants(exprs) -> list:
@@ -115,7 +115,7 @@ class TrigContext:
         for k, (s, c) in enumerate(self.pairs):
             gs, gc = R.gens[k], R.gens[len(self.pairs) + k]
             i = k
-            if p == 0:
+            if p == p.ring.zero:
                 return p
             if max((m[i] for m in p.monoms()), default=0) < 2:
                 continue
@@ -173,3 +173,25 @@ def is_zero(expr) -> bool:
     if not ctx.gens:
         return p == R.zero
     return ctx.reduce(p) == R.zero
+
+
+def reduce_trig(expr) -> sp.Expr:
+    """Normal form of a polynomial in sin/cos modulo sin² + cos² = 1 (degree ≤ 1 in each sin).
+
+    Expressions without trigonometric terms, or that are not polynomial in
+    them, are returned unchanged.
+
+    >>> a = sp.Symbol('a')
+    >>> reduce_trig(sp.cos(a)**2 + sp.sin(a)**2)
+    1
+    """
+    expr = sp.sympify(expr)
+    if not expr.has(sp.sin, sp.cos):
+        return expr
+    ctx = TrigContext.from_exprs([expr])
+    R = ctx.ring()
+    try:
+        p = R.from_sympy(sp.expand(ctx.to_poly_expr(expr)))
+    except (sp.CoercionFailed, NotImplementedError, sp.polys.polyerrors.GeneratorsError, ValueError):
+        return expr
+    return ctx.from_poly_expr(R.to_sympy(ctx.reduce(p)))

@@ -178,14 +178,28 @@ class Grasp(Printable):
         freedoms = [1] * len(kinds) + [c.model.freedoms(self.planar) for c in self.contacts]
         return GrublerCount(m, 2 + links, freedoms, kinds + [c.model for c in self.contacts])
 
+    def spatial(self) -> "Grasp":
+        """This grasp seen in space: 3-D contacts (t̂ = ẑ × n̂, ô = ẑ) and spatial fingers.
+
+        For a planar grasp, ``L G̃_i^T L^T`` and ``L J̃_i`` of the result equal the
+        planar G̃_i^T and J̃_i (the planar simplification of the lecture).
+        """
+        return self.moved(sp.eye(4))
+
     def moved(self, T) -> "Grasp":
-        """The grasp after moving everything by the rigid transform T (spatial result)."""
+        """The grasp after moving everything by the rigid transform T (4x4); spatial result.
+
+        G̃ becomes blkdiag(R_T, R_T) G̃ and J̃ is unchanged: contact-frame components
+        do not depend on where the grasp stands.
+        """
         from .hands import Finger
         T = sp.Matrix(T)
-        fingers = [Finger(list((*r, k) for r, k in zip(f.dh, f.kinds)), base=T * f.base, name=f.name)
+        if T.shape != (4, 4):
+            raise ValueError(f"T: expected a 4x4 homogeneous transform, got shape {T.shape}")
+        fingers = [Finger([(*r, k) for r, k in zip(f.dh, f.kinds)], base=T * f.base, name=f.name)
                    for f in self.hand.fingers]
-        return Grasp(Hand(fingers), [c.moved(T) for c in self.contacts], p=T[:3, :3] * self.p + T[:3, 3],
-                     R_obj=T[:3, :3] * self.R_obj)
+        return Grasp(Hand(fingers, name=self.hand.name), [c.moved(T) for c in self.contacts],
+                     p=T[:3, :3] * self.p + T[:3, 3], R_obj=T[:3, :3] * self.R_obj, name=self.name)
 
     # -- display --------------------------------------------------------------
     def _blocks(self, M, by_rows: bool, printer) -> str:

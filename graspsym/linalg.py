@@ -170,15 +170,15 @@ def _content_free(vec, R):
     """Divide a ring vector by the gcd of its entries and fix the sign."""
     g = R.zero
     for p in vec:
-        if p != 0:
+        if p != R.zero:
             try:
-                g = p if g == 0 else R.gcd(g, p)
+                g = p if g == R.zero else R.gcd(g, p)
             except (NotImplementedError, sp.polys.polyerrors.DomainError):
                 return vec
-    if g == 0 or g == R.one:
+    if g == R.zero or g == R.one:
         return vec
-    out = [R.exquo(p, g) if p != 0 else p for p in vec]
-    lead = next((p for p in out if p != 0), None)
+    out = [R.exquo(p, g) if p != R.zero else p for p in vec]
+    lead = next((p for p in out if p != R.zero), None)
     if lead is not None and R.domain in (sp.QQ, sp.ZZ) and lead.LC < 0:
         out = [-p for p in out]
     return out
@@ -231,7 +231,7 @@ def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True) -> Nullspa
     for vec in basis_ring:
         entries = []
         for p in vec:
-            if factor and p != 0 and pm.ctx.gens:
+            if factor and p != R.zero and pm.ctx.gens:
                 e = pm.ctx.from_poly_expr(sp.factor(R.to_sympy(p)))
             else:
                 e = pm.to_sympy(p)
@@ -251,11 +251,11 @@ def _verify(pm: PolyMatrix, basis_ring) -> bool:
         for row in pm.rows:
             acc = R.zero
             for a, b in zip(row, vec):
-                if a != 0 and b != 0:
+                if a != R.zero and b != R.zero:
                     acc += a * b
             if pm.ctx.gens:
                 acc = pm.ctx.reduce(acc)
-            if acc != 0:
+            if acc != R.zero:
                 return False
     return True
 

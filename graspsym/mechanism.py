@@ -22,10 +22,9 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import as_expr, as_vector, describe
+from ._checks import as_expr, as_vector, describe, vanishes
 from .contacts import ContactModel
 from .dof import GrublerCount, JointKind
-from .exact import is_zero
 from .spatial import R_bar, contact_frame, default_tangent, embed_point, perpendicular_pair, skew
 
 __all__ = ["Mechanism", "Joint", "GROUND"]
@@ -66,23 +65,23 @@ class Joint(Printable):
             if normal is None:
                 raise ValueError(f"normal: a contact joint needs its unit normal ({dims}-vector), got None")
             n = embed_point(as_vector(normal, "normal", dims))
-            if not is_zero(n.dot(n) - 1):
+            if not vanishes(n.dot(n) - 1):
                 raise ValueError(f"normal: expected a unit vector, got {list(n)[:dims]}")
             t = default_tangent(n) if tangent is None else embed_point(as_vector(tangent, "tangent", dims))
-            if not is_zero(t.dot(n)):
+            if not vanishes(t.dot(n)):
                 raise ValueError(f"tangent: expected a vector orthogonal to the normal, got {list(t)[:dims]}")
             self.normal, self.R = n, contact_frame(n, t)
         elif self.kind is JointKind.U:
             if not (isinstance(axis, (tuple, list)) and len(axis) == 2):
                 raise ValueError(f"axis: a universal joint needs two axes (u_a, u_b), got {describe(axis)}")
             self.axis = tuple(as_vector(u, "axis", 3) for u in axis)
-            if all(is_zero(x) for x in self.axis[0].cross(self.axis[1])):
+            if all(vanishes(x) for x in self.axis[0].cross(self.axis[1])):
                 raise ValueError("axis: the two axes of a universal joint must not be parallel")
         elif self.kind in (JointKind.P, JointKind.H, JointKind.C, JointKind.E) or (self.kind is JointKind.R and not planar):
             if axis is None:
                 raise ValueError(f"axis: a {where} {self._title()} joint needs an axis ({dims}-vector), got None")
             u = embed_point(as_vector(axis, "axis", dims))
-            if all(is_zero(x) for x in u):
+            if all(vanishes(x) for x in u):
                 raise ValueError(f"axis: expected a non-zero direction, got {list(u)[:dims]}")
             self.axis = u
         if self.kind is JointKind.H:
@@ -198,25 +197,34 @@ class Mechanism(Printable):
         """The Grübler–Kutzbach count of this mechanism."""
         return GrublerCount(self.m, self.N, [j.f for j in self.joints], [j.kind for j in self.joints])
 
-    def constraint_matrix(self) -> sp.Matrix:
-        """A (Σ(m − f_j) x m(N − 1)): joint rows acting on the stacked body twists."""
-        moving = self.bodies[1:]
+    def constraint_matrix(self, ground_as_body: bool = False) -> sp.Matrix:
+        """A (Σ(m − f_j) x m(N − 1)): joint rows acting on the stacked body twists.
+
+        ``ground_as_body=True`` counts body by body as the lecture does: ground
+        gets its own m columns (first) and m extra rows fix it, giving
+        (Σ(m − f_j) + m) x mN.
+        """
+        moving = self.bodies if ground_as_body else self.bodies[1:]
         blocks = []
         for j in self.joints:
             C = j.rows()
             row = sp.zeros(C.rows, self.m * len(moving))
             for body, sign in ((j.b, 1), (j.a, -1)):
-                if body != GROUND:
+                if body in moving:
                     k = moving.index(body)
                     row[:, self.m * k: self.m * (k + 1)] += sign * C
             blocks.append(row)
+        if ground_as_body:
+            blocks.append(sp.eye(self.m).row_join(sp.zeros(self.m, self.m * (len(moving) - 1))))
         if not blocks:
             return sp.zeros(0, self.m * len(moving))
         return sp.Matrix.vstack(*blocks)
 
-    def twist_labels(self) -> list:
+    def twist_labels(self, ground_as_body: bool = False) -> list:
+        """Column labels of the constraint matrix, e.g. ``v_x[link 1]``."""
         comps = ("v_x", "v_y", "ω") if self.planar else ("v_x", "v_y", "v_z", "ω_x", "ω_y", "ω_z")
-        return [f"{c}[{b}]" for b in self.bodies[1:] for c in comps]
+        bodies = self.bodies if ground_as_body else self.bodies[1:]
+        return [f"{c}[{b}]" for b in bodies for c in comps]
 
     def mobility(self, rtol: float = 1e-9) -> int:
         """Instantaneous mobility: nullity of the constraint matrix.

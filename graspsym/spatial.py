@@ -132,13 +132,8 @@ def L_select() -> sp.Matrix:
 
 def _norm_exact(v: sp.Matrix) -> sp.Expr:
     """|v| with the square reduced exactly (so |(cos a, sin a, 0)| is 1, not a sqrt)."""
-    from .exact import TrigContext
-    sq = sp.expand(v.dot(v))
-    ctx = TrigContext.from_exprs([sq])
-    if ctx.pairs:
-        R = ctx.ring()
-        sq = ctx.from_poly_expr(R.to_sympy(ctx.reduce(R.from_sympy(sp.expand(ctx.to_poly_expr(sq))))))
-    return sp.sqrt(sq)
+    from .exact import reduce_trig
+    return sp.sqrt(reduce_trig(sp.expand(v.dot(v))))
 
 
 def default_tangent(n) -> sp.Matrix:
@@ -147,9 +142,9 @@ def default_tangent(n) -> sp.Matrix:
     t̂ = ẑ × n̂ / |ẑ × n̂|, which is the planar rule t̂ = ẑ × n̂ for normals in the
     xy-plane; where n̂ is parallel to ẑ, t̂ = x̂.
     """
-    from .exact import is_zero
+    from ._checks import vanishes
     n = as_vector(n, "normal", 3)
-    if is_zero(n[0]) and is_zero(n[1]):
+    if vanishes(n[0]) and vanishes(n[1]):
         return sp.Matrix([1, 0, 0])
     t = sp.Matrix([0, 0, 1]).cross(n)
     norm = _norm_exact(t)
@@ -161,9 +156,9 @@ def perpendicular_pair(u) -> tuple:
 
     Not normalised: they serve as constraint directions, where only the span matters.
     """
-    from .exact import is_zero
+    from ._checks import vanishes
     u = as_vector(u, "axis", 3)
-    if is_zero(u[0]) and is_zero(u[1]):
+    if vanishes(u[0]) and vanishes(u[1]):
         a = sp.Matrix([1, 0, 0])
     else:
         a = sp.Matrix([0, 0, 1]).cross(u)
@@ -172,6 +167,7 @@ def perpendicular_pair(u) -> tuple:
 
 def contact_frame(n, t) -> sp.Matrix:
     """R_i = [n̂ t̂ ô] with ô = n̂ × t̂ (columns in {N})."""
+    from .exact import reduce_trig
     n = as_vector(n, "normal", 3)
     t = as_vector(t, "tangent", 3)
-    return sp.Matrix.hstack(n, t, n.cross(t))
+    return sp.Matrix.hstack(n, t, n.cross(t).applyfunc(reduce_trig))

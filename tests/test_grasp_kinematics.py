@@ -1,0 +1,185 @@
+"""G̃, J̃, planar/spatial agreement and frame invariance, checked independently."""
+import random
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings, strategies as st, HealthCheck
+
+from graspsym import Contact, Finger, Grasp, Hand, models, nullspace, numeric_rank, rank
+from graspsym.exact import is_zero
+from graspsym.spatial import L_select, rot_axis, transform
+
+
+def _num(M):
+    return np.array(sp.Matrix(M).evalf(30), dtype=float)
+
+
+def _random_rotation(rng):
+    axis = np.array([rng.uniform(-1, 1) for _ in range(3)])
+    axis /= np.linalg.norm(axis)
+    return sp.Matrix(axis), rng.uniform(-3, 3)
+
+
+def test_G_tilde_T_is_object_velocity_at_contact_in_contact_frame():
+    """Finite differences of a moving rigid body, point c_i, expressed in {C_i}."""
+    rng = random.Random(1)
+    for _ in range(5):
+        c = [rng.uniform(-2, 2) for _ in range(3)]
+        n = np.array([rng.uniform(-1, 1) for _ in range(3)]); n /= np.linalg.norm(n)
+        p = sp.Matrix([rng.uniform(-1, 1) for _ in range(3)])
+        contact = Contact(sp.Matrix(c).applyfunc(sp.nsimplify), [sp.Float(x, 30) for x in n], "SF")
+        g = Grasp(Hand([]), [contact], p=p)
+        v = np.array([rng.uniform(-1, 1) for _ in range(3)])
+        w = np.array([rng.uniform(-1, 1) for _ in range(3)])
+        nu = np.concatenate([v, w])
+        # motion of the body point at c: x(t) = p + t v + Rot(w t) (c - p)
+        h = 1e-6
+        wn = np.linalg.norm(w)
+
+        def x(t):
+            Rt = _num(rot_axis(sp.Matrix(w / wn), wn * t))
+            return _num(p).ravel() + t * v + Rt @ (np.array(c, float) - _num(p).ravel())
+
+        vel = (x(h) - x(-h)) / (2 * h)
+        R = _num(contact.R)
+        expected = np.concatenate([R.T @ vel, R.T @ w])
+        got = _num(g.G_tilde_i(0)).T @ nu
+        assert np.allclose(got, expected, atol=1e-7)
+
+
+def _random_dh_finger(rng, n, symbolic_q=None):
+    rows = []
+    for j in range(n):
+        kind = rng.choice("RRRP")
+        theta = symbolic_q[j] if (symbolic_q and kind == "R") else sp.Rational(rng.randint(-30, 30), 10)
+        d = symbolic_q[j] if (symbolic_q and kind == "P") else sp.Rational(rng.randint(-10, 10), 10)
+        rows.append((theta, d, sp.Rational(rng.randint(1, 10), 10), sp.Rational(rng.randint(-30, 30), 10), kind))
+    return Finger(rows, base=transform(sp.eye(3), (sp.Rational(1, 3), 0, 0)))
+
+
+def test_J_tilde_is_derivative_of_contact_forward_kinematics_numeric():
+    """Finite differences at random configurations: R_i J̃_i = [∂c/∂q; ω per joint rate]."""
+    rng = random.Random(7)
+    for trial in range(4):
+        n = rng.randint(2, 4)
+        q = sp.symbols(f"q1:{n + 1}", real=True)
+        finger = _random_dh_finger(rng, n, symbolic_q=q)
+        local = (sp.Rational(1, 5), sp.Rational(-1, 4), sp.Rational(1, 3))
+        c_q = finger.link_point(n, local)
+        Rn_q = finger.link_frame(n)[:3, :3]
+        q0 = {qj: sp.Rational(rng.randint(-30, 30), 10) for qj in q}
+        c0 = c_q.subs(q0)
+        contact = Contact(c0, (0, 0, 1), "SF", tangent=(1, 0, 0), on=(0, n))
+        g = Grasp(Hand([finger]), [contact]).__class__(Hand([_subs_finger(finger, q0)]), [contact])
+        Jt = _num(g.J_tilde)
+        R = _num(contact.R)
+        f = sp.lambdify(q, c_q, "numpy")
+        fR = sp.lambdify(q, Rn_q, "numpy")
+        x0 = np.array([float(q0[qj]) for qj in q])
+        h = 1e-6
+        for j in range(n):
+            e = np.zeros(n); e[j] = h
+            dc = (np.array(f(*(x0 + e)), float) - np.array(f(*(x0 - e)), float)).ravel() / (2 * h)
+            dR = (np.array(fR(*(x0 + e)), float) - np.array(fR(*(x0 - e)), float)) / (2 * h)
+            W = dR @ np.array(fR(*x0), float).T
+            w = np.array([W[2, 1], W[0, 2], W[1, 0]])
+            assert np.allclose(R @ Jt[:3, j], dc, atol=1e-6)
+            assert np.allclose(R @ Jt[3:, j], w, atol=1e-6)
+
+
+def _subs_finger(finger, values):
+    rows = [tuple(sp.sympify(x).subs(values) for x in r) + (k,) for r, k in zip(finger.dh, finger.kinds)]
+    return Finger(rows, base=finger.base)
+
+
+def test_J_tilde_is_derivative_of_contact_forward_kinematics_symbolic():
+    q = sp.symbols("q1:4", real=True)
+    rng = random.Random(3)
+    finger = Finger([(q[0], 0, 0, sp.pi / 2), (q[1], 0, 1, 0), (q[2], 0, sp.Rational(1, 2), 0)])
+    c = finger.link_point(3, (0, 0, 0))
+    contact = Contact(c, (0, 0, 1), "SF", tangent=(1, 0, 0), on=(0, 3))
+    g = Grasp(Hand([finger]), [contact])
+    dc = c.jacobian(q)
+    world = contact.R * g.J_tilde[:3, :]            # R_i J̃_i (translational rows) = ∂c/∂q
+    for i in range(3):
+        for j in range(3):
+            assert is_zero(world[i, j] - dc[i, j])
+    assert not is_zero(world[0, 0])
+
+
+def test_planar_and_spatial_routes_agree():
+    L = L_select()
+    for g in (models.palm_two_fingers(4, "HF"), models.two_finger_disk("HF"), models.two_finger_disk("PwoF", symbolic=True)):
+        g3 = g.spatial()
+        for i in range(g.nc):
+            assert (L * g3.G_tilde_i(i).T * L.T - g.G_tilde_i(i).T).applyfunc(sp.expand) == sp.zeros(3)
+            assert (L * g3.J_tilde_i(i) - g.J_tilde_i(i)).applyfunc(sp.expand) == sp.zeros(3, g.nq)
+        # planar H_i L J̃_i is J_i
+        for i in range(g.nc):
+            assert (g.contacts[i].H * L * g3.J_tilde_i(i) - g.J_i(i)).applyfunc(sp.expand) == sp.zeros(g.l[i], g.nq)
+
+
+def test_frame_invariance():
+    """Moving the grasp by (R_T, p_T): G̃ → blkdiag(R_T, R_T) G̃, J̃ unchanged, ranks unchanged."""
+    RT = sp.Matrix([[sp.Rational(3, 5), -sp.Rational(4, 5), 0], [sp.Rational(4, 5), sp.Rational(3, 5), 0], [0, 0, 1]])
+    RT = RT * sp.Matrix([[1, 0, 0], [0, 0, -1], [0, 1, 0]])
+    T = transform(RT, (1, -2, sp.Rational(1, 2)))
+    for g in (models.three_finger_sphere("HF"), models.basketball_palming(("HF", "PwoF")), models.palm_two_fingers(5).spatial()):
+        gm = g.moved(T)
+        assert (gm.G_tilde - sp.diag(RT, RT) * g.G_tilde).applyfunc(sp.expand) == sp.zeros(*g.G_tilde.shape)
+        assert (gm.J_tilde - g.J_tilde).applyfunc(sp.expand) == sp.zeros(*g.J_tilde.shape)
+        assert rank(gm.G) == rank(g.G) and rank(gm.J) == rank(g.J) and rank(gm.A) == rank(g.A)
+
+
+def test_G_and_J_are_selections_and_constraint_matrix_is_J_minus_GT():
+    g = models.fingers_on_sphere(3, ["HF", "SF", "PwoF"])
+    assert g.G == g.G_tilde * g.H.T and g.J == g.H * g.J_tilde
+    assert g.A == g.J.row_join(-g.G.T)
+    assert g.G.shape == (6, 3 + 4 + 1) and g.J.shape == (8, 9)
+    assert g.G_i(1) == g.G[:, 3:7] and g.J_i(2) == g.J[7:8, :]
+    assert g.constraint_labels()[:4] == ["v_n,1", "v_t,1", "v_o,1", "v_n,2"]
+
+
+# -- property-based ---------------------------------------------------------------
+UNIT2 = [(1, 0), (0, 1), (-1, 0), (0, -1), (sp.Rational(3, 5), sp.Rational(4, 5)), (-sp.Rational(4, 5), sp.Rational(3, 5)),
+         (sp.Rational(5, 13), -sp.Rational(12, 13))]
+ANGLES = [0, sp.pi / 2, sp.pi / 3, -sp.pi / 4, sp.pi / 6, 2 * sp.pi / 3]
+
+
+@st.composite
+def planar_grasps(draw):
+    nf = draw(st.integers(1, 3))
+    fingers = []
+    for k in range(nf):
+        n = draw(st.integers(1, 3))
+        lengths = [sp.Rational(draw(st.integers(1, 5)), 2) for _ in range(n)]
+        q = [draw(st.sampled_from(ANGLES)) for _ in range(n)]
+        fingers.append(Finger.planar(lengths, q, base=(draw(st.integers(-3, 3)), 0)))
+    hand = Hand(fingers)
+    contacts = []
+    for k in range(draw(st.integers(1, 4))):
+        fk = draw(st.integers(0, nf - 1))
+        link = draw(st.integers(1, fingers[fk].n))
+        c = fingers[fk].link_point(link, (0, 0))[:2, :]
+        contacts.append(Contact(c, draw(st.sampled_from(UNIT2)), draw(st.sampled_from(["PwoF", "HF"])), on=(fk, link)))
+    return Grasp(hand, contacts, p=(draw(st.integers(-2, 2)), draw(st.integers(0, 3))))
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(planar_grasps())
+def test_random_planar_grasps_shapes_ranks_and_kernels(g):
+    nl = sum(g.l)
+    assert g.G.shape == (3, nl) and g.J.shape == (nl, g.nq) and g.A.shape == (nl, g.nq + 3)
+    r = rank(g.A)
+    assert r == numeric_rank(g.A)[0]
+    ns = nullspace(g.A)
+    assert ns.rank == r and len(ns.basis) == g.A.cols - r
+    for v in ns.basis:
+        assert (g.A * v).applyfunc(lambda e: sp.expand(e)) == sp.zeros(nl, 1)
+    if ns.basis:
+        assert rank(ns.matrix()) == len(ns.basis)
+    # planar construction = selection of the spatial one
+    g3 = g.spatial()
+    L = L_select()
+    assert (L * g3.G_tilde_i(0).T * L.T - g.G_tilde_i(0).T).applyfunc(sp.expand) == sp.zeros(3)
