@@ -22,3 +22,6 @@ from .mechanism import Mechanism
 __all__ = ["Contact", "ContactModel", "PwoF", "HF", "SF", "grubler", "GrublerCount", "JointKind",
            "Mechanism", "Finger", "Hand", "dh_transform", "Grasp", "rank", "nullspace", "numeric_rank"]
 __version__ = "0.1.0"
+from .analysis import analyze  # noqa: E402
+
+__all__.append("analyze")

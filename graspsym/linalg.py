@@ -72,6 +72,16 @@ class PolyMatrix:
             rows.append(row)
         self.rows = rows
 
+    @classmethod
+    def from_rows(cls, rows, ctx: TrigContext) -> "PolyMatrix":
+        """Wrap ring-element rows (already reduced) sharing ``ctx``."""
+        pm = cls.__new__(cls)
+        pm.ctx, pm.ring = ctx, ctx.ring()
+        pm.rows = [list(r) for r in rows]
+        pm.shape = (len(pm.rows), len(pm.rows[0]) if pm.rows else 0)
+        pm.row_denominators = [sp.Integer(1)] * len(pm.rows)
+        return pm
+
     def at(self, point: dict):
         """The matrix at an exact point, over QQ or the algebraic field."""
         gens = self.ctx.gens
@@ -172,10 +182,10 @@ def _content_free(vec, R):
     for p in vec:
         if p != R.zero:
             try:
-                g = p if g == R.zero else R.gcd(g, p)
+                g = p if g == R.zero else _gcd(g, p)
             except (NotImplementedError, sp.polys.polyerrors.DomainError):
                 return vec
-    if g == R.zero or g == R.one:
+    if g == R.zero or g.is_ground:
         return vec
     out = [R.exquo(p, g) if p != R.zero else p for p in vec]
     lead = next((p for p in out if p != R.zero), None)
@@ -184,65 +194,301 @@ def _content_free(vec, R):
     return out
 
 
-def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True) -> Nullspace:
+_SUBRINGS: dict = {}
+
+
+def _gcd(a, b):
+    """gcd of two ring elements, computed in the small ring of the variables they use.
+
+    SymPy's multivariate gcd over QQ runs a slow pseudo-remainder sequence and
+    costs grow with every generator of the ring, used or not; over ZZ with
+    only the variables present it uses the fast heuristic gcd.
+    """
+    from sympy.polys.rings import PolyRing
+    P = a.ring
+    used = set()
+    for p in (a, b):
+        for m in p.itermonoms():
+            used.update(i for i, e in enumerate(m) if e)
+    if not used:
+        return P.one
+    syms = tuple(P.symbols[i] for i in sorted(used))
+    dom = sp.ZZ if P.domain == sp.QQ else P.domain
+    key = (syms, dom)
+    if key not in _SUBRINGS:
+        _SUBRINGS[key] = PolyRing(syms, dom, P.order)
+    S = _SUBRINGS[key]
+    idx = [P.symbols.index(s) for s in syms]
+    if dom == sp.ZZ:
+        a, b = a.clear_denoms()[1], b.clear_denoms()[1]
+        za = S.dtype({tuple(m[i] for i in idx): sp.ZZ.convert_from(c, sp.QQ) for m, c in a.iterterms()})
+        zb = S.dtype({tuple(m[i] for i in idx): sp.ZZ.convert_from(c, sp.QQ) for m, c in b.iterterms()})
+        g = za.gcd(zb)
+        n = P.ngens
+        out = {}
+        for m, c in g.iterterms():
+            full = [0] * n
+            for i, e in zip(idx, m):
+                full[i] = e
+            out[tuple(full)] = sp.QQ.convert_from(c, sp.ZZ)
+        return P.dtype(out)
+    g = _to_subring(a, idx, S).gcd(_to_subring(b, idx, S))
+    return _from_subring(g, idx, P).monic()
+
+
+def _subring_solve(A_rows, B_rows, R):
+    """Fraction-free solve A X = B (ring-element rows) in the small ring of the variables used.
+
+    Returns (X as nested lists of elements of R, den in R).
+    """
+    from sympy.polys.rings import PolyRing
+    if not hasattr(R, "ring") or R.ring is None or not getattr(R, "gens", None):
+        A = DomainMatrix(A_rows, (len(A_rows), len(A_rows[0])), R)
+        B = DomainMatrix(B_rows, (len(B_rows), len(B_rows[0])), R)
+        X, den = A.solve_den(B)
+        return [[X[i, j].element for j in range(X.shape[1])] for i in range(X.shape[0])], den
+    P = R.ring
+    used = set()
+    for row in list(A_rows) + list(B_rows):
+        for p in row:
+            for m in p.itermonoms():
+                used.update(i for i, e in enumerate(m) if e)
+    syms = tuple(P.symbols[i] for i in sorted(used)) or P.symbols[:1]
+    key = (syms, P.domain)
+    if key not in _SUBRINGS:
+        _SUBRINGS[key] = PolyRing(syms, P.domain, P.order)
+    S = _SUBRINGS[key]
+    K = S.to_domain()
+    idx = [P.symbols.index(s) for s in syms]
+    conv = lambda rows: [[_to_subring(p, idx, S) for p in row] for row in rows]
+    A = DomainMatrix(conv(A_rows), (len(A_rows), len(A_rows[0])), K)
+    B = DomainMatrix(conv(B_rows), (len(B_rows), len(B_rows[0])), K)
+    X, den = A.solve_den(B)
+    back = [[_from_subring(X[i, j].element, idx, P) for j in range(X.shape[1])] for i in range(X.shape[0])]
+    return back, _from_subring(den, idx, P)
+
+
+def _to_subring(p, idx, S):
+    """Map p to the subring S on generators ``idx`` without converting coefficients."""
+    return S.dtype({tuple(m[i] for i in idx): c for m, c in p.iterterms()})
+
+
+def _from_subring(p, idx, P):
+    n = P.ngens
+    out = {}
+    for m, c in p.iterterms():
+        full = [0] * n
+        for i, e in zip(idx, m):
+            full[i] = e
+        out[tuple(full)] = c
+    return P.dtype(out)
+
+
+def _cancel(nums, den, R):
+    """Divide ``nums`` and ``den`` by their common polynomial factor."""
+    g = den
+    for p in nums:
+        if g == R.one:
+            break
+        if p != R.zero:
+            g = _gcd(g, p)
+    if g.is_ground:
+        return nums, den
+    return [R.exquo(p, g) if p != R.zero else p for p in nums], R.exquo(den, g)
+
+
+def _lcm(a, b, R):
+    if a == R.one:
+        return b
+    if b == R.one:
+        return a
+    return R.exquo(a * b, _gcd(a, b))
+
+
+def _kernel(pm: PolyMatrix, trials: int, seed: int):
+    """Ring-level kernel of ``pm``: (basis vectors, rank, pivot rows, pivot cols, pivot minor)."""
+    n = pm.shape[1]
+    R = pm.ring
+    for attempt in range(4):
+        r, cols, rows = _generic_rank(pm, trials + 2 * attempt, seed + attempt)
+        free = [j for j in range(n) if j not in cols]
+        basis_ring, den = [], R.one
+        if free and r > 0:
+            X, den = _subring_solve([[pm.rows[i][j] for j in cols] for i in rows],
+                                    [[-pm.rows[i][j] for j in free] for i in rows], R)
+            den = pm.ctx.reduce(den)
+            for k, f in enumerate(free):
+                vec = [R.zero] * n
+                for i, j in enumerate(cols):
+                    vec[j] = pm.ctx.reduce(X[i][k])
+                vec[f] = den
+                basis_ring.append(_content_free(vec, R) if pm.ctx.gens else vec)
+        elif free:
+            for f in free:
+                vec = [R.zero] * n
+                vec[f] = R.one
+                basis_ring.append(vec)
+        if _verify(pm, basis_ring):
+            return [[(x, R.one) for x in v] for v in basis_ring], r, rows, cols, den
+    raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover
+
+
+def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
+    """Kernel of a block-angular matrix, eliminating block by block.
+
+    ``blocks`` lists ``(rows, private_cols)``; the columns in no block are shared
+    (the object twist of a grasp: each finger's rows touch its own joints and ν).
+    Each block's private pivots are solved fraction-free on its own small ring
+    block; the rows left over give constraints on the shared columns alone, whose
+    small system is solved last.  Returns the same tuple as :func:`_kernel`.
+    """
+    R, ctx = pm.ring, pm.ctx
+    n = pm.shape[1]
+    in_block = {j for _, cols in blocks for j in cols}
+    shared = [j for j in range(n) if j not in in_block]
+    rng_seed = seed
+    solved = []              # (cols C_k, free F_k, X_k, d_k) per block
+    coupling = []            # rows of constraints on the shared columns
+    covered = set()
+    for rows_k, priv in blocks:
+        covered |= set(rows_k)
+        if not priv:
+            coupling += [[pm.rows[i][j] for j in shared] for i in rows_k]
+            continue
+        sub = PolyMatrix.from_rows([[pm.rows[i][j] for j in priv] for i in rows_k], ctx)
+        r_k, piv_c, piv_r = _generic_rank(sub, trials, rng_seed)
+        rng_seed += 1
+        Ck = [priv[c] for c in piv_c]
+        Fk = [j for j in priv if j not in Ck]
+        Ik = [rows_k[i] for i in piv_r]
+        rest = [i for i in rows_k if i not in Ik]
+        if r_k == 0:
+            solved.append((Ck, Fk, None, R.one))
+            coupling += [[pm.rows[i][j] for j in shared] for i in rows_k]
+            continue
+        rhs_cols = Fk + shared
+        X, d = _subring_solve([[pm.rows[i][j] for j in Ck] for i in Ik],
+                              [[-pm.rows[i][j] for j in rhs_cols] for i in Ik], R)
+        d = ctx.reduce(d)
+        Xe = [[ctx.reduce(X[a][b]) for b in range(len(rhs_cols))] for a in range(len(Ck))]
+        solved.append((Ck, Fk, Xe, d))
+        for i in rest:        # residual of a dependent row after substituting the pivots
+            res = []
+            for b, j in enumerate(rhs_cols):
+                acc = d * pm.rows[i][j]
+                for a, c in enumerate(Ck):
+                    if pm.rows[i][c] != R.zero and Xe[a][b] != R.zero:
+                        acc += pm.rows[i][c] * Xe[a][b]
+                res.append(ctx.reduce(acc))
+            if any(x != R.zero for x in res[: len(Fk)]):
+                return _kernel(pm, trials, seed)          # unlucky point: fall back
+            coupling.append(res[len(Fk):])
+    coupling += [[pm.rows[i][j] for j in shared] for i in range(pm.shape[0]) if i not in covered]
+    coupling = [row for row in coupling if any(x != R.zero for x in row)]
+    if coupling:
+        E = PolyMatrix.from_rows(coupling, ctx)
+        shared_basis = [[x for x, _ in v] for v in _kernel(E, trials, rng_seed)[0]]
+    else:
+        shared_basis = [[R.one if a == b else R.zero for a in range(len(shared))] for b in range(len(shared))]
+    basis = []            # entries as (numerator, denominator) ring pairs
+    for k, (Ck, Fk, Xe, d) in enumerate(solved):           # motions of one block, shared at rest
+        for b, f in enumerate(Fk):
+            vec = [R.zero] * n
+            vec[f] = d
+            for a, c in enumerate(Ck):
+                vec[c] = Xe[a][b]
+            vec = _content_free(vec, R) if ctx.gens else vec
+            basis.append([(x, R.one) for x in vec])
+    for s in shared_basis:                                  # shared motions, each block following
+        # block k follows with x_C = N_k / d_k, N_k = X_k[:, shared] s, cancelled per block
+        # (small gcds in that finger's variables); denominators stay per block
+        vec = [(R.zero, R.one)] * n
+        for j, x in zip(shared, s):
+            vec[j] = (x, R.one)
+        for Ck, Fk, Xe, d in solved:
+            if Xe is None:
+                continue
+            Nk = []
+            for a in range(len(Ck)):
+                acc = R.zero
+                for b, x in enumerate(s):
+                    if x != R.zero and Xe[a][len(Fk) + b] != R.zero:
+                        acc += Xe[a][len(Fk) + b] * x
+                Nk.append(ctx.reduce(acc))
+            Nk, dk = _cancel(Nk, d, R) if ctx.gens else (Nk, d)
+            for c, x in zip(Ck, Nk):
+                vec[c] = (x, dk)
+        basis.append(vec)
+    if not _verify_blocks(pm, blocks, basis):               # pragma: no cover - safety net
+        return _kernel(pm, trials, seed)
+    minor = R.one
+    for (_, _, Xe, d) in solved:
+        minor *= d
+    return basis, n - len(basis), [], [], minor
+
+
+def _verify_blocks(pm: PolyMatrix, blocks, basis) -> bool:
+    """Exact check of M · v = 0 for rational vectors whose denominators are per block."""
+    R, ctx = pm.ring, pm.ctx
+    for vec in basis:
+        for i, row in enumerate(pm.rows):
+            dens = {vec[j][1] for j, a in enumerate(row) if a != R.zero and vec[j][0] != R.zero} - {R.one}
+            common = R.one
+            for dd in dens:
+                common *= dd
+            acc = R.zero
+            for j, a in enumerate(row):
+                num, den = vec[j]
+                if a != R.zero and num != R.zero:
+                    acc += a * num * (common if den == R.one else R.exquo(common, den))
+            if ctx.gens:
+                acc = ctx.reduce(acc)
+            if acc != R.zero:
+                return False
+    return True
+
+
+def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=None) -> Nullspace:
     """Verified generic nullspace basis of an exact symbolic matrix.
 
     Free columns are those off the pivot block found at a rational point; each
     basis vector has the pivot determinant in its free entry and solves the
     block fraction-free.  The result is reduced modulo the circle relations and
     checked: ``M * v`` reduces exactly to zero for every basis vector.
+
+    ``blocks`` (optional): ``[(rows, private_cols), ...]`` of a block-angular
+    matrix (see :func:`_block_kernel`); much faster for grasps with many fingers.
     """
     M = sp.Matrix(M)
     if has_floats(M):
         raise TypeError("M: expected exact entries; got floating-point numbers: use numeric_rank(M)")
     pm = PolyMatrix(M)
-    n = M.cols
-    for attempt in range(4):
-        r, cols, rows = _generic_rank(pm, trials + 2 * attempt, seed + attempt)
-        free = [j for j in range(n) if j not in cols]
-        R = pm.ring
-        basis_ring = []
-        if free and r > 0:
-            A = pm.block(rows, cols)
-            B = -pm.block(rows, free)
-            X, den = A.solve_den(B)
-            den = pm.ctx.reduce(den) if pm.ctx.gens else den
-            for k, f in enumerate(free):
-                vec = [R.zero] * n
-                for i, j in enumerate(cols):
-                    x = X[i, k].element
-                    vec[j] = pm.ctx.reduce(x) if pm.ctx.gens else x
-                vec[f] = den
-                basis_ring.append(_content_free(vec, R) if pm.ctx.gens else vec)
-        elif free:
-            den = R.one
-            for f in free:
-                vec = [R.zero] * n
-                vec[f] = R.one
-                basis_ring.append(vec)
-        else:
-            den = R.one
-        if _verify(pm, basis_ring):
-            break
-    else:   # pragma: no cover - would mean a wrong rank survived every retry
-        raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")
-    minor = pm.to_sympy(den) if r > 0 else sp.Integer(1)
+    return _finish(pm, *( _block_kernel(pm, blocks, trials, seed) if blocks else _kernel(pm, trials, seed)), factor=factor)
+
+
+def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
+    R, n = pm.ring, pm.shape[1]
+    poly = bool(pm.ctx.gens)
+
+    def show(p):
+        return pm.ctx.from_poly_expr(sp.factor(R.to_sympy(p))) if (factor and poly) else pm.to_sympy(p)
+
+    cache = {}
     basis = []
     for vec in basis_ring:
         entries = []
-        for p in vec:
-            if factor and p != R.zero and pm.ctx.gens:
-                e = pm.ctx.from_poly_expr(sp.factor(R.to_sympy(p)))
-            else:
-                e = pm.to_sympy(p)
-            entries.append(e)
+        for num, d in vec:
+            if num == R.zero:
+                entries.append(sp.Integer(0))
+                continue
+            if d not in cache:
+                cache[d] = show(d)
+            entries.append(show(num) / cache[d] if d != R.one else show(num))
         basis.append(sp.Matrix(entries))
-    if factor and pm.ctx.gens and minor != 0:
-        minor = pm.ctx.from_poly_expr(sp.factor(R.to_sympy(den)))
+    minor = show(den)
     how = ("exactly: M·v reduced modulo sin²+cos²=1 is the zero polynomial"
            if pm.ctx.pairs else "exactly: M·v is the zero polynomial")
-    return Nullspace(basis, r, n, rows, cols, minor,
-                     [d for d in pm.row_denominators if d != 1], how)
+    return Nullspace(basis, r, n, rows, cols, minor, [d for d in pm.row_denominators if d != 1], how)
 
 
 def _verify(pm: PolyMatrix, basis_ring) -> bool:
