@@ -328,6 +328,10 @@ def _kernel(pm: PolyMatrix, trials: int, seed: int):
                 vec = [R.zero] * n
                 vec[f] = R.one
                 basis_ring.append(vec)
+        elif r > 0:            # full column rank: the pivot minor is the block's determinant
+            rows_ = [[pm.rows[i][j] for j in cols] for i in rows]
+            _, den = _subring_solve(rows_, [[R.zero] for _ in rows], R)
+            den = pm.ctx.reduce(den)
         if _verify(pm, basis_ring):
             return [[(x, R.one) for x in v] for v in basis_ring], r, rows, cols, den
     raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover

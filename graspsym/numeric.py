@@ -1,0 +1,67 @@
+"""Numbers when wanted: compiled evaluation of derived matrices and SVD cross-checks.
+
+>>> import sympy as sp
+>>> from graspsym import models, nullspace
+>>> g = models.two_finger_disk("HF", symbolic=True)
+>>> ns = nullspace(g.A)
+>>> check = svd_crosscheck(g.A, ns, samples=3)
+>>> check["max_residual"] < 1e-12, check["nullity_agrees"]
+(True, True)
+"""
+from __future__ import annotations
+
+import random
+
+import numpy as np
+import sympy as sp
+
+from .linalg import numeric_rank
+
+__all__ = ["compile_matrix", "random_configuration", "svd_crosscheck"]
+
+
+def compile_matrix(M, symbols=None):
+    """``(f, symbols)``: f(*values) → numpy array of M, compiled with ``lambdify`` (numpy).
+
+    ``symbols`` defaults to M's free symbols sorted by name.  Evaluating over many
+    configurations: pass arrays (broadcasting) or call in a loop.
+    """
+    M = sp.Matrix(M)
+    syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
+    f = sp.lambdify(syms, M, modules="numpy", cse=True)
+    return f, syms
+
+
+def random_configuration(symbols, seed: int = 0) -> dict:
+    """Random float values: angles in (−π, π), positive symbols in (0.5, 2)."""
+    rng = random.Random(seed)
+    out = {}
+    for s in symbols:
+        out[s] = rng.uniform(0.5, 2.0) if s.is_positive else rng.uniform(-np.pi, np.pi)
+    return out
+
+
+def svd_crosscheck(M, ns, samples: int = 5, seed: int = 0, rtol: float = 1e-9) -> dict:
+    """Check a closed-form :class:`~graspsym.linalg.Nullspace` against numbers.
+
+    At ``samples`` random configurations: relative residual ‖M B‖ / (‖M‖ ‖B‖)
+    of the evaluated basis B, and numeric nullity (SVD, ``rtol``) vs len(basis).
+    """
+    M = sp.Matrix(M)
+    B = ns.matrix()
+    syms = sorted(M.free_symbols | B.free_symbols, key=str)
+    fM, _ = compile_matrix(M, syms)
+    fB, _ = compile_matrix(B, syms) if B.cols else (None, None)
+    worst, agree = 0.0, True
+    for k in range(samples):
+        point = random_configuration(syms, seed + k)
+        vals = [point[s] for s in syms]
+        Mn = np.asarray(fM(*vals), dtype=float)
+        r, sv, _ = numeric_rank(Mn, rtol)
+        agree &= (Mn.shape[1] - r) == B.cols
+        if B.cols:
+            Bn = np.asarray(fB(*vals), dtype=float)
+            res = np.linalg.norm(Mn @ Bn) / (np.linalg.norm(Mn) * np.linalg.norm(Bn))
+            worst = max(worst, float(res))
+            agree &= np.linalg.matrix_rank(Bn) == B.cols
+    return {"max_residual": worst, "nullity_agrees": bool(agree), "samples": samples}
