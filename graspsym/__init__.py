@@ -25,3 +25,12 @@ __version__ = "0.1.0"
 from .analysis import analyze  # noqa: E402
 
 __all__.append("analyze")
+from . import exact, models, spatial  # noqa: E402,F401
+
+
+def __getattr__(name):
+    """Import the matplotlib-based ``plotting`` (and ``numeric``) module on first use."""
+    if name in ("plotting", "numeric", "exercises"):
+        import importlib
+        return importlib.import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module 'graspsym' has no attribute {name!r}")

@@ -48,6 +48,9 @@ class Grasp(Printable):
         Object reference point (default: the origin).
     R_obj : 3x3, optional
         Object orientation (kept for display and drawing; G̃ and J̃ are in {N}).
+    shape : tuple, optional
+        Outline for figures only: ``("circle", centre, r)``, ``("polygon", points)``
+        or ``("sphere", centre, r)``.
 
     Attributes (all ``sympy.Matrix``, exact, never simplified)
     ----------------------------------------------------------
@@ -59,7 +62,7 @@ class Grasp(Printable):
     A : constraint matrix [J, −G^T], Σl_i x (n_q + 6) (planar n_q + 3)
     """
 
-    def __init__(self, hand, contacts, p=None, R_obj=None, name=None):
+    def __init__(self, hand, contacts, p=None, R_obj=None, name=None, shape=None):
         if hand is None:
             hand = Hand([])
         if not isinstance(hand, Hand):
@@ -84,6 +87,8 @@ class Grasp(Printable):
         if self.R_obj.shape != (3, 3):
             raise ValueError(f"R_obj: expected a 3x3 rotation, got shape {self.R_obj.shape}")
         self.hand, self.contacts, self.name = hand, contacts, name
+        #: optional outline for drawing: ("circle", centre, r), ("polygon", points), ("sphere", centre, r)
+        self.shape = shape
         for k, c in enumerate(contacts):
             if c.on != "palm":
                 try:

@@ -197,7 +197,8 @@ def basketball_palming(models=("HF", "HF")) -> Grasp:
     c2 = sp.Matrix([s3 / 2, 0, half])
     contacts = [Contact((0, 0, 1), (0, 0, -1), models[0], on="palm", name="palm"),
                 Contact(c2, -c2, models[1], on=("finger", 2), name="finger")]
-    return Grasp(Hand([finger], name="palm + finger"), contacts, p=(0, 0, 0), name="palming a basketball")
+    return Grasp(Hand([finger], name="palm + finger"), contacts, p=(0, 0, 0), name="palming a basketball",
+                 shape=("sphere", (0, 0, 0), 1))
 
 
 def palm_two_fingers(n_contacts: int = 4, model="PwoF") -> Grasp:
@@ -230,7 +231,8 @@ def palm_two_fingers(n_contacts: int = 4, model="PwoF") -> Grasp:
                 Contact((1, 0), (0, 1), model, on="palm", name="palm R")]
     if n_contacts == 5:
         contacts.append(Contact((-1, half), (1, 0), model, on="palm", name="ledge"))
-    return Grasp(Hand([f1, f2], name="palm + two fingers"), contacts, p=(0, 1), name="palm and two fingers")
+    return Grasp(Hand([f1, f2], name="palm + two fingers"), contacts, p=(0, 1), name="palm and two fingers",
+                 shape=("polygon", [(-1, 0), (1, 0), (1, 2), (-1, 2)]))
 
 
 def two_finger_disk(model="HF", symbolic: bool = False) -> Grasp:
@@ -256,7 +258,8 @@ def two_finger_disk(model="HF", symbolic: bool = False) -> Grasp:
         p = (0, 2)
     contacts = [Contact(f.tip()[:2, 0], n, model, on=(k, 2), name=f"tip {k + 1}")
                 for k, (f, n) in enumerate(zip((f1, f2), normals))]
-    return Grasp(Hand([f1, f2], name="two 2R fingers"), contacts, p=p, name="two fingers on a disk")
+    return Grasp(Hand([f1, f2], name="two 2R fingers"), contacts, p=p, name="two fingers on a disk",
+                 shape=None if symbolic else ("circle", (0, 2), 1))
 
 
 def fingers_on_sphere(n_fingers: int = 3, model="HF", symbolic: bool = False) -> Grasp:
@@ -286,7 +289,8 @@ def fingers_on_sphere(n_fingers: int = 3, model="HF", symbolic: bool = False) ->
         f = Finger([(th[0], 0, 0, pi / 2), (th[1], 0, 1, 0), (th[2], 0, 1, 0)], base=base, name=f"finger {k + 1}")
         fingers.append(f)
         contacts.append(Contact(f.tip(), (-cb, -sb, 0), models[k], on=(k, 3), name=f"tip {k + 1}"))
-    return Grasp(Hand(fingers, name=f"{n_fingers} fingers"), contacts, p=(0, 0, 1), name="fingers on a sphere")
+    return Grasp(Hand(fingers, name=f"{n_fingers} fingers"), contacts, p=(0, 0, 1), name="fingers on a sphere",
+                 shape=("sphere", (0, 0, 1), 1))
 
 
 def three_finger_sphere(model="HF", symbolic: bool = False) -> Grasp:

@@ -1,0 +1,259 @@
+"""Figures of mechanisms and grasps (matplotlib, imported only here).
+
+Every function takes ``ax=`` (created if None), draws deterministically, and
+returns a dict of what it drew.  Exact geometry is evaluated to floats only for
+drawing.  A motion (a nullspace vector) can be overlaid as velocity arrows and
+a ghosted, displaced pose.
+"""
+from __future__ import annotations
+
+import numpy as np
+import sympy as sp
+
+from .grasp import Grasp
+from .mechanism import GROUND, Mechanism
+
+__all__ = ["draw_mechanism", "draw_grasp", "draw_spatial", "figure_grid"]
+
+COLORS = {"link": "#1f4e79", "joint": "#ffffff", "ground": "#555555", "object": "#f2c14e",
+          "normal": "#c0392b", "tangent": "#2e86c1", "motion": "#27ae60", "ghost": "#7f8c8d"}
+
+
+def _f(x) -> float:
+    return float(sp.N(x, 15))
+
+
+def _ax(ax, three_d=False):
+    import matplotlib.pyplot as plt
+    if ax is not None:
+        return ax
+    fig = plt.figure(figsize=(5, 4))
+    return fig.add_subplot(projection="3d") if three_d else fig.add_subplot()
+
+
+def figure_grid(n: int, width: float = 4.0, height: float = 3.4):
+    """A row of ``n`` axes, equal aspect: ``(fig, axes)``."""
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, n, figsize=(width * n, height))
+    return fig, list(np.atleast_1d(axes))
+
+
+def _ground_mark(ax, x, y, size=0.18):
+    xs = np.array([x - size, x + size])
+    ax.plot(xs, [y - size * 0.9] * 2, color=COLORS["ground"], lw=1.5)
+    for k in range(4):
+        x0 = x - size + k * size / 1.5
+        ax.plot([x0, x0 - size / 2], [y - size * 0.9, y - size * 1.5], color=COLORS["ground"], lw=0.8)
+
+
+def draw_mechanism(mech: Mechanism, ax=None, motion=None, scale: float = 0.5, labels: bool = True) -> dict:
+    """Planar mechanism: bodies as lines between their joints, pins as circles, ground hatched.
+
+    ``motion`` (a vector of body twists, e.g. a nullspace basis vector) is drawn as
+    the velocities of the joint centres, scaled by ``scale``.
+    """
+    if not mech.planar:
+        raise ValueError("mech: draw_mechanism draws planar mechanisms; use draw_spatial for spatial ones")
+    ax = _ax(ax)
+    drawn = {"bodies": [], "joints": [], "arrows": []}
+    pts = {b: [] for b in mech.bodies}
+    for j in mech.joints:
+        p = (_f(j.point[0]), _f(j.point[1]))
+        pts[j.a].append(p)
+        pts[j.b].append(p)
+    for b in mech.bodies[1:]:
+        P = pts[b]
+        if len(P) >= 2:
+            ring = P + ([P[0]] if len(P) > 2 else [])
+            line, = ax.plot([x for x, _ in ring], [y for _, y in ring], "-", color=COLORS["link"], lw=3, zorder=2)
+            drawn["bodies"].append(line)
+            if labels:
+                cx, cy = np.mean(P, axis=0)
+                ax.annotate(b, (cx, cy), textcoords="offset points", xytext=(4, 6), fontsize=8, color=COLORS["link"])
+        elif len(P) == 1:
+            drawn["bodies"].append(ax.plot(*P[0], "s", color=COLORS["link"], ms=14, zorder=2)[0])
+    for j in mech.joints:
+        x, y = _f(j.point[0]), _f(j.point[1])
+        drawn["joints"].append(ax.plot(x, y, "o", mfc=COLORS["joint"], mec="k", ms=8, zorder=3)[0])
+        if GROUND in (j.a, j.b):
+            _ground_mark(ax, x, y)
+    if motion is not None:
+        moving = mech.bodies[1:]
+        m = [_f(v) for v in motion]
+        norm = max(1e-12, max(abs(v) for v in m))
+        for j in mech.joints:
+            body = j.b if j.b != GROUND else j.a
+            if body == GROUND:
+                continue
+            k = moving.index(body)
+            vx, vy, w = m[3 * k: 3 * k + 3]
+            x, y = _f(j.point[0]), _f(j.point[1])
+            u, v = (vx - w * y) / norm * scale, (vy + w * x) / norm * scale
+            if abs(u) + abs(v) > 1e-9:
+                drawn["arrows"].append(ax.arrow(x, y, u, v, color=COLORS["motion"], width=0.02,
+                                                length_includes_head=True, zorder=4))
+    ax.set_aspect("equal")
+    ax.margins(0.2)
+    ax.axis("off")
+    return drawn
+
+
+def _finger_points(finger, q_values=None):
+    frames = finger.frames
+    if q_values is not None:
+        sub = {qj: v for qj, v in zip(finger.q, q_values) if isinstance(qj, sp.Symbol)}
+        if sub:
+            frames = [F.subs(sub) for F in frames]
+    return [np.array([_f(F[0, 3]), _f(F[1, 3]), _f(F[2, 3])]) for F in frames]
+
+
+def _displaced_finger(finger, dq):
+    """Frame origins after adding dq to the joint values (numeric joints)."""
+    from .hands import Finger, dh_transform
+    T = finger.base
+    pts = [np.array([_f(T[0, 3]), _f(T[1, 3]), _f(T[2, 3])])]
+    for (theta, d, a, alpha), kind, step in zip(finger.dh, finger.kinds, dq):
+        if kind == "R":
+            theta = theta + step
+        else:
+            d = d + step
+        T = T * dh_transform(theta, d, a, alpha)
+        pts.append(np.array([_f(T[0, 3]), _f(T[1, 3]), _f(T[2, 3])]))
+    return pts
+
+
+def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bool = True, labels: bool = True,
+               arrow: float = 0.45) -> dict:
+    """Planar grasp: palm, finger links and joints, the object, contacts with n̂ (red) and t̂ (blue).
+
+    ``motion`` = (q̇; ν) (e.g. a basis vector of N([J −G^T])) adds a ghosted pose
+    displaced by ``eps`` times the normalised motion and the object's velocity arrow.
+    """
+    if not grasp.planar:
+        raise ValueError("grasp: draw_grasp draws planar grasps; use draw_spatial for spatial ones")
+    ax = _ax(ax)
+    drawn = {"links": [], "joints": [], "contacts": [], "frames": [], "object": None, "ghost": []}
+    shape = getattr(grasp, "shape", None)
+    m = None
+    if motion is not None:
+        m = np.array([_f(v) for v in motion])
+        m = m / max(1e-12, np.abs(m).max())
+    _draw_object(ax, grasp, shape, drawn, None)
+    xs = []
+    for k, f in enumerate(grasp.hand.fingers):
+        P = _finger_points(f)
+        xs += [p[0] for p in P]
+        line, = ax.plot([p[0] for p in P], [p[1] for p in P], "-", color=COLORS["link"], lw=4, solid_capstyle="round", zorder=3)
+        drawn["links"].append(line)
+        for p in P[:-1]:
+            drawn["joints"].append(ax.plot(p[0], p[1], "o", mfc="w", mec="k", ms=7, zorder=4)[0])
+        if m is not None:
+            off = grasp.hand.offset(k)
+            G = _displaced_finger(f, eps * m[off: off + f.n])
+            drawn["ghost"].append(ax.plot([p[0] for p in G], [p[1] for p in G], "--", color=COLORS["ghost"], lw=2, zorder=2)[0])
+    xs += [_f(c.c[0]) for c in grasp.contacts]
+    lo, hi = (min(xs), max(xs)) if xs else (-1, 1)
+    ax.plot([lo - 0.5, hi + 0.5], [0, 0], color=COLORS["ground"], lw=3, zorder=1)
+    for x0 in np.linspace(lo - 0.5, hi + 0.5, 14):
+        ax.plot([x0, x0 - 0.15], [0, -0.15], color=COLORS["ground"], lw=0.8, zorder=1)
+    for i, c in enumerate(grasp.contacts):
+        cx, cy = _f(c.c[0]), _f(c.c[1])
+        drawn["contacts"].append(ax.plot(cx, cy, "o", color="k", ms=5, zorder=6)[0])
+        if frames:
+            for vec, col in ((c.n, COLORS["normal"]), (c.t, COLORS["tangent"])):
+                drawn["frames"].append(ax.arrow(cx, cy, arrow * _f(vec[0]), arrow * _f(vec[1]), color=col, width=0.015,
+                                                head_width=0.07, length_includes_head=True, zorder=7))
+        if labels:
+            ax.annotate(f"$c_{{{i + 1}}}$", (cx, cy), textcoords="offset points", xytext=(-14, 6), fontsize=10)
+    if m is not None:
+        nu = m[grasp.nq:]
+        _draw_object(ax, grasp, shape, drawn, eps * nu)
+        px, py = _f(grasp.p[0]), _f(grasp.p[1])
+        if abs(nu[0]) + abs(nu[1]) > 1e-9:
+            drawn["ghost"].append(ax.arrow(px, py, 0.6 * nu[0], 0.6 * nu[1], color=COLORS["motion"], width=0.03,
+                                           length_includes_head=True, zorder=8))
+        if abs(nu[2]) > 1e-9:
+            drawn["ghost"].append(ax.annotate("↺" if nu[2] > 0 else "↻", (px, py), fontsize=18, color=COLORS["motion"],
+                                              ha="center", va="center", zorder=8))
+    ax.set_aspect("equal")
+    ax.margins(0.15)
+    ax.axis("off")
+    return drawn
+
+
+def _draw_object(ax, grasp, shape, drawn, disp):
+    import matplotlib.patches as mp
+    if shape is None:
+        return
+    kind = shape[0]
+    ghost = disp is not None
+    style = dict(fc="none", ec=COLORS["ghost"], ls="--", lw=1.5, zorder=2) if ghost else \
+        dict(fc=COLORS["object"], ec="k", lw=1.2, alpha=0.8, zorder=2)
+    px, py = _f(grasp.p[0]), _f(grasp.p[1])
+    dx, dy, dth = (disp if ghost else (0.0, 0.0, 0.0))
+    rot = np.array([[np.cos(dth), -np.sin(dth)], [np.sin(dth), np.cos(dth)]])
+
+    def move(pt):
+        r = np.array(pt) - (px, py)
+        return (px + dx, py + dy) + rot @ r
+
+    if kind == "circle":
+        cx, cy, r = (_f(v) for v in (shape[1][0], shape[1][1], shape[2]))
+        patch = mp.Circle(tuple(move((cx, cy))), r, **style)
+    else:
+        pts = [move((_f(x), _f(y))) for x, y in shape[1]]
+        patch = mp.Polygon(pts, closed=True, **style)
+    ax.add_patch(patch)
+    if not ghost:
+        drawn["object"] = patch
+        ax.plot(px, py, "+", color="k", ms=8, zorder=5)
+
+
+def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60) -> dict:
+    """3-D view of a spatial grasp, hand or serial chain (e.g. the Puma 560).
+
+    Links as lines between frame origins, joints as dots, contacts with their
+    normals, and an optional sphere ``(centre, radius)`` (taken from the grasp's
+    shape when it has one).
+    """
+    from .hands import Finger, Hand
+    ax = _ax(ax, three_d=True)
+    drawn = {"links": [], "contacts": [], "sphere": None}
+    if isinstance(obj, Grasp):
+        fingers, contacts = obj.hand.fingers, obj.contacts
+        shape = getattr(obj, "shape", None)
+        if sphere is None and shape is not None and shape[0] == "sphere":
+            sphere = (shape[1], shape[2])
+    elif isinstance(obj, Hand):
+        fingers, contacts = obj.fingers, []
+    elif isinstance(obj, Finger):
+        fingers, contacts = [obj], []
+    else:
+        raise TypeError(f"obj: expected a Grasp, Hand or Finger, got {type(obj).__name__}")
+    allp = []
+    for f in fingers:
+        P = _finger_points(f)
+        allp += P
+        drawn["links"].append(ax.plot([p[0] for p in P], [p[1] for p in P], [p[2] for p in P], "-o",
+                                      color=COLORS["link"], lw=3, ms=4)[0])
+    for c in contacts:
+        x, y, z = (_f(v) for v in c.c)
+        n = [0.4 * _f(v) for v in c.n]
+        allp.append(np.array([x, y, z]))
+        drawn["contacts"].append(ax.quiver(x, y, z, *n, color=COLORS["normal"]))
+    if sphere is not None:
+        (cx, cy, cz), r = [_f(v) for v in sphere[0]], _f(sphere[1])
+        u, v = np.mgrid[0:2 * np.pi:24j, 0:np.pi:12j]
+        drawn["sphere"] = ax.plot_wireframe(cx + r * np.cos(u) * np.sin(v), cy + r * np.sin(u) * np.sin(v),
+                                            cz + r * np.cos(v), color=COLORS["object"], lw=0.6)
+        allp += [np.array([cx - r, cy - r, cz - r]), np.array([cx + r, cy + r, cz + r])]
+    A = np.array(allp) if allp else np.zeros((1, 3))
+    mid, span = A.mean(axis=0), max(1e-9, (A.max(axis=0) - A.min(axis=0)).max()) / 2
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
+        setter(c - span, c + span)
+    ax.set_box_aspect((1, 1, 1))
+    ax.view_init(elev=elev, azim=azim)
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.set_zlabel("z")
+    return drawn
