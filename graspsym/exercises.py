@@ -34,7 +34,16 @@ class Verdict(Printable):
 
     def _latex(self, printer):
         mark = {True: r"\checkmark", False: r"\times", None: r"\cdot"}[self.ok]
-        return r"%s\ \text{%s}" % (mark, self.message)
+        return r"%s\ \text{%s}" % (mark, _escape_text(self.message))
+
+
+_TEXT_ESCAPES = {"\\": r"\textbackslash{}", "_": r"\_", "^": r"\^{}", "&": r"\&", "%": r"\%", "#": r"\#",
+                 "$": r"\$", "{": r"\{", "}": r"\}", "~": r"\~{}"}
+
+
+def _escape_text(s: str) -> str:
+    """Escape LaTeX's special characters for use inside ``\text{...}``."""
+    return "".join(_TEXT_ESCAPES.get(ch, ch) for ch in s)
 
 
 def same_span(A, B) -> bool:

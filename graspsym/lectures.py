@@ -1,0 +1,245 @@
+"""Build lecture PDFs from the notebooks: nbconvert (LaTeX) + XeLaTeX via latexmk.
+
+``build(...)`` converts each notebook with the project's template
+(``lectures/template/graspsym.tex.j2``), runs ``latexmk -xelatex`` and reports one
+line per notebook; ``check_pdf`` verifies a built PDF (pages, text, fonts, log).
+The command line is ``graspsym lectures`` (see :mod:`graspsym.cli`).
+"""
+from __future__ import annotations
+
+import copy
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+__all__ = ["build", "check_pdf", "missing_tools", "LectureResult", "KEY_RESULTS", "COURSE_NAME"]
+
+COURSE_NAME = "graspsym_course"
+TOOLS = {"xelatex": "texlive-xetex", "latexmk": "latexmk", "pandoc": "pandoc",
+         "pdftotext": "poppler-utils", "pdffonts": "poppler-utils", "pdfinfo": "poppler-utils"}
+DEBIAN_PACKAGES = ["texlive-xetex", "texlive-fonts-recommended", "texlive-plain-generic", "texlive-latex-extra",
+                   "latexmk", "pandoc", "poppler-utils", "lmodern", "fonts-lmodern", "fonts-dejavu-core"]
+
+#: Text each lecture PDF must contain (checked with pdftotext): the lecture's key results.
+KEY_RESULTS = {
+    "01_degrees_of_freedom": ["Grübler", "12 dof", "11 constraints", "1 dof"],
+    "02_puma_and_singularities": ["Puma 560", "6(7", "6(6", "= 6", "= 0", "Bennett"],
+    "03_contact_models": ["point without friction", "hard finger", "soft finger", "makes no sense in the plane"],
+    "04_grasp_modelling": ["Physical interpretation", "transmitted to the object by the hand", "Stacking is contact by contact"],
+    "05_grasp_examples": ["basketball", "= 1", "= −3", "no equilibrium"],
+    "06_three_finger_grasp": ["graspable", "hyperstatic", "indeterminate"],
+}
+
+
+@dataclass
+class LectureResult:
+    name: str
+    pdf: Path | None
+    seconds: float
+    ok: bool
+    message: str = ""
+    pages: int = 0
+    problems: list = field(default_factory=list)
+
+
+def missing_tools() -> list:
+    """Command-line tools the PDF build needs that are not on PATH."""
+    return [t for t in TOOLS if shutil.which(t) is None]
+
+
+def install_hint(missing) -> str:
+    pkgs = sorted({TOOLS[t] for t in missing} | set(DEBIAN_PACKAGES))
+    return ("missing " + ", ".join(missing) + ". On Debian/Ubuntu: sudo apt-get install -y --no-install-recommends "
+            + " ".join(pkgs))
+
+
+def _meta(nb, path: Path, combined: bool, paper: str) -> dict:
+    title = nb.metadata.get("graspsym", {}).get("title") or path.stem.replace("_", " ")
+    return {"title": title, "short": title if len(title) < 60 else title[:57] + "…", "paper": paper,
+            "subtitle": "graspsym lecture notebook", "lecture_date": nb.metadata.get("graspsym", {}).get("date", ""),
+            "combined": combined}
+
+
+def _prepare(nb, strip_title: bool):
+    """Drop the setup cell; the first H1 becomes the title block (single notebooks)."""
+    nb = copy.deepcopy(nb)
+    nb.cells = [c for c in nb.cells if "setup" not in c.get("metadata", {}).get("tags", [])]
+    if strip_title:
+        for c in nb.cells:
+            if c.cell_type == "markdown":
+                lines = c.source.split("\n")
+                if lines and lines[0].startswith("# "):
+                    c.source = "\n".join(lines[1:]).lstrip("\n")
+                break
+    for c in nb.cells:                       # H2.. become the numbered sections of a handout
+        if c.cell_type == "markdown" and strip_title:
+            c.source = re.sub(r"^(#+) ", lambda m: m.group(1)[1:] + " " if len(m.group(1)) > 1 else "# ", c.source, flags=re.M)
+    return nb
+
+
+def _exporter(template_dir: Path, show_code: bool):
+    from nbconvert import LatexExporter
+    from traitlets.config import Config
+    cfg = Config()
+    cfg.LatexExporter.extra_template_paths = [str(template_dir)]
+    cfg.LatexExporter.template_name = "latex"
+    cfg.LatexExporter.template_file = "graspsym.tex.j2"
+    cfg.TemplateExporter.exclude_input_prompt = True
+    cfg.TemplateExporter.exclude_output_prompt = True
+    cfg.TemplateExporter.exclude_input = not show_code
+    return LatexExporter(config=cfg)
+
+
+def _latex_errors(log: str, limit: int = 12) -> list:
+    lines = log.splitlines()
+    out = []
+    for i, line in enumerate(lines):
+        if line.startswith("!") or "Missing character" in line:
+            out += lines[i: i + 3] if line.startswith("!") else [line]
+        if len(out) >= limit:
+            break
+    return out
+
+
+def _compile(tex: str, resources: dict, name: str, build_dir: Path) -> tuple:
+    work = build_dir / name
+    if work.exists():
+        shutil.rmtree(work)
+    work.mkdir(parents=True)
+    (work / f"{name}.tex").write_text(tex, encoding="utf-8")
+    for fname, data in resources.get("outputs", {}).items():
+        (work / fname).write_bytes(data)
+    cmd = ["latexmk", "-xelatex", "-interaction=nonstopmode", "-halt-on-error", "-file-line-error", f"{name}.tex"]
+    proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    log_path = work / f"{name}.log"
+    log = log_path.read_text(encoding="utf-8", errors="replace") if log_path.exists() else proc.stdout
+    pdf = work / f"{name}.pdf"
+    return (pdf if proc.returncode == 0 and pdf.exists() else None), log
+
+
+def build(notebooks=None, root=".", out=None, paper: str = "a4", show_code: bool = True, execute: bool = False,
+          combined: bool = True, stream=sys.stdout) -> list:
+    """Build PDFs; returns a list of :class:`LectureResult` (the combined course last)."""
+    import nbformat
+    root = Path(root)
+    nb_dir = root / "notebooks"
+    out = Path(out) if out else root / "lectures"
+    template_dir = root / "lectures" / "template"
+    if not (template_dir / "graspsym.tex.j2").exists():
+        raise FileNotFoundError(f"root: no lecture template at {template_dir}/graspsym.tex.j2 "
+                                "(run from the graspsym repository root or pass --root)")
+    if paper not in ("a4", "letter"):
+        raise ValueError(f"paper: expected 'a4' or 'letter', got {paper!r}")
+    paths = sorted(nb_dir.glob("[0-9]*.ipynb")) if not notebooks else [_resolve(nb_dir, n) for n in notebooks]
+    missing = missing_tools()
+    if missing:
+        raise RuntimeError(install_hint(missing))
+    out.mkdir(parents=True, exist_ok=True)
+    build_dir = out / "build"
+    exporter = _exporter(template_dir, show_code)
+    results, loaded = [], []
+    t_all = time.time()
+    for path in paths:
+        t = time.time()
+        nb = nbformat.read(path, as_version=4)
+        if execute:
+            from nbclient import NotebookClient
+            NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(nb_dir)}}).execute()
+        loaded.append((path, nb))
+        res = _one(exporter, nb, path, path.stem, build_dir, out, paper, combined=False)
+        res.seconds = time.time() - t
+        results.append(res)
+        _report(res, stream)
+    if combined and len(loaded) > 1:
+        t = time.time()
+        merged = nbformat.v4.new_notebook(metadata=copy.deepcopy(loaded[0][1].metadata))
+        merged.metadata["graspsym"] = dict(merged.metadata.get("graspsym", {}), title="Kinematic Models of Grasping: the course")
+        for path, nb in loaded:
+            merged.cells += _prepare(nb, strip_title=False).cells
+        res = _one(exporter, merged, Path(COURSE_NAME), COURSE_NAME, build_dir, out, paper, combined=True)
+        res.seconds = time.time() - t
+        results.append(res)
+        _report(res, stream)
+    good = sum(r.ok for r in results)
+    print(f"{good}/{len(results)} PDFs built in {time.time() - t_all:.1f}s into {out}/", file=stream)
+    return results
+
+
+def _resolve(nb_dir: Path, name) -> Path:
+    p = Path(name)
+    for cand in (p, nb_dir / p, nb_dir / f"{p}.ipynb", nb_dir / f"{p.stem}.ipynb"):
+        if cand.exists() and cand.suffix == ".ipynb":
+            return cand
+    matches = sorted(nb_dir.glob(f"*{p.stem}*.ipynb"))
+    if len(matches) == 1:
+        return matches[0]
+    raise FileNotFoundError(f"notebooks: no notebook matches {name!r} in {nb_dir} "
+                            f"(have {[q.stem for q in sorted(nb_dir.glob('*.ipynb'))]})")
+
+
+def _one(exporter, nb, path, name, build_dir, out, paper, combined) -> LectureResult:
+    prepared = _prepare(nb, strip_title=not combined) if not combined else nb
+    resources = {"graspsym": _meta(nb, path, combined, paper), "metadata": {"name": name}}
+    try:
+        tex, res = exporter.from_notebook_node(prepared, resources=resources)
+    except Exception as exc:      # nbconvert/pandoc failure: say which notebook
+        return LectureResult(name, None, 0.0, False, f"nbconvert failed: {exc}")
+    pdf, log = _compile(tex, res, name, build_dir)
+    if pdf is None:
+        return LectureResult(name, None, 0.0, False, "LaTeX failed:\n    " + "\n    ".join(_latex_errors(log) or log.splitlines()[-15:]))
+    target = out / f"{name}.pdf"
+    shutil.copyfile(pdf, target)
+    problems = _latex_errors(log)
+    return LectureResult(name, target, 0.0, not problems, "; ".join(problems), _pages(target), problems)
+
+
+def _pages(pdf: Path) -> int:
+    info = subprocess.run(["pdfinfo", str(pdf)], stdout=subprocess.PIPE, text=True).stdout
+    m = re.search(r"^Pages:\s+(\d+)", info, flags=re.M)
+    return int(m.group(1)) if m else 0
+
+
+def _report(res: LectureResult, stream):
+    status = "ok  " if res.ok else "FAIL"
+    where = f"{res.pdf} ({res.pages} pages)" if res.pdf else ""
+    print(f"{status} {res.name:<32} {res.seconds:6.1f}s  {where}", file=stream)
+    if not res.ok:
+        print(f"     in notebook {res.name}: {res.message}", file=stream)
+
+
+def check_pdf(pdf, expected=(), min_pages: int = 2, max_pages: int = 80) -> list:
+    """Problems found in a built PDF (empty list: fine).
+
+    Checks: it exists; its page count is within [min_pages, max_pages]; its text
+    (pdftotext) contains each of ``expected``; every font is embedded (pdffonts);
+    the LaTeX log next to its build has no errors or missing characters.
+    """
+    pdf = Path(pdf)
+    if not pdf.exists():
+        return [f"{pdf}: missing"]
+    problems = []
+    pages = _pages(pdf)
+    if not min_pages <= pages <= max_pages:
+        problems.append(f"{pdf.name}: {pages} pages, expected {min_pages}..{max_pages}")
+    text = subprocess.run(["pdftotext", str(pdf), "-"], stdout=subprocess.PIPE, text=True).stdout
+    flat = re.sub(r"\s+", " ", text)
+    for phrase in expected:
+        if phrase not in flat:
+            problems.append(f"{pdf.name}: text lacks {phrase!r}")
+    fonts = subprocess.run(["pdffonts", str(pdf)], stdout=subprocess.PIPE, text=True).stdout.splitlines()[2:]
+    for line in fonts:
+        cols = line.split()
+        # columns: name type [encoding...] emb sub uni object ID; 'emb' is the 5th from the end
+        if len(cols) >= 7 and cols[-5] != "yes":
+            problems.append(f"{pdf.name}: font not embedded: {cols[0]}")
+    log = pdf.parent / "build" / pdf.stem / f"{pdf.stem}.log"
+    if log.exists():
+        problems += [f"{pdf.name}: {e}" for e in _latex_errors(log.read_text(encoding="utf-8", errors="replace"))]
+    else:
+        problems.append(f"{pdf.name}: no build log at {log}")
+    return problems
