@@ -41,18 +41,23 @@ def algebraic_constants(exprs) -> list:
 
 @dataclass
 class TrigContext:
-    """Replacement of ``sin(a), cos(a)`` by polynomial variables ``s_a, c_a``.
+    """Polynomial variables for ``sin(a), cos(a)`` (``s_a, c_a``) and square roots ``sqrt(n)`` (``r_n``).
 
     ``angles`` lists the trigonometric arguments found, ``pairs`` the matching
-    ``(s, c)`` symbols, ``others`` the remaining free symbols.  ``gens`` orders
-    all generators with every ``s`` first, which makes the circle relations a
-    Gröbner basis for lex order.
+    ``(s, c)`` symbols, ``others`` the remaining free symbols, ``radicals`` the
+    ``(sqrt(n), r, n)`` triples.  ``gens`` orders the generators with every ``s``
+    first; the relations ``s² + c² − 1`` and ``r² − n`` have pairwise coprime
+    leading terms, so they form a Gröbner basis and :meth:`reduce` gives a
+    normal form.  Working over QQ with ``r`` as a variable is much faster than
+    SymPy's algebraic-field arithmetic; an exact point evaluation puts the real
+    ``sqrt(n)`` back.
     """
 
     angles: list = field(default_factory=list)
     pairs: list = field(default_factory=list)
     others: list = field(default_factory=list)
-    algebraics: list = field(default_factory=list)
+    radicals: list = field(default_factory=list)
+    converted: list = field(default_factory=list)
 
     @classmethod
     def from_exprs(cls, exprs) -> "TrigContext":
@@ -63,76 +68,99 @@ class TrigContext:
                 angles.add(f.args[0])
         angles = sorted(angles, key=sp.default_sort_key)
         pairs = [(sp.Dummy(f"s_{a}"), sp.Dummy(f"c_{a}")) for a in angles]
-        ctx = cls(angles, pairs, [], algebraic_constants(exprs))
+        roots = {}
+        for a in algebraic_constants(exprs):
+            if a.exp == sp.Rational(1, 2) and a.base.is_Integer and a.base > 0:
+                roots[a] = (a, sp.Dummy(f"r_{a.base}"), a.base)
+        ctx = cls(angles, pairs, [], sorted(roots.values(), key=lambda t: t[2]))
+        ctx.converted = [ctx._convert(e) for e in exprs]
         free = set()
-        for e in exprs:
-            free |= ctx.to_poly_expr(e).free_symbols
-        trig_syms = {s for pair in pairs for s in pair}
-        ctx.others = sorted(free - trig_syms, key=sp.default_sort_key)
+        for e in ctx.converted:
+            free |= e.free_symbols
+        special = {s for pair in pairs for s in pair} | {r for _, r, _ in ctx.radicals}
+        ctx.others = sorted(free - special, key=sp.default_sort_key)
         return ctx
 
     @property
+    def algebraics(self) -> list:
+        return [a for a, _, _ in self.radicals]
+
+    @property
     def gens(self) -> list:
-        return [s for s, _ in self.pairs] + [c for _, c in self.pairs] + list(self.others)
+        return ([s for s, _ in self.pairs] + [c for _, c in self.pairs] + list(self.others)
+                + [r for _, r, _ in self.radicals])
 
     @property
     def relations(self) -> list:
-        return [s**2 + c**2 - 1 for s, c in self.pairs]
+        return [s**2 + c**2 - 1 for s, c in self.pairs] + [r**2 - n for _, r, n in self.radicals]
 
     def ring(self):
-        """Polynomial ring over QQ (or QQ<algebraics>) in ``gens``."""
-        base = sp.QQ.algebraic_field(*self.algebraics) if self.algebraics else sp.QQ
-        return base[tuple(self.gens)] if self.gens else base
+        """Polynomial ring over QQ in ``gens`` (QQ itself when there are none)."""
+        return sp.QQ[tuple(self.gens)] if self.gens else sp.QQ
 
-    def to_poly_expr(self, expr) -> sp.Expr:
-        """``expr`` with ``sin(a), cos(a)`` replaced by ``s_a, c_a``."""
-        expr = sp.expand_trig(sp.sympify(expr))
+    def _convert(self, expr) -> sp.Expr:
         rep = {}
         for a, (s, c) in zip(self.angles, self.pairs):
             rep[sp.sin(a)] = s
             rep[sp.cos(a)] = c
         out = expr.xreplace(rep)
+        if self.radicals:
+            out = out.replace(lambda x: x.is_Pow and x.base.is_Integer and x.base > 0 and x.exp.is_Rational
+                              and x.exp.q == 2, self._root_power)
         if out.atoms(sp.sin, sp.cos):
             raise ValueError(f"trigonometric term left after substitution in {expr}; "
                              "arguments must be sums of the configuration variables")
         return out
+
+    def _root_power(self, x):
+        for a, r, n in self.radicals:
+            if x.base == n:
+                k = x.exp.p            # n**(k/2) = r**k
+                return r**k
+        return x
+
+    def to_poly_expr(self, expr) -> sp.Expr:
+        """``expr`` with ``sin(a), cos(a)`` replaced by ``s_a, c_a`` and ``sqrt(n)`` by ``r_n``."""
+        return self._convert(sp.expand_trig(sp.sympify(expr)))
 
     def from_poly_expr(self, expr) -> sp.Expr:
         rep = {}
         for a, (s, c) in zip(self.angles, self.pairs):
             rep[s] = sp.sin(a)
             rep[c] = sp.cos(a)
+        for a, r, _ in self.radicals:
+            rep[r] = a
         return sp.sympify(expr).xreplace(rep)
 
     def reduce(self, p):
-        """Normal form of ring element ``p`` modulo the circle relations.
-
-        Every ``s**2`` is replaced by ``1 - c**2`` until ``s`` has degree <= 1.
-        """
-        if not self.pairs:
+        """Normal form of ring element ``p``: ``s² → 1 − c²`` and ``r² → n`` until degrees are ≤ 1."""
+        if not (self.pairs or self.radicals):
+            return p
+        if p == p.ring.zero:
             return p
         R = p.ring
-        for k, (s, c) in enumerate(self.pairs):
-            gs, gc = R.gens[k], R.gens[len(self.pairs) + k]
-            i = k
-            if p == p.ring.zero:
-                return p
-            if max((m[i] for m in p.monoms()), default=0) < 2:
+        k = len(self.pairs)
+        folds = [(i, R.one - R.gens[k + i] ** 2) for i in range(k)]
+        nr = len(self.radicals)
+        folds += [(R.ngens - nr + j, R(n)) for j, (_, _, n) in enumerate(self.radicals)]
+        for i, square in folds:
+            if max((m[i] for m in p.itermonoms()), default=0) < 2:
                 continue
-            # split p = sum_j a_j(s-free) * s**j and fold s**2 -> 1 - c**2
-            out = R.zero
-            one_minus = R.one - gc**2
-            for monom, coeff in p.terms():
+            out = {}
+            acc = R.zero
+            for monom, coeff in p.iterterms():
                 e = monom[i]
+                if e < 2:
+                    out[monom] = out.get(monom, 0) + coeff
+                    continue
                 rest = list(monom)
                 rest[i] = e % 2
-                term = R({tuple(rest): coeff})
-                out += term * one_minus ** (e // 2)
-            p = out
+                acc += R({tuple(rest): coeff}) * square ** (e // 2)
+            p = R(out) + acc if out else acc
         return p
 
     def random_point(self, rng: random.Random, bound: int = 7) -> dict:
-        """An exact rational point: every (s, c) on the unit circle, others rational."""
+        """An exact point: every (s, c) rational on the unit circle, others rational, r = sqrt(n)."""
         point = {}
         for s, c in self.pairs:
             while True:
@@ -145,6 +173,8 @@ class TrigContext:
             value = sp.Rational(rng.randint(1, 4 * bound), rng.randint(1, bound))
             positive = x.is_positive or x.is_nonnegative
             point[x] = value if positive else value * rng.choice((1, -1))
+        for a, r, _ in self.radicals:
+            point[r] = a
         return point
 
 
@@ -168,8 +198,14 @@ def is_zero(expr) -> bool:
     try:
         p = R.from_sympy(sp.expand(num))
     except (sp.CoercionFailed, NotImplementedError, sp.polys.polyerrors.GeneratorsError) as exc:
+        if expr.is_number and not expr.has(sp.sin, sp.cos):      # e.g. nested radicals: exact algebraic test
+            try:
+                K = sp.QQ.algebraic_field(*algebraic_constants([num]))
+                return K.from_sympy(sp.expand(num)) == K.zero
+            except (sp.CoercionFailed, NotImplementedError, ValueError):
+                pass
         raise ValueError(f"cannot decide exactly whether {expr} is zero: it is not a polynomial "
-                         "in sin/cos of its angles, its symbols and algebraic numbers") from exc
+                         "in sin/cos of its angles, its symbols and square roots") from exc
     if not ctx.gens:
         return p == R.zero
     return ctx.reduce(p) == R.zero

@@ -57,10 +57,16 @@ class PolyMatrix:
         self.ring = self.ctx.ring()
         R = self.ring
         rows, self.row_denominators = [], []
+        conv = self.ctx.converted if (ctx is None and len(self.ctx.converted) == M.rows * M.cols) else \
+            [self.ctx.to_poly_expr(e) for e in M]
         for i in range(M.rows):
             nums, dens = [], []
             for j in range(M.cols):
-                num, den = sp.fraction(sp.together(self.ctx.to_poly_expr(M[i, j])))
+                e = conv[i * M.cols + j]
+                if any(p.exp.is_negative for p in e.atoms(sp.Pow)):
+                    num, den = sp.fraction(sp.together(e))
+                else:
+                    num, den = e, sp.Integer(1)
                 nums.append(num)
                 dens.append(den)
             lcm = sp.lcm_list(dens) if any(d != 1 for d in dens) else sp.Integer(1)
@@ -68,7 +74,7 @@ class PolyMatrix:
             row = []
             for num, den in zip(nums, dens):
                 factor = sp.cancel(lcm / den) if lcm != 1 else 1
-                row.append(self.ctx.reduce(R.from_sympy(sp.expand(num * factor))))
+                row.append(self.ctx.reduce(R.from_sympy(num * factor if factor != 1 else num)))
             rows.append(row)
         self.rows = rows
 
@@ -83,11 +89,35 @@ class PolyMatrix:
         return pm
 
     def at(self, point: dict):
-        """The matrix at an exact point, over QQ or the algebraic field."""
+        """The matrix at an exact point, over QQ (or QQ<sqrt n, ...> when there are radicals)."""
         gens = self.ctx.gens
-        K = self.ring.domain if gens else self.ring
-        vals = [point[g] for g in gens]
-        data = [[K.convert(p(*vals)) if gens else p for p in row] for row in self.rows]
+        if not self.ctx.radicals:
+            K = sp.QQ
+            vals = [point[g] for g in gens]
+            data = [[K.convert(p(*vals)) if gens else p for p in row] for row in self.rows]
+            return DomainMatrix(data, self.shape, K)
+        K = sp.QQ.algebraic_field(*self.ctx.algebraics)
+        vals = [K.from_sympy(point[g]) for g in gens]
+        cache = {}
+
+        def power(i, e):
+            if (i, e) not in cache:
+                cache[(i, e)] = vals[i] ** e
+            return cache[(i, e)]
+
+        data = []
+        for row in self.rows:
+            out = []
+            for p in row:
+                acc = K.zero
+                for monom, coeff in p.iterterms():
+                    term = K.convert_from(coeff, sp.QQ)
+                    for i, e in enumerate(monom):
+                        if e:
+                            term = term * power(i, e)
+                    acc += term
+                out.append(acc)
+            data.append(out)
         return DomainMatrix(data, self.shape, K)
 
     def block(self, rows, cols):
@@ -236,7 +266,64 @@ def _gcd(a, b):
     return _from_subring(g, idx, P).monic()
 
 
+def _det(M, R):
+    """Determinant by expansion over column subsets (no division; exact in any ring).
+
+    Costs about r·2^r products, so it is used for the small pivot blocks of a
+    grasp (r ≤ 7), where fraction-free elimination's exact divisions of large
+    multivariate polynomials dominate.
+    """
+    r = len(M)
+    if r == 0:
+        return R.one
+    memo = {}
+
+    def sub(i, cols):
+        if i == r:
+            return R.one
+        key = (i, cols)
+        if key in memo:
+            return memo[key]
+        acc = R.zero
+        sign = 1
+        for pos, j in enumerate(cols):
+            a = M[i][j]
+            if a != R.zero:
+                m = sub(i + 1, cols[:pos] + cols[pos + 1:])
+                if m != R.zero:
+                    acc = acc + a * m if sign > 0 else acc - a * m
+            sign = -sign
+        memo[key] = acc
+        return acc
+
+    return sub(0, tuple(range(r)))
+
+
+CRAMER_MAX = 7
+
+
+def _cramer_solve(A_rows, B_rows, R):
+    """A X = den B by Cramer's rule: den = det A, X[:, k]_i = det(A with column i := B[:, k])."""
+    den = _det(A_rows, R)
+    r = len(A_rows)
+    X = [[R.zero] * len(B_rows[0]) for _ in range(r)]
+    for k in range(len(B_rows[0])):
+        b = [row[k] for row in B_rows]
+        if all(x == R.zero for x in b):
+            continue
+        for i in range(r):
+            Mi = [list(row[:i]) + [b[a]] + list(row[i + 1:]) for a, row in enumerate(A_rows)]
+            X[i][k] = _det(Mi, R)
+    return X, den
+
+
 def _subring_solve(A_rows, B_rows, R):
+    if len(A_rows) <= CRAMER_MAX and hasattr(R, "gens") and getattr(R, "gens", None):
+        return _cramer_solve(A_rows, B_rows, R)
+    return _elimination_solve(A_rows, B_rows, R)
+
+
+def _elimination_solve(A_rows, B_rows, R):
     """Fraction-free solve A X = B (ring-element rows) in the small ring of the variables used.
 
     Returns (X as nested lists of elements of R, den in R).
@@ -305,8 +392,12 @@ def _lcm(a, b, R):
     return R.exquo(a * b, _gcd(a, b))
 
 
-def _kernel(pm: PolyMatrix, trials: int, seed: int):
-    """Ring-level kernel of ``pm``: (basis vectors, rank, pivot rows, pivot cols, pivot minor)."""
+def _kernel(pm: PolyMatrix, trials: int, seed: int, tidy: bool = True):
+    """Ring-level kernel of ``pm``: (basis vectors, rank, pivot rows, pivot cols, pivot minor).
+
+    ``tidy=False`` skips removing common factors and the exact check: for inner
+    systems whose result the caller verifies as a whole.
+    """
     n = pm.shape[1]
     R = pm.ring
     for attempt in range(4):
@@ -322,7 +413,7 @@ def _kernel(pm: PolyMatrix, trials: int, seed: int):
                 for i, j in enumerate(cols):
                     vec[j] = pm.ctx.reduce(X[i][k])
                 vec[f] = den
-                basis_ring.append(_content_free(vec, R) if pm.ctx.gens else vec)
+                basis_ring.append(_content_free(vec, R) if (pm.ctx.gens and tidy) else vec)
         elif free:
             for f in free:
                 vec = [R.zero] * n
@@ -332,7 +423,7 @@ def _kernel(pm: PolyMatrix, trials: int, seed: int):
             rows_ = [[pm.rows[i][j] for j in cols] for i in rows]
             _, den = _subring_solve(rows_, [[R.zero] for _ in rows], R)
             den = pm.ctx.reduce(den)
-        if _verify(pm, basis_ring):
+        if not tidy or _verify(pm, basis_ring):
             return [[(x, R.one) for x in v] for v in basis_ring], r, rows, cols, den
     raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover
 
@@ -419,7 +510,10 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
                     if x != R.zero and Xe[a][len(Fk) + b] != R.zero:
                         acc += Xe[a][len(Fk) + b] * x
                 Nk.append(ctx.reduce(acc))
-            Nk, dk = _cancel(Nk, d, R) if ctx.gens else (Nk, d)
+            # cancel common factors only when the shared motion is constant (no coupling rows):
+            # then N_k and d_k live in the finger's own variables and the gcd is cheap
+            constant = (not ctx.gens) or all(x.is_ground for x in s)
+            Nk, dk = _cancel(Nk, d, R) if (ctx.gens and constant) else (Nk, d)
             for c, x in zip(Ck, Nk):
                 vec[c] = (x, dk)
         basis.append(vec)
