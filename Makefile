@@ -27,6 +27,7 @@ test: $(BIN)/.installed
 
 bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/notebooks.py
 
 clean:
 	rm -rf lectures/build lectures/*.pdf

@@ -30,7 +30,7 @@ KEY_RESULTS = {
     "01_degrees_of_freedom": ["Grübler", "12 dof", "11 constraints", "1 dof"],
     "02_puma_and_singularities": ["Puma 560", "6(7", "6(6", "= 6", "= 0", "Bennett"],
     "03_contact_models": ["point without friction", "hard finger", "soft finger", "makes no sense in the plane"],
-    "04_grasp_modelling": ["Physical interpretation", "transmitted to the object by the hand", "Stacking is contact by contact"],
+    "04_grasp_modelling": ["Physical interpretation", "transmitted to the object by the hand", "All contacts together"],
     "05_grasp_examples": ["basketball", "= 1", "= −3", "no equilibrium"],
     "06_three_finger_grasp": ["graspable", "hyperstatic", "indeterminate"],
 }

@@ -1,0 +1,152 @@
+"""graspsym's closed-form analysis vs plain SymPy, side by side in one run.
+
+    python benchmarks/run.py [--cap SECONDS] [--ours-cap SECONDS] [--only NAME ...]
+
+For each case, in a fresh subprocess (own timer, own peak memory):
+  naive  — sympy ``A.nullspace(simplify=True)`` on A = [J −G^T] (capped; reported "> cap")
+  ours   — ``world_constraints`` + ``nullspace(blocks=...)`` (verified exactly), and ``rank`` alone
+and for ours: basis size (count_ops of the factored basis), SVD agreement at random configurations,
+and the time to evaluate the compiled basis at one configuration vs a numpy SVD nullspace.
+Ratios are naive / ours.  Nothing here is asserted: this is a measurement.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import os
+import resource
+import sys
+import time
+from pathlib import Path
+
+os.environ.setdefault("PYTHONHASHSEED", "0")
+
+
+def build(name):
+    import sympy as sp
+    from graspsym import Contact, Finger, Grasp, Hand, models
+
+    def planar_fingers(n_fingers, n_joints, contacts_per_finger, symbolic_lengths):
+        fingers, contacts = [], []
+        for k in range(n_fingers):
+            q = sp.symbols(f"q{k + 1}_1:{n_joints + 1}", real=True)
+            lengths = sp.symbols(f"l{k + 1}_1:{n_joints + 1}", positive=True) if symbolic_lengths else [1] * n_joints
+            f = Finger.planar(lengths, q, base=(3 * k - 3, 0))
+            fingers.append(f)
+            phi = sp.symbols(f"phi{k + 1}_1:{contacts_per_finger + 1}", real=True)
+            links = [n_joints, n_joints - 1][:contacts_per_finger]
+            for j, link in enumerate(links):
+                c = f.link_point(link, (0, 0))[:2, :]
+                contacts.append(Contact(c, (sp.cos(phi[j]), sp.sin(phi[j])), "HF", on=(k, link)))
+        return Grasp(Hand(fingers), contacts, p=sp.symbols("p_x p_y", real=True))
+
+    cases = {
+        "planar 2x2R": lambda: planar_fingers(2, 2, 1, False),
+        "planar 2x2R, lengths symbolic": lambda: models.two_finger_disk("HF", symbolic=True),
+        "planar 3x3R": lambda: planar_fingers(3, 3, 1, False),
+        "planar 3x3R, 6 contacts": lambda: planar_fingers(3, 3, 2, False),
+        "spatial 3x3R HF": lambda: models.fingers_on_sphere(3, "HF", symbolic=True),
+        "spatial 3x3R SF": lambda: models.fingers_on_sphere(3, "SF", symbolic=True),
+        "spatial 3x3R mixed": lambda: models.fingers_on_sphere(3, ["HF", "SF", "PwoF"], symbolic=True),
+    }
+    return cases[name]()
+
+
+CASES = ["planar 2x2R", "planar 2x2R, lengths symbolic", "planar 3x3R", "planar 3x3R, 6 contacts",
+         "spatial 3x3R HF", "spatial 3x3R SF", "spatial 3x3R mixed"]
+
+
+def _naive(name, q):
+    g = build(name)
+    t = time.perf_counter()
+    basis = g.A.nullspace(simplify=True)
+    q.put({"seconds": time.perf_counter() - t, "nullity": len(basis),
+           "ops": int(sum(__import__("sympy").count_ops(v) for v in basis)),
+           "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
+
+
+def _ours(name, q):
+    import numpy as np
+    import sympy as sp
+    from graspsym.analysis import world_constraints
+    from graspsym.linalg import nullspace, rank
+    from graspsym.numeric import compile_matrix, random_configuration, svd_crosscheck
+    g = build(name)
+    t = time.perf_counter()
+    Aw, blocks = world_constraints(g)
+    ns = nullspace(Aw, blocks=blocks)
+    seconds = time.perf_counter() - t
+    t = time.perf_counter()
+    r = rank(Aw)
+    rank_seconds = time.perf_counter() - t
+    check = svd_crosscheck(g.A, ns, samples=5)
+    B = ns.matrix()
+    syms = sorted(g.A.free_symbols | B.free_symbols, key=str)
+    fB, _ = compile_matrix(B, syms)
+    fA, _ = compile_matrix(g.A, syms)
+    vals = [random_configuration(syms, 3)[s] for s in syms]
+    reps = 2000
+    t = time.perf_counter()
+    for _ in range(reps):
+        fB(*vals)
+    eval_us = (time.perf_counter() - t) / reps * 1e6
+    An = np.asarray(fA(*vals), dtype=float)
+    t = time.perf_counter()
+    for _ in range(reps):
+        _, s, vt = np.linalg.svd(An)
+        vt[len(s[s > 1e-9 * s[0]]):]
+    svd_us = (time.perf_counter() - t) / reps * 1e6
+    cse_ops = sum(sp.count_ops(e) for e in sp.cse(list(B))[0]) + sum(sp.count_ops(e) for e in sp.cse(list(B))[1])
+    q.put({"seconds": seconds, "rank_seconds": rank_seconds, "rank": r, "nullity": ns.nullity,
+           "ops": int(sum(sp.count_ops(v) for v in ns.basis)), "cse_ops": int(cse_ops),
+           "residual": check["max_residual"], "svd_agrees": check["nullity_agrees"],
+           "eval_us": eval_us, "svd_us": svd_us, "shape": list(g.A.shape),
+           "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
+
+
+def run(target, name, cap):
+    q = mp.Queue()
+    p = mp.Process(target=target, args=(name, q))
+    p.start()
+    p.join(cap)
+    if p.is_alive():
+        p.kill()
+        p.join()
+        return None
+    return q.get() if not q.empty() else {"error": f"exit code {p.exitcode}"}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cap", type=float, default=120.0, help="cap for the naive SymPy run, seconds (default 120)")
+    ap.add_argument("--ours-cap", type=float, default=120.0, help="cap for graspsym's run, seconds (default 120)")
+    ap.add_argument("--only", nargs="*", default=None, help="case names to run")
+    args = ap.parse_args(argv)
+    names = args.only or CASES
+    rows = []
+    head = f"{'case':<30} {'A':>7} {'naive s':>9} {'ours s':>8} {'ratio':>8} {'rank s':>7} {'ops ours/naive':>15} {'cse':>6} {'resid':>8} {'eval µs':>8} {'svd µs':>7} {'MB':>5}"
+    print(head)
+    print("-" * len(head))
+    for name in names:
+        ours = run(_ours, name, args.ours_cap)
+        naive = run(_naive, name, args.cap)
+        row = {"case": name, "naive": naive, "ours": ours}
+        rows.append(row)
+        n_s = f"{naive['seconds']:.2f}" if naive and "seconds" in naive else f"> {args.cap:.0f}"
+        if ours and "seconds" in ours:
+            ratio = f"{naive['seconds'] / ours['seconds']:.0f}x" if naive and "seconds" in naive else f"> {args.cap / ours['seconds']:.0f}x"
+            ops = f"{ours['ops']}/{naive['ops'] if naive and 'ops' in naive else '-'}"
+            print(f"{name:<30} {'x'.join(map(str, ours['shape'])):>7} {n_s:>9} {ours['seconds']:>8.2f} {ratio:>8} "
+                  f"{ours['rank_seconds']:>7.2f} {ops:>15} {ours['cse_ops']:>6} {ours['residual']:>8.1e} "
+                  f"{ours['eval_us']:>8.1f} {ours['svd_us']:>7.1f} {ours['peak_mb']:>5.0f}", flush=True)
+        else:
+            print(f"{name:<30} {'':>7} {n_s:>9} {'> ' + str(int(args.ours_cap)):>8}  (graspsym did not finish within its cap)", flush=True)
+    out = Path(__file__).parent / "results"
+    out.mkdir(exist_ok=True)
+    (out / "latest.json").write_text(json.dumps(rows, indent=1, default=str))
+    print(f"\nresults: {out / 'latest.json'}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
