@@ -251,17 +251,9 @@ def _gcd(a, b):
     idx = [P.symbols.index(s) for s in syms]
     if dom == sp.ZZ:
         a, b = a.clear_denoms()[1], b.clear_denoms()[1]
-        za = S.dtype({tuple(m[i] for i in idx): sp.ZZ.convert_from(c, sp.QQ) for m, c in a.iterterms()})
-        zb = S.dtype({tuple(m[i] for i in idx): sp.ZZ.convert_from(c, sp.QQ) for m, c in b.iterterms()})
-        g = za.gcd(zb)
-        n = P.ngens
-        out = {}
-        for m, c in g.iterterms():
-            full = [0] * n
-            for i, e in zip(idx, m):
-                full[i] = e
-            out[tuple(full)] = sp.QQ.convert_from(c, sp.ZZ)
-        return P.dtype(out)
+        to_zz = lambda c: sp.ZZ.convert_from(c, sp.QQ)
+        g = _to_subring(a, idx, S, to_zz).gcd(_to_subring(b, idx, S, to_zz))
+        return _from_subring(g, idx, P, lambda c: sp.QQ.convert_from(c, sp.ZZ))
     g = _to_subring(a, idx, S).gcd(_to_subring(b, idx, S))
     return _from_subring(g, idx, P).monic()
 
@@ -355,19 +347,22 @@ def _elimination_solve(A_rows, B_rows, R):
     return back, _from_subring(den, idx, P)
 
 
-def _to_subring(p, idx, S):
-    """Map p to the subring S on generators ``idx`` without converting coefficients."""
-    return S.dtype({tuple(m[i] for i in idx): c for m, c in p.iterterms()})
+def _to_subring(p, idx, S, coeff=None):
+    """Map p to the subring S on generators ``idx``; coefficients pass unchanged unless ``coeff`` maps them."""
+    if coeff is None:
+        return S.dtype({tuple(m[i] for i in idx): c for m, c in p.iterterms()})
+    return S.dtype({tuple(m[i] for i in idx): coeff(c) for m, c in p.iterterms()})
 
 
-def _from_subring(p, idx, P):
+def _from_subring(p, idx, P, coeff=None):
+    """Inverse of :func:`_to_subring`: back to the full ring P."""
     n = P.ngens
     out = {}
     for m, c in p.iterterms():
         full = [0] * n
         for i, e in zip(idx, m):
             full[i] = e
-        out[tuple(full)] = c
+        out[tuple(full)] = c if coeff is None else coeff(c)
     return P.dtype(out)
 
 
