@@ -76,6 +76,9 @@ def _prepare(nb, strip_title: bool):
                 if lines and lines[0].startswith("# "):
                     c.source = "\n".join(lines[1:]).lstrip("\n")
                 break
+    for c in nb.cells:                       # LaTeX numbers the sections: drop "3 · " from titles
+        if c.cell_type == "markdown":
+            c.source = re.sub(r"^# \d+ · ", "# ", c.source, flags=re.M)
     for c in nb.cells:                       # H2.. become the numbered sections of a handout
         if c.cell_type == "markdown" and strip_title:
             c.source = re.sub(r"^(#+) ", lambda m: m.group(1)[1:] + " " if len(m.group(1)) > 1 else "# ", c.source, flags=re.M)

@@ -92,8 +92,13 @@ def draw_mechanism(mech: Mechanism, ax=None, motion=None, scale: float = 0.5, la
             if abs(u) + abs(v) > 1e-9:
                 drawn["arrows"].append(ax.arrow(x, y, u, v, color=COLORS["motion"], width=0.02,
                                                 length_includes_head=True, zorder=4))
+    xs = [_f(j.point[0]) for j in mech.joints] or [0.0]
+    ys = [_f(j.point[1]) for j in mech.joints] or [0.0]
+    span = max(max(xs) - min(xs), max(ys) - min(ys), 1.0)
+    cx, cy = (max(xs) + min(xs)) / 2, (max(ys) + min(ys)) / 2
+    ax.set_xlim(cx - 0.65 * span, cx + 0.65 * span)
+    ax.set_ylim(cy - 0.45 * span, cy + 0.5 * span)      # room below for the ground marks, above for arrows
     ax.set_aspect("equal")
-    ax.margins(0.2)
     ax.axis("off")
     return drawn
 
