@@ -91,13 +91,12 @@ class PolyMatrix:
     def at(self, point: dict):
         """The matrix at an exact point, over QQ (or QQ<sqrt n, ...> when there are radicals)."""
         gens = self.ctx.gens
-        if not self.ctx.radicals:
-            K = sp.QQ
-            vals = [point[g] for g in gens]
-            data = [[K.convert(p(*vals)) if gens else p for p in row] for row in self.rows]
-            return DomainMatrix(data, self.shape, K)
-        K = sp.QQ.algebraic_field(*self.ctx.algebraics)
-        vals = [K.from_sympy(point[g]) for g in gens]
+        if not gens:
+            return DomainMatrix([list(row) for row in self.rows], self.shape, sp.QQ)
+        # term by term with cached powers: much faster than PolyElement.__call__, which
+        # substitutes one generator at a time through intermediate polynomials
+        K = sp.QQ.algebraic_field(*self.ctx.algebraics) if self.ctx.radicals else sp.QQ
+        vals = [K.from_sympy(sp.sympify(point[g])) for g in gens]
         cache = {}
 
         def power(i, e):
