@@ -563,7 +563,14 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
     poly = bool(pm.ctx.gens)
 
     def show(p):
-        return pm.ctx.from_poly_expr(sp.factor(R.to_sympy(p))) if (factor and poly) else pm.to_sympy(p)
+        if not (factor and poly):
+            return pm.to_sympy(p)
+        # factor in the ring (no round trip through expressions), then rebuild
+        coeff, factors = p.factor_list()
+        expr = R.domain.to_sympy(coeff)
+        for f, e in factors:
+            expr *= R.to_sympy(f) ** e
+        return pm.ctx.from_poly_expr(expr)
 
     cache = {}
     basis = []
