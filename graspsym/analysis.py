@@ -103,29 +103,22 @@ class GraspAnalysis(Printable):
         stacked = self.grasp.G.col_join(self.grasp.J.T) if self.grasp.J.cols else self.grasp.G
         return stacked.cols - rank(stacked, trials)
 
+    #: (class, subspace dimension key, what a non-zero subspace means), in CONVENTIONS.md's order
+    _CLASSES = (
+        ("redundant", "N(J)", "joint motions that move no constrained contact component (the hand moves, the object stays)"),
+        ("indeterminate", "N(G^T)", "object twists the locked hand allows; wrenches along them cannot be resisted"),
+        ("graspable", "N(G)", "internal forces, contact loads with no net wrench on the object"),
+        ("defective", "N(J^T)", "contact loads the hand's structure carries with no joint torque"),
+        ("hyperstatic", "N(G) ∩ N(J^T)", "internal forces the joints can neither create nor change"),
+    )
+
     def _classify(self):
-        d = self.dim
+        dims = dict(self.dim, **{"N(G) ∩ N(J^T)": self.hyperstatic})
         classes, reasons = [], {}
-        if d["N(J)"]:
-            classes.append("redundant")
-            reasons["redundant"] = (f"N(J) has dimension {d['N(J)']}: joint motions that move no constrained "
-                                    "contact component (the hand moves, the object stays)")
-        if d["N(G^T)"]:
-            classes.append("indeterminate")
-            reasons["indeterminate"] = (f"N(G^T) has dimension {d['N(G^T)']}: object twists the locked hand "
-                                        "allows; wrenches along them cannot be resisted")
-        if d["N(G)"]:
-            classes.append("graspable")
-            reasons["graspable"] = (f"N(G) has dimension {d['N(G)']}: internal forces, contact loads with no "
-                                    "net wrench on the object")
-        if d["N(J^T)"]:
-            classes.append("defective")
-            reasons["defective"] = (f"N(J^T) has dimension {d['N(J^T)']}: contact loads the hand's structure "
-                                    "carries with no joint torque")
-        if self.hyperstatic:
-            classes.append("hyperstatic")
-            reasons["hyperstatic"] = (f"N(G) ∩ N(J^T) has dimension {self.hyperstatic}: internal forces the "
-                                      "joints can neither create nor change")
+        for name, key, meaning in self._CLASSES:
+            if dims[key]:
+                classes.append(name)
+                reasons[name] = f"{key} has dimension {dims[key]}: {meaning}"
         return classes, reasons
 
     # -- reading the motions ----------------------------------------------------

@@ -179,7 +179,7 @@ class Grasp(Printable):
         from .dof import GrublerCount
         m = self.n_nu
         links = sum(f.n for f in self.hand.fingers)
-        kinds = ["R" if k == "R" else "P" for f in self.hand.fingers for k in f.kinds]
+        kinds = [k for f in self.hand.fingers for k in f.kinds]
         freedoms = [1] * len(kinds) + [c.model.freedoms(self.planar) for c in self.contacts]
         return GrublerCount(m, 2 + links, freedoms, kinds + [c.model for c in self.contacts])
 

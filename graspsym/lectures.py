@@ -186,7 +186,7 @@ def _resolve(nb_dir: Path, name) -> Path:
 
 
 def _one(exporter, nb, path, name, build_dir, out, paper, combined) -> LectureResult:
-    prepared = _prepare(nb, strip_title=not combined) if not combined else nb
+    prepared = nb if combined else _prepare(nb, strip_title=True)
     resources = {"graspsym": _meta(nb, path, combined, paper), "metadata": {"name": name}}
     try:
         tex, res = exporter.from_notebook_node(prepared, resources=resources)

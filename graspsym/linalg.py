@@ -378,20 +378,8 @@ def _cancel(nums, den, R):
     return [R.exquo(p, g) if p != R.zero else p for p in nums], R.exquo(den, g)
 
 
-def _lcm(a, b, R):
-    if a == R.one:
-        return b
-    if b == R.one:
-        return a
-    return R.exquo(a * b, _gcd(a, b))
-
-
-def _kernel(pm: PolyMatrix, trials: int, seed: int, tidy: bool = True):
-    """Ring-level kernel of ``pm``: (basis vectors, rank, pivot rows, pivot cols, pivot minor).
-
-    ``tidy=False`` skips removing common factors and the exact check: for inner
-    systems whose result the caller verifies as a whole.
-    """
+def _kernel(pm: PolyMatrix, trials: int, seed: int):
+    """Ring-level kernel of ``pm``: (basis of (num, den) vectors, rank, pivot rows, pivot cols, pivot minor)."""
     n = pm.shape[1]
     R = pm.ring
     for attempt in range(4):
@@ -407,7 +395,7 @@ def _kernel(pm: PolyMatrix, trials: int, seed: int, tidy: bool = True):
                 for i, j in enumerate(cols):
                     vec[j] = pm.ctx.reduce(X[i][k])
                 vec[f] = den
-                basis_ring.append(_content_free(vec, R) if (pm.ctx.gens and tidy) else vec)
+                basis_ring.append(_content_free(vec, R) if pm.ctx.gens else vec)
         elif free:
             for f in free:
                 vec = [R.zero] * n
@@ -417,8 +405,9 @@ def _kernel(pm: PolyMatrix, trials: int, seed: int, tidy: bool = True):
             rows_ = [[pm.rows[i][j] for j in cols] for i in rows]
             _, den = _subring_solve(rows_, [[R.zero] for _ in rows], R)
             den = pm.ctx.reduce(den)
-        if not tidy or _verify(pm, basis_ring):
-            return [[(x, R.one) for x in v] for v in basis_ring], r, rows, cols, den
+        basis = [[(x, R.one) for x in v] for v in basis_ring]
+        if _verify(pm, basis):
+            return basis, r, rows, cols, den
     raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover
 
 
@@ -511,7 +500,7 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
             for c, x in zip(Ck, Nk):
                 vec[c] = (x, dk)
         basis.append(vec)
-    if not _verify_blocks(pm, blocks, basis):               # pragma: no cover - safety net
+    if not _verify(pm, basis):                              # pragma: no cover - safety net
         return _kernel(pm, trials, seed)
     minor = R.one
     for (_, _, Xe, d) in solved:
@@ -519,8 +508,12 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
     return basis, n - len(basis), [], [], minor
 
 
-def _verify_blocks(pm: PolyMatrix, blocks, basis) -> bool:
-    """Exact check of M · v = 0 for rational vectors whose denominators are per block."""
+def _verify(pm: PolyMatrix, basis) -> bool:
+    """Exact check of M · v = 0 for vectors of (numerator, denominator) ring pairs.
+
+    Each row is multiplied by the product of the distinct denominators it meets
+    (per block in a block-angular basis, 1 elsewhere) and reduced exactly.
+    """
     R, ctx = pm.ring, pm.ctx
     for vec in basis:
         for i, row in enumerate(pm.rows):
@@ -588,21 +581,6 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
     how = ("exactly: M·v reduced modulo sin²+cos²=1 is the zero polynomial"
            if pm.ctx.pairs else "exactly: M·v is the zero polynomial")
     return Nullspace(basis, r, n, rows, cols, minor, [d for d in pm.row_denominators if d != 1], how)
-
-
-def _verify(pm: PolyMatrix, basis_ring) -> bool:
-    R = pm.ring
-    for vec in basis_ring:
-        for row in pm.rows:
-            acc = R.zero
-            for a, b in zip(row, vec):
-                if a != R.zero and b != R.zero:
-                    acc += a * b
-            if pm.ctx.gens:
-                acc = pm.ctx.reduce(acc)
-            if acc != R.zero:
-                return False
-    return True
 
 
 def numeric_rank(M, rtol: float = 1e-9, atol: float = 0.0):
