@@ -241,8 +241,7 @@ def singular_set(M, trials: int = 3):
     generic = ns.nullity
     conds = []
     if ns.pivot_minor.free_symbols:
-        _, factors = sp.factor_list(ns.pivot_minor)
-        for f, _ in factors:
+        for f, _ in ns.minor_factors:
             if not f.free_symbols:
                 continue
             branches = _branches(f)

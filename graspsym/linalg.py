@@ -182,7 +182,11 @@ class Nullspace:
         The non-singular block used; its determinant is ``pivot_minor``.
     pivot_minor : sympy expression
         Factored determinant (up to a constant) of the pivot block: the rank
-        can drop only where it vanishes (necessary, not sufficient).
+        can drop only where it vanishes (necessary, not sufficient).  For a
+        block-angular solve, the product of every block's and the coupling
+        system's minors.
+    minor_factors : list of (expression, multiplicity)
+        The irreducible factors of ``pivot_minor`` (constants dropped).
     verified : str
         How ``M * basis == 0`` was checked.
     """
@@ -195,6 +199,7 @@ class Nullspace:
     pivot_minor: sp.Expr
     row_denominators: list = field(default_factory=list)
     verified: str = ""
+    minor_factors: list = field(default_factory=list)
 
     @property
     def nullity(self) -> int:
@@ -226,35 +231,126 @@ def _content_free(vec, R):
 _SUBRINGS: dict = {}
 
 
-def _gcd(a, b):
-    """gcd of two ring elements, computed in the small ring of the variables they use.
+def _subring(polys, P, domain=None):
+    """The small ring on the generators of P that ``polys`` actually use: (S, idx).
 
-    SymPy's multivariate gcd over QQ runs a slow pseudo-remainder sequence and
-    costs grow with every generator of the ring, used or not; over ZZ with
-    only the variables present it uses the fast heuristic gcd.
+    SymPy's multivariate algorithms (gcd, factor, solve) work on dense
+    recursive representations whose cost grows with every generator of the
+    ring, used or not; a grasp's ring has dozens, one element a handful.
     """
     from sympy.polys.rings import PolyRing
-    P = a.ring
     used = set()
-    for p in (a, b):
+    for p in polys:
         for m in p.itermonoms():
             used.update(i for i, e in enumerate(m) if e)
-    if not used:
-        return P.one
-    syms = tuple(P.symbols[i] for i in sorted(used))
-    dom = sp.ZZ if P.domain == sp.QQ else P.domain
+    idx = sorted(used) or [0]
+    syms = tuple(P.symbols[i] for i in idx)
+    dom = domain or P.domain
     key = (syms, dom)
     if key not in _SUBRINGS:
         _SUBRINGS[key] = PolyRing(syms, dom, P.order)
-    S = _SUBRINGS[key]
-    idx = [P.symbols.index(s) for s in syms]
-    if dom == sp.ZZ:
+    return _SUBRINGS[key], idx
+
+
+def _zz_coeff(c):
+    return sp.ZZ.convert_from(c, sp.QQ)
+
+
+def _qq_coeff(c):
+    return sp.QQ.convert_from(c, sp.ZZ)
+
+
+def _gcd(a, b):
+    """gcd of two ring elements, computed in the small ring of the variables they use.
+
+    Over QQ the multivariate gcd runs a slow pseudo-remainder sequence; over ZZ
+    with only the variables present it uses the fast heuristic gcd.
+    """
+    P = a.ring
+    if not a or not b:
+        return b if not a else a
+    if a.is_ground or b.is_ground:
+        return P.one
+    if P.domain == sp.QQ:
+        S, idx = _subring((a, b), P, sp.ZZ)
         a, b = a.clear_denoms()[1], b.clear_denoms()[1]
-        to_zz = lambda c: sp.ZZ.convert_from(c, sp.QQ)
-        g = _to_subring(a, idx, S, to_zz).gcd(_to_subring(b, idx, S, to_zz))
-        return _from_subring(g, idx, P, lambda c: sp.QQ.convert_from(c, sp.ZZ))
+        g = _to_subring(a, idx, S, _zz_coeff).gcd(_to_subring(b, idx, S, _zz_coeff))
+        return _from_subring(g, idx, P, _qq_coeff)
+    S, idx = _subring((a, b), P)
     g = _to_subring(a, idx, S).gcd(_to_subring(b, idx, S))
     return _from_subring(g, idx, P).monic()
+
+
+def _factor(p):
+    """Irreducible factorisation ``(coeff, [(factor, multiplicity), ...])`` of a ring element.
+
+    After reduction modulo ``s² + c² − 1`` every ``s`` has degree ≤ 1, and so do
+    lengths, positions and the object twist: most entries are linear in some
+    variable x.  Then ``p = a·x + b``, and ``p / gcd(a, b)`` is irreducible
+    (a factor free of x would divide a and b), so one cheap gcd splits off an
+    irreducible factor; only polynomials of degree ≥ 2 in every variable go to
+    SymPy's full factoriser.  The result is the same factorisation (unique up
+    to sign, normalised to positive leading coefficients), found much faster.
+    """
+    P = p.ring
+    if not p or p.is_ground:
+        return (p.LC if p else P.domain.zero), []
+    if P.domain not in (sp.QQ, sp.ZZ):
+        return p.factor_list()
+    coeff, q = p.primitive()
+    found = {}
+
+    def add(f, e=1):
+        nonlocal coeff
+        if f.LC < 0:
+            f = -f
+            coeff = coeff * (-1) ** e
+        found[f] = found.get(f, 0) + e
+
+    monoms = list(q.itermonoms())
+    low = [min(m[i] for m in monoms) for i in range(P.ngens)]
+    if any(low):
+        for i, e in enumerate(low):
+            if e:
+                add(P.gens[i], e)
+        q = P.dtype({tuple(a - b for a, b in zip(m, low)): c for m, c in q.iterterms()})
+    stack = [q]
+    while stack:
+        f = stack.pop()
+        if f.is_ground:
+            coeff = coeff * f.LC
+            continue
+        degs = f.degrees()
+        lin = next((i for i, d in enumerate(degs) if d == 1), None)
+        if lin is None:
+            c, fs = _full_factor(f)
+            coeff = coeff * c
+            for g, e in fs:
+                add(g, e)
+            continue
+        a, b = {}, {}
+        for m, c in f.iterterms():
+            if m[lin]:
+                a[m[:lin] + (0,) + m[lin + 1:]] = c
+            else:
+                b[m] = c
+        a, b = P.dtype(a), P.dtype(b)
+        g = _gcd(a, b)
+        if g.is_ground:
+            add(f)
+        else:
+            add(f.exquo(g))
+            stack.append(g)
+    return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key() if hasattr(t[0], "sort_key") else str(t[0])))
+
+
+def _full_factor(p):
+    """``p.factor_list()`` computed in the small ZZ ring of the variables p uses."""
+    P = p.ring
+    S, idx = _subring((p,), P, sp.ZZ)
+    den, pz = p.clear_denoms()
+    coeff, factors = _to_subring(pz, idx, S, _zz_coeff).factor_list()
+    return (sp.QQ(coeff) / den, [(_from_subring(f, idx, P, _qq_coeff), e) for f, e in factors])
 
 
 def _det(M, R):
@@ -326,16 +422,7 @@ def _elimination_solve(A_rows, B_rows, R):
         X, den = A.solve_den(B)
         return [[X[i, j].element for j in range(X.shape[1])] for i in range(X.shape[0])], den
     P = R.ring
-    used = set()
-    for row in list(A_rows) + list(B_rows):
-        for p in row:
-            for m in p.itermonoms():
-                used.update(i for i, e in enumerate(m) if e)
-    syms = tuple(P.symbols[i] for i in sorted(used)) or P.symbols[:1]
-    key = (syms, P.domain)
-    if key not in _SUBRINGS:
-        _SUBRINGS[key] = PolyRing(syms, P.domain, P.order)
-    S = _SUBRINGS[key]
+    S, idx = _subring([p for row in list(A_rows) + list(B_rows) for p in row], P)
     K = S.to_domain()
     idx = [P.symbols.index(s) for s in syms]
     conv = lambda rows: [[_to_subring(p, idx, S) for p in row] for row in rows]
@@ -465,7 +552,8 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
     coupling = [row for row in coupling if any(x != R.zero for x in row)]
     if coupling:
         E = PolyMatrix.from_rows(coupling, ctx)
-        shared_basis = [[x for x, _ in v] for v in _kernel(E, trials, rng_seed)[0]]
+        E_basis, _, _, _, E_minor = _kernel(E, trials, rng_seed)
+        shared_basis = [[x for x, _ in v] for v in E_basis]
     else:
         shared_basis = [[R.one if a == b else R.zero for a in range(len(shared))] for b in range(len(shared))]
     basis = []            # entries as (numerator, denominator) ring pairs
@@ -502,9 +590,16 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
         basis.append(vec)
     if not _verify(pm, basis):                              # pragma: no cover - safety net
         return _kernel(pm, trials, seed)
-    minor = R.one
-    for (_, _, Xe, d) in solved:
-        minor *= d
+    # the rank can drop only where a block's pivot minor or the coupling system's vanishes;
+    # kept as a list of factors (their product is never expanded)
+    if not ctx.gens:
+        minor = R.one
+        for (_, _, Xe, d) in solved:
+            minor *= d
+        return basis, n - len(basis), [], [], minor
+    minor = [d for (_, _, Xe, d) in solved if Xe is not None and not d.is_ground]
+    if coupling and not E_minor.is_ground:
+        minor.append(E_minor)
     return basis, n - len(basis), [], [], minor
 
 
@@ -559,7 +654,7 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
         if not (factor and poly):
             return pm.to_sympy(p)
         # factor in the ring (no round trip through expressions), then rebuild
-        coeff, factors = p.factor_list()
+        coeff, factors = _factor(p)
         expr = R.domain.to_sympy(coeff)
         for f, e in factors:
             expr *= R.to_sympy(f) ** e
@@ -577,10 +672,21 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
                 cache[d] = show(d)
             entries.append(show(num) / cache[d] if d != R.one else show(num))
         basis.append(sp.Matrix(entries))
-    minor = show(den)
+    minor_factors = {}
+    for d in (den if isinstance(den, list) else [den]):
+        if poly:
+            _, fs = _factor(d)
+            for f, e in fs:
+                key = pm.ctx.from_poly_expr(R.to_sympy(f))
+                minor_factors[key] = minor_factors.get(key, 0) + e
+        elif d == R.zero:
+            minor_factors[sp.Integer(0)] = 1
+    minor = sp.Mul(*[f**e for f, e in minor_factors.items()]) if poly else (
+        pm.to_sympy(den) if not isinstance(den, list) else sp.Integer(1))
     how = ("exactly: M·v reduced modulo sin²+cos²=1 is the zero polynomial"
            if pm.ctx.pairs else "exactly: M·v is the zero polynomial")
-    return Nullspace(basis, r, n, rows, cols, minor, [d for d in pm.row_denominators if d != 1], how)
+    return Nullspace(basis, r, n, rows, cols, minor, [d for d in pm.row_denominators if d != 1], how,
+                     list(minor_factors.items()))
 
 
 def numeric_rank(M, rtol: float = 1e-9, atol: float = 0.0):
