@@ -29,6 +29,25 @@ import sympy as sp
 __all__ = ["TrigContext", "is_zero", "reduce_trig", "circle_points", "algebraic_constants"]
 
 
+def _binomial(n: int, k: int) -> int:
+    from math import comb
+    return comb(n, k)
+
+
+class _NotDirect(Exception):
+    """An expression outside the direct converter's grammar (see TrigContext._direct)."""
+
+
+def _linear_form(arg) -> dict:
+    """``arg`` as ``{symbol: integer}`` (an integer combination of symbols, no constant), else _NotDirect."""
+    out = {}
+    for term, k in arg.as_coefficients_dict().items():
+        if not (term.is_Symbol and k.is_Integer):
+            raise _NotDirect
+        out[term] = int(k)
+    return out
+
+
 def algebraic_constants(exprs) -> list:
     """Irrational algebraic numbers such as ``sqrt(2)`` appearing in ``exprs``."""
     found = set()
@@ -58,10 +77,16 @@ class TrigContext:
     others: list = field(default_factory=list)
     radicals: list = field(default_factory=list)
     converted: list = field(default_factory=list)
+    polys: list = field(default_factory=list)
 
     @classmethod
     def from_exprs(cls, exprs) -> "TrigContext":
-        exprs = [sp.expand_trig(sp.sympify(e)) for e in exprs]
+        exprs = [sp.sympify(e) for e in exprs]
+        try:
+            return cls._direct(exprs)
+        except _NotDirect:
+            pass
+        exprs = [sp.expand_trig(e) for e in exprs]
         angles = set()
         for e in exprs:
             for f in e.atoms(sp.sin, sp.cos):
@@ -79,6 +104,104 @@ class TrigContext:
             free |= e.free_symbols
         special = {s for pair in pairs for s in pair} | {r for _, r, _ in ctx.radicals}
         ctx.others = sorted(free - special, key=sp.default_sort_key)
+        return ctx
+
+    @classmethod
+    def _direct(cls, exprs) -> "TrigContext":
+        """Context and ring elements straight from the expression trees (the common case).
+
+        Entries that are polynomials in symbols, square roots of positive
+        integers and ``sin``/``cos`` of integer combinations of symbols are
+        converted in one memoised walk: the angle-addition and multiple-angle
+        formulas are applied in the ring, never through ``expand_trig`` on
+        expressions.  Anything else raises ``_NotDirect`` and the general path
+        (``expand_trig``, substitution, ``from_sympy``) takes over.
+        """
+        angles, others, roots = set(), set(), set()
+        seen = set()
+        stack = list(exprs)
+        while stack:
+            e = stack.pop()
+            if e in seen:
+                continue
+            seen.add(e)
+            if e.is_Symbol:
+                others.add(e)
+            elif e.is_Rational:
+                pass
+            elif e.is_Add or e.is_Mul:
+                stack.extend(e.args)
+            elif e.is_Pow:
+                b, x = e.args
+                if x.is_Integer and x >= 0:
+                    stack.append(b)
+                elif b.is_Integer and b > 0 and x.is_Rational and x.q == 2:
+                    roots.add(b)
+                else:
+                    raise _NotDirect
+            elif isinstance(e, (sp.sin, sp.cos)):
+                for x, k in _linear_form(e.args[0]).items():
+                    angles.add(x)
+            else:
+                raise _NotDirect
+        angles = sorted(angles, key=sp.default_sort_key)
+        pairs = [(sp.Dummy(f"s_{a}"), sp.Dummy(f"c_{a}")) for a in angles]
+        radicals = [(sp.sqrt(n), sp.Dummy(f"r_{n}"), n) for n in sorted(roots)]
+        ctx = cls(angles, pairs, sorted(others, key=sp.default_sort_key), radicals)
+        R = ctx.ring()
+        if not ctx.gens:
+            ctx.polys = [R.convert(e) for e in exprs]
+            return ctx
+        gen = dict(zip(ctx.gens, R.gens))
+        sym = {x: gen[x] for x in ctx.others}
+        sc = {a: (gen[s], gen[c]) for a, (s, c) in zip(angles, pairs)}
+        root = {n: gen[r] for _, r, n in radicals}
+        memo, multiple = {}, {}
+
+        def sin_cos(arg):
+            # sin and cos of an integer combination of angles, by angle addition in the ring
+            S, C = R.zero, R.one
+            for x, k in _linear_form(arg).items():
+                key = (x, k)
+                if key not in multiple:
+                    s1, c1 = sc[x]
+                    sk, ck = R.zero, R.one
+                    for _ in range(abs(k)):
+                        sk, ck = sk * c1 + ck * s1, ck * c1 - sk * s1
+                    multiple[key] = (sk if k > 0 else -sk, ck)
+                sk, ck = multiple[key]
+                S, C = S * ck + C * sk, C * ck - S * sk
+            return S, C
+
+        def conv(e):
+            if e in memo:
+                return memo[e]
+            if e.is_Symbol:
+                out = sym[e]
+            elif e.is_Rational:
+                out = R(sp.QQ(e.p, e.q))
+            elif e.is_Add:
+                out = R.zero
+                for a in e.args:
+                    out += conv(a)
+            elif e.is_Mul:
+                out = R.one
+                for a in e.args:
+                    out *= conv(a)
+            elif e.is_Pow:
+                b, x = e.args
+                if x.is_Integer:
+                    out = conv(b) ** int(x)
+                else:                      # n**(k/2) = n**((k-1)/2) * sqrt(n), k odd
+                    out = root[int(b)] * R(sp.QQ(int(b)) ** ((x.p - 1) // 2))
+            elif isinstance(e, sp.sin):
+                out = sin_cos(e.args[0])[0]
+            else:
+                out = sin_cos(e.args[0])[1]
+            memo[e] = out
+            return out
+
+        ctx.polys = [ctx.reduce(conv(e)) for e in exprs]
         return ctx
 
     @property
@@ -123,6 +246,27 @@ class TrigContext:
         """``expr`` with ``sin(a), cos(a)`` replaced by ``s_a, c_a`` and ``sqrt(n)`` by ``r_n``."""
         return self._convert(sp.expand_trig(sp.sympify(expr)))
 
+    def to_expr(self, p) -> sp.Expr:
+        """Ring element ``p`` as a SymPy expression in ``sin(a), cos(a)``, the symbols and ``sqrt(n)``.
+
+        Built term by term from the generators' atoms (no substitution pass).
+        """
+        if not self.gens:
+            return p.ring.to_sympy(p) if hasattr(p, "ring") else sp.sympify(p)
+        atoms = self._atoms()
+        to_rational = p.ring.domain.to_sympy
+        terms = []
+        for monom, coeff in p.iterterms():
+            factors = [atoms[i] if e == 1 else sp.Pow(atoms[i], e) for i, e in enumerate(monom) if e]
+            terms.append(sp.Mul(to_rational(coeff), *factors))
+        return sp.Add(*terms)
+
+    def _atoms(self):
+        if getattr(self, "_atom_cache", None) is None:
+            self._atom_cache = ([sp.sin(a) for a in self.angles] + [sp.cos(a) for a in self.angles]
+                                + list(self.others) + [a for a, _, _ in self.radicals])
+        return self._atom_cache
+
     def from_poly_expr(self, expr) -> sp.Expr:
         rep = {}
         for a, (s, c) in zip(self.angles, self.pairs):
@@ -133,31 +277,52 @@ class TrigContext:
         return sp.sympify(expr).xreplace(rep)
 
     def reduce(self, p):
-        """Normal form of ring element ``p``: ``s² → 1 − c²`` and ``r² → n`` until degrees are ≤ 1."""
-        if not (self.pairs or self.radicals):
-            return p
-        if p == p.ring.zero:
+        """Normal form of ring element ``p``: ``s² → 1 − c²`` and ``r² → n`` until degrees are ≤ 1.
+
+        One pass over the terms: ``s^e = s^(e mod 2)·(1 − c²)^(e div 2)`` is
+        expanded binomially into a dictionary of monomials (folding an ``s``
+        never creates another), so no intermediate ring products are formed.
+        """
+        if not (self.pairs or self.radicals) or not p:
             return p
         R = p.ring
         k = len(self.pairs)
-        folds = [(i, R.one - R.gens[k + i] ** 2) for i in range(k)]
         nr = len(self.radicals)
-        folds += [(R.ngens - nr + j, R(n)) for j, (_, _, n) in enumerate(self.radicals)]
-        for i, square in folds:
-            if max((m[i] for m in p.itermonoms()), default=0) < 2:
+        folds = list(range(k)) + list(range(R.ngens - nr, R.ngens))
+        terms = p.iterterms()
+        if all(m[i] < 2 for m, _ in p.iterterms() for i in folds):
+            return p
+        radicand = {R.ngens - nr + j: n for j, (_, _, n) in enumerate(self.radicals)}
+        out = {}
+        for monom, coeff in terms:
+            high = [i for i in folds if monom[i] >= 2]
+            if not high:
+                out[monom] = out.get(monom, 0) + coeff
                 continue
-            out = {}
-            acc = R.zero
-            for monom, coeff in p.iterterms():
+            partial = [(list(monom), coeff)]
+            for i in high:
                 e = monom[i]
-                if e < 2:
-                    out[monom] = out.get(monom, 0) + coeff
-                    continue
-                rest = list(monom)
-                rest[i] = e % 2
-                acc += R({tuple(rest): coeff}) * square ** (e // 2)
-            p = R(out) + acc if out else acc
-        return p
+                h = e // 2
+                if i < k:                          # s^e -> s^(e%2) (1 - c^2)^h
+                    j = k + i
+                    nxt = []
+                    for ml, cf in partial:
+                        for m in range(h + 1):
+                            ml2 = list(ml)
+                            ml2[i] = e % 2
+                            ml2[j] += 2 * m
+                            b = _binomial(h, m)
+                            nxt.append((ml2, cf * b if m % 2 == 0 else -cf * b))
+                    partial = nxt
+                else:                              # r^e -> r^(e%2) n^h
+                    f = int(radicand[i]) ** h
+                    for ml, _ in partial:
+                        ml[i] = e % 2
+                    partial = [(ml, cf * f) for ml, cf in partial]
+            for ml, cf in partial:
+                key = tuple(ml)
+                out[key] = out.get(key, 0) + cf
+        return R.dtype({m: c for m, c in out.items() if c})
 
     def random_point(self, rng: random.Random, bound: int = 7) -> dict:
         """An exact point: every (s, c) rational on the unit circle, others rational, r = sqrt(n)."""

@@ -56,6 +56,10 @@ class PolyMatrix:
         self.ctx = ctx or TrigContext.from_exprs(list(M))
         self.ring = self.ctx.ring()
         R = self.ring
+        if ctx is None and len(self.ctx.polys) == M.rows * M.cols:      # converted directly, no fractions
+            self.rows = [self.ctx.polys[i * M.cols:(i + 1) * M.cols] for i in range(M.rows)]
+            self.row_denominators = [sp.Integer(1)] * M.rows
+            return
         rows, self.row_denominators = [], []
         conv = self.ctx.converted if (ctx is None and len(self.ctx.converted) == M.rows * M.cols) else \
             [self.ctx.to_poly_expr(e) for e in M]
@@ -124,7 +128,7 @@ class PolyMatrix:
         return DomainMatrix([[self.rows[i][j] for j in cols] for i in rows], (len(rows), len(cols)), R)
 
     def to_sympy(self, p) -> sp.Expr:
-        return self.ctx.from_poly_expr(self.ring.to_sympy(p)) if self.ctx.gens else self.ring.to_sympy(p)
+        return self.ctx.to_expr(p) if self.ctx.gens else self.ring.to_sympy(p)
 
 
 def _pivots_at(pm: PolyMatrix, point: dict):
@@ -132,6 +136,107 @@ def _pivots_at(pm: PolyMatrix, point: dict):
     _, col_piv = Mp.rref()
     _, row_piv = Mp.transpose().rref()
     return list(col_piv), list(row_piv)
+
+
+_PRIMES = (2**61 - 1, 2**59 - 55, 2**57 - 13, 2**55 - 55, 2**53 - 111, 2**51 - 129)
+
+
+def _independent(vectors, P):
+    """Indices of the first maximal linearly independent subset of ``vectors`` over GF(P)."""
+    basis = {}                      # pivot position -> reduced vector with 1 there
+    chosen = []
+    for k, v in enumerate(vectors):
+        v = list(v)
+        for j, b in basis.items():
+            if v[j]:
+                f = v[j]
+                v = [(x - f * y) % P for x, y in zip(v, b)]
+        lead = next((j for j, x in enumerate(v) if x), None)
+        if lead is None:
+            continue
+        inv = pow(v[lead], -1, P)
+        basis[lead] = [x * inv % P for x in v]
+        chosen.append(k)
+    return chosen
+
+
+def _modular_roots(ctx, P: int):
+    """Square roots modulo P of the context's radicands, or None when that would not be exact.
+
+    Valid when the radicands are multiplicatively independent modulo squares
+    (then every choice of signs is an embedding of QQ(√n₁, …)) and each is a
+    square modulo P.
+    """
+    if not ctx.radicals:
+        return []
+    from sympy.ntheory import factorint, sqrt_mod
+    vectors = []
+    for _, _, n in ctx.radicals:
+        vectors.append(frozenset(q for q, e in factorint(int(n)).items() if e % 2))
+    basis = {}                       # GF(2) elimination on sets of odd primes
+    for v in vectors:
+        v = set(v)
+        while v:
+            lead = min(v)
+            if lead not in basis:
+                basis[lead] = v
+                break
+            v ^= basis[lead]
+        else:
+            return None
+    roots = []
+    for _, _, n in ctx.radicals:
+        if pow(int(n) % P, (P - 1) // 2, P) != 1:
+            return None
+        roots.append(int(sqrt_mod(int(n), P)))
+    return roots
+
+
+def _pivots_mod(pm: PolyMatrix, rng: random.Random, P: int, roots=()):
+    """Pivot columns and rows of ``pm`` at a random point of the circle over GF(P).
+
+    A minor that is non-zero modulo P at a point of the circles over GF(P) is
+    not in the ideal of the circle relations (dividing by the monic
+    ``s² + c² − 1`` keeps P-integral coefficients), so it does not vanish
+    identically: the rank found is a proven lower bound for the generic rank,
+    as with a rational point, at a fraction of the cost (machine-size integers instead of growing rationals).  Square
+    roots map to square roots modulo P (``roots``, see :func:`_modular_roots`).
+    """
+    vals = []
+    for s, c in pm.ctx.pairs:
+        while True:
+            t = rng.randrange(1, P)
+            d = (1 + t * t) % P
+            if d:
+                break
+        inv = pow(d, -1, P)
+        vals.append((2 * t * inv % P, (1 - t * t) * inv % P))
+    point = ([v[0] for v in vals] + [v[1] for v in vals] + [rng.randrange(1, P) for _ in pm.ctx.others]
+             + roots)
+    powers = [[1, v] for v in point]
+    coeffs = {}
+    M = []
+    for row in pm.rows:
+        out = []
+        for poly in row:
+            acc = 0
+            for monom, coeff in poly.iterterms():
+                if coeff not in coeffs:
+                    num, den = int(coeff.numerator), int(coeff.denominator)
+                    coeffs[coeff] = num * pow(den, -1, P) % P
+                term = coeffs[coeff]
+                for i, e in enumerate(monom):
+                    if e:
+                        pw = powers[i]
+                        while len(pw) <= e:
+                            pw.append(pw[-1] * pw[1] % P)
+                        term = term * pw[e]
+                acc = (acc + term) % P
+            out.append(acc)
+        M.append(out)
+    rows = _independent(M, P)
+    cols = _independent([list(col) for col in zip(*M)], P) if M else []
+    return cols, rows
 
 
 def rank(M, trials: int = 3, seed: int = 0) -> int:
@@ -157,9 +262,13 @@ def _generic_rank(pm: PolyMatrix, trials: int, seed: int):
         return len(cols), cols, rows
     rng = random.Random(seed)
     best = (-1, None, None)
-    for _ in range(max(1, trials)):
-        point = pm.ctx.random_point(rng)
-        cols, rows = _pivots_at(pm, point)
+    for trial in range(max(1, trials)):
+        P = _PRIMES[(seed + trial) % len(_PRIMES)]
+        roots = _modular_roots(pm.ctx, P)
+        if roots is not None:
+            cols, rows = _pivots_mod(pm, rng, P, roots)
+        else:
+            cols, rows = _pivots_at(pm, pm.ctx.random_point(rng))
         if len(cols) > best[0]:
             best = (len(cols), cols, rows)
         if best[0] == full:
@@ -655,10 +764,7 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
             return pm.to_sympy(p)
         # factor in the ring (no round trip through expressions), then rebuild
         coeff, factors = _factor(p)
-        expr = R.domain.to_sympy(coeff)
-        for f, e in factors:
-            expr *= R.to_sympy(f) ** e
-        return pm.ctx.from_poly_expr(expr)
+        return sp.Mul(R.domain.to_sympy(coeff), *[pm.ctx.to_expr(f) ** e for f, e in factors])
 
     cache = {}
     basis = []
@@ -677,7 +783,7 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
         if poly:
             _, fs = _factor(d)
             for f, e in fs:
-                key = pm.ctx.from_poly_expr(R.to_sympy(f))
+                key = pm.ctx.to_expr(f)
                 minor_factors[key] = minor_factors.get(key, 0) + e
         elif d == R.zero:
             minor_factors[sp.Integer(0)] = 1
