@@ -34,6 +34,23 @@ def _binomial(n: int, k: int) -> int:
     return comb(n, k)
 
 
+def _sqrt_parts(n: int):
+    """``sqrt(n) = m * sqrt(p1 * p2 * ...)``: (m, [p1, p2, ...]) with distinct primes p."""
+    m, ps = 1, []
+    for p, e in sp.factorint(n).items():
+        m *= p ** (e // 2)
+        if e % 2:
+            ps.append(p)
+    return m, ps
+
+
+def _prime_radicals(primes):
+    """One generator per prime: the square roots of distinct primes are independent over QQ,
+    so ``r_p**2 - p`` generate every relation among them and normal forms are unique
+    (``sqrt(6)`` is ``r_2 r_3``, never a generator of its own)."""
+    return [(sp.sqrt(p), sp.Dummy(f"r_{p}"), sp.Integer(p)) for p in sorted(primes)]
+
+
 class _NotDirect(Exception):
     """An expression outside the direct converter's grammar (see TrigContext._direct)."""
 
@@ -60,7 +77,7 @@ def algebraic_constants(exprs) -> list:
 
 @dataclass
 class TrigContext:
-    """Polynomial variables for ``sin(a), cos(a)`` (``s_a, c_a``) and square roots ``sqrt(n)`` (``r_n``).
+    """Polynomial variables for ``sin(a), cos(a)`` (``s_a, c_a``) and square roots of primes (``r_p``).
 
     ``angles`` lists the trigonometric arguments found, ``pairs`` the matching
     ``(s, c)`` symbols, ``others`` the remaining free symbols, ``radicals`` the
@@ -93,11 +110,11 @@ class TrigContext:
                 angles.add(f.args[0])
         angles = sorted(angles, key=sp.default_sort_key)
         pairs = [(sp.Dummy(f"s_{a}"), sp.Dummy(f"c_{a}")) for a in angles]
-        roots = {}
+        primes = set()
         for a in algebraic_constants(exprs):
             if a.exp == sp.Rational(1, 2) and a.base.is_Integer and a.base > 0:
-                roots[a] = (a, sp.Dummy(f"r_{a.base}"), a.base)
-        ctx = cls(angles, pairs, [], sorted(roots.values(), key=lambda t: t[2]))
+                primes.update(_sqrt_parts(int(a.base))[1])
+        ctx = cls(angles, pairs, [], _prime_radicals(primes))
         ctx.converted = [ctx._convert(e) for e in exprs]
         free = set()
         for e in ctx.converted:
@@ -136,7 +153,7 @@ class TrigContext:
                 if x.is_Integer and x >= 0:
                     stack.append(b)
                 elif b.is_Integer and b > 0 and x.is_Rational and x.q == 2:
-                    roots.add(b)
+                    roots.update(_sqrt_parts(int(b))[1])
                 else:
                     raise _NotDirect
             elif isinstance(e, (sp.sin, sp.cos)):
@@ -146,7 +163,7 @@ class TrigContext:
                 raise _NotDirect
         angles = sorted(angles, key=sp.default_sort_key)
         pairs = [(sp.Dummy(f"s_{a}"), sp.Dummy(f"c_{a}")) for a in angles]
-        radicals = [(sp.sqrt(n), sp.Dummy(f"r_{n}"), n) for n in sorted(roots)]
+        radicals = _prime_radicals(roots)
         ctx = cls(angles, pairs, sorted(others, key=sp.default_sort_key), radicals)
         R = ctx.ring()
         if not ctx.gens:
@@ -193,7 +210,10 @@ class TrigContext:
                 if x.is_Integer:
                     out = conv(b) ** int(x)
                 else:                      # n**(k/2) = n**((k-1)/2) * sqrt(n), k odd
-                    out = root[int(b)] * R(sp.QQ(int(b)) ** ((x.p - 1) // 2))
+                    square, ps = _sqrt_parts(int(b))
+                    out = R(sp.QQ(int(b)) ** ((x.p - 1) // 2) * square)
+                    for q in ps:
+                        out *= root[q]
             elif isinstance(e, sp.sin):
                 out = sin_cos(e.args[0])[0]
             else:
@@ -236,11 +256,13 @@ class TrigContext:
         return out
 
     def _root_power(self, x):
+        # n**(k/2) = n**((k-1)/2) * m * prod(r_p), n = m**2 * prod(p)
+        square, ps = _sqrt_parts(int(x.base))
+        out = sp.Integer(x.base) ** ((x.exp.p - 1) // 2) * square
         for a, r, n in self.radicals:
-            if x.base == n:
-                k = x.exp.p            # n**(k/2) = r**k
-                return r**k
-        return x
+            if n in ps:
+                out *= r
+        return out
 
     def to_poly_expr(self, expr) -> sp.Expr:
         """``expr`` with ``sin(a), cos(a)`` replaced by ``s_a, c_a`` and ``sqrt(n)`` by ``r_n``."""

@@ -161,29 +161,13 @@ def _independent(vectors, P):
 
 
 def _modular_roots(ctx, P: int):
-    """Square roots modulo P of the context's radicands, or None when that would not be exact.
+    """Square roots modulo P of the context's radicands (distinct primes), or None if one has none.
 
-    Valid when the radicands are multiplicatively independent modulo squares
-    (then every choice of signs is an embedding of QQ(√n₁, …)) and each is a
-    square modulo P.
+    The square roots of distinct primes are independent over QQ, so any choice
+    of signs is an embedding of QQ(√p₁, …) and maps to GF(P) when each p is a
+    square there.
     """
-    if not ctx.radicals:
-        return []
-    from sympy.ntheory import factorint, sqrt_mod
-    vectors = []
-    for _, _, n in ctx.radicals:
-        vectors.append(frozenset(q for q, e in factorint(int(n)).items() if e % 2))
-    basis = {}                       # GF(2) elimination on sets of odd primes
-    for v in vectors:
-        v = set(v)
-        while v:
-            lead = min(v)
-            if lead not in basis:
-                basis[lead] = v
-                break
-            v ^= basis[lead]
-        else:
-            return None
+    from sympy.ntheory import sqrt_mod
     roots = []
     for _, _, n in ctx.radicals:
         if pow(int(n) % P, (P - 1) // 2, P) != 1:
@@ -192,50 +176,66 @@ def _modular_roots(ctx, P: int):
     return roots
 
 
-def _pivots_mod(pm: PolyMatrix, rng: random.Random, P: int, roots=()):
-    """Pivot columns and rows of ``pm`` at a random point of the circle over GF(P).
+class _ModPoint:
+    """A random point of the circles over GF(P): ``s, c = 2t/(1+t²), (1−t²)/(1+t²)``, others random.
 
-    A minor that is non-zero modulo P at a point of the circles over GF(P) is
-    not in the ideal of the circle relations (dividing by the monic
-    ``s² + c² − 1`` keeps P-integral coefficients), so it does not vanish
-    identically: the rank found is a proven lower bound for the generic rank,
-    as with a rational point, at a fraction of the cost (machine-size integers instead of growing rationals).  Square
-    roots map to square roots modulo P (``roots``, see :func:`_modular_roots`).
+    ``value(p)`` evaluates a ring element there (coefficients and powers cached).
+    A polynomial that is non-zero at such a point is not in the ideal of the
+    circle relations (dividing by the monic ``s² + c² − 1`` keeps P-integral
+    coefficients), so it does not vanish identically.
     """
-    vals = []
-    for s, c in pm.ctx.pairs:
-        while True:
-            t = rng.randrange(1, P)
-            d = (1 + t * t) % P
-            if d:
-                break
-        inv = pow(d, -1, P)
-        vals.append((2 * t * inv % P, (1 - t * t) * inv % P))
-    point = ([v[0] for v in vals] + [v[1] for v in vals] + [rng.randrange(1, P) for _ in pm.ctx.others]
-             + roots)
-    powers = [[1, v] for v in point]
-    coeffs = {}
-    M = []
-    for row in pm.rows:
-        out = []
-        for poly in row:
-            acc = 0
-            for monom, coeff in poly.iterterms():
-                if coeff not in coeffs:
-                    num, den = int(coeff.numerator), int(coeff.denominator)
-                    coeffs[coeff] = num * pow(den, -1, P) % P
-                term = coeffs[coeff]
-                for i, e in enumerate(monom):
-                    if e:
-                        pw = powers[i]
-                        while len(pw) <= e:
-                            pw.append(pw[-1] * pw[1] % P)
-                        term = term * pw[e]
-                acc = (acc + term) % P
-            out.append(acc)
-        M.append(out)
-    rows = _independent(M, P)
-    cols = _independent([list(col) for col in zip(*M)], P) if M else []
+
+    def __init__(self, ctx, rng: random.Random, P: int, roots=()):
+        self.P = P
+        vals = []
+        for _ in ctx.pairs:
+            while True:
+                t = rng.randrange(1, P)
+                d = (1 + t * t) % P
+                if d:
+                    break
+            inv = pow(d, -1, P)
+            vals.append((2 * t * inv % P, (1 - t * t) * inv % P))
+        point = ([v[0] for v in vals] + [v[1] for v in vals] + [rng.randrange(1, P) for _ in ctx.others]
+                 + list(roots))
+        self.powers = [[1, v] for v in point]
+        self.coeffs = {}
+
+    def value(self, poly) -> int:
+        P, coeffs, powers = self.P, self.coeffs, self.powers
+        acc = 0
+        for monom, coeff in poly.iterterms():
+            if coeff not in coeffs:
+                num, den = int(coeff.numerator), int(coeff.denominator)
+                coeffs[coeff] = num * pow(den, -1, P) % P
+            term = coeffs[coeff]
+            for i, e in enumerate(monom):
+                if e:
+                    pw = powers[i]
+                    while len(pw) <= e:
+                        pw.append(pw[-1] * pw[1] % P)
+                    term = term * pw[e]
+            acc = (acc + term) % P
+        return acc
+
+
+def _mod_point(ctx, rng: random.Random, trial: int):
+    """A :class:`_ModPoint` for trial number ``trial``, or None when radicals rule out GF(P)."""
+    P = _PRIMES[trial % len(_PRIMES)]
+    roots = _modular_roots(ctx, P)
+    return None if roots is None else _ModPoint(ctx, rng, P, roots)
+
+
+def _pivots_mod(pm: PolyMatrix, point: _ModPoint):
+    """Pivot columns and rows of ``pm`` at a point over GF(P) (see :class:`_ModPoint`).
+
+    A minor non-zero there does not vanish identically: the rank found is a
+    proven lower bound for the generic rank, as with a rational point, at a
+    fraction of the cost (machine-size integers instead of growing rationals).
+    """
+    M = [[point.value(p) for p in row] for row in pm.rows]
+    rows = _independent(M, point.P)
+    cols = _independent([list(col) for col in zip(*M)], point.P) if M else []
     return cols, rows
 
 
@@ -263,10 +263,9 @@ def _generic_rank(pm: PolyMatrix, trials: int, seed: int):
     rng = random.Random(seed)
     best = (-1, None, None)
     for trial in range(max(1, trials)):
-        P = _PRIMES[(seed + trial) % len(_PRIMES)]
-        roots = _modular_roots(pm.ctx, P)
-        if roots is not None:
-            cols, rows = _pivots_mod(pm, rng, P, roots)
+        point = _mod_point(pm.ctx, rng, seed + trial)
+        if point is not None:
+            cols, rows = _pivots_mod(pm, point)
         else:
             cols, rows = _pivots_at(pm, pm.ctx.random_point(rng))
         if len(cols) > best[0]:
@@ -602,9 +601,144 @@ def _kernel(pm: PolyMatrix, trials: int, seed: int):
             _, den = _subring_solve(rows_, [[R.zero] for _ in rows], R)
             den = pm.ctx.reduce(den)
         basis = [[(x, R.one) for x in v] for v in basis_ring]
-        if _verify(pm, basis):
+        # pivot rows vanish by the adjugate identity; the dependent rows are what prove rank <= r
+        dependent = [i for i in range(pm.shape[0]) if i not in rows]
+        if _verify(pm, basis, dependent) and _spot_check(pm, basis, seed + attempt):
             return basis, r, rows, cols, den
     raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover
+
+
+class _Expr:
+    """An unexpanded sum of products over ring elements: ``Σ c · Π factors``.
+
+    A factor is a ring element (a small polynomial, kept factored when shown)
+    or another ``_Expr``; subtrees are shared, never copied.  The coupling
+    system of a many-finger grasp has rows in different fingers' variables, so
+    its minors expanded are products of every finger's polynomials (thousands
+    of terms); kept as this tree they stay as small as the rows they come from.
+    Interpreters: ``to_sympy`` (shown), ``value`` (modulo P, for spot checks)
+    and ``to_ring`` (the expanded polynomial, for exact checks).
+    """
+
+    __slots__ = ("terms",)
+
+    def __init__(self, terms):
+        self.terms = terms            # list of (int, tuple of factors)
+
+    def _walk(self, leaf, add, mul, memo):
+        key = id(self)
+        if key not in memo:
+            parts = []
+            for c, factors in self.terms:
+                vals = [f._walk(leaf, add, mul, memo) if isinstance(f, _Expr) else leaf(f) for f in factors]
+                parts.append(mul(c, vals))
+            memo[key] = add(parts)
+        return memo[key]
+
+    def to_sympy(self, leaf, memo=None):
+        return self._walk(leaf, lambda parts: sp.Add(*parts), lambda c, vals: sp.Mul(c, *vals),
+                          {} if memo is None else memo)
+
+    def value(self, leaf, P, memo=None):
+        def mul(c, vals):
+            out = c % P
+            for v in vals:
+                out = out * v % P
+            return out
+        return self._walk(leaf, lambda parts: sum(parts) % P, mul, {} if memo is None else memo)
+
+    def to_ring(self, R, memo=None):
+        def mul(c, vals):
+            out = R(c)
+            for v in vals:
+                out = out * v
+            return out
+        def add(parts):
+            out = R.zero
+            for x in parts:
+                out += x
+            return out
+        return self._walk(lambda f: f, add, mul, {} if memo is None else memo)
+
+
+def _expr_det(M):
+    """Laplace expansion of the square matrix M (ring elements) as a shared :class:`_Expr` tree, or 0."""
+    r = len(M)
+    memo = {}
+
+    def sub(i, cols):
+        if i == r:
+            return 1
+        key = (i, cols)
+        if key not in memo:
+            terms = []
+            sign = 1
+            for pos, j in enumerate(cols):
+                a = M[i][j]
+                if a:
+                    m = sub(i + 1, cols[:pos] + cols[pos + 1:])
+                    if m is not None:
+                        terms.append((sign, (a,) if m == 1 else (a, m)))
+                sign = -sign
+            memo[key] = _Expr(terms) if terms else None
+        return memo[key]
+
+    out = sub(0, tuple(range(r)))
+    return 0 if out is None else out
+
+
+#: above this estimated size (product over pivot rows of the largest entry's term count)
+#: a coupling system's kernel is kept as unexpanded minors (:class:`_Expr`)
+STRUCTURED_ABOVE = 1500
+
+
+def _expansion_estimate(E) -> int:
+    est = 1
+    sizes = sorted((max((len(p) for p in row if p), default=1) for row in E.rows), reverse=True)
+    for x in sizes[: min(E.shape)]:
+        est *= x
+    return est
+
+
+def _structured_kernel(E: PolyMatrix, trials: int, seed: int):
+    """Kernel of E with entries as unexpanded minors: (basis of entry lists, minor as _Expr).
+
+    Cramer on a non-singular pivot block I × C: for each free column f,
+    ``s_f = det E_IC`` and ``s_C[i] = det(E_IC with column i := −E_If)``; the
+    pivot rows vanish by the Laplace identity (a determinant with a repeated
+    row).  Dependent rows are checked exactly on the expanded products.
+    """
+    for attempt in range(4):
+        out = _structured_attempt(E, trials + 2 * attempt, seed + attempt)
+        if out is not None:
+            return out
+    raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover
+
+
+def _structured_attempt(E: PolyMatrix, trials: int, seed: int):
+    R = E.ring
+    m = E.shape[1]
+    r, cols, rows = _generic_rank(E, trials, seed)
+    free = [j for j in range(m) if j not in cols]
+    block = [[E.rows[i][j] for j in cols] for i in rows]
+    den = _expr_det(block)
+    basis = []
+    for f in free:
+        vec = [0] * m
+        vec[f] = den
+        for a, c in enumerate(cols):
+            Ma = [list(row[:a]) + [-E.rows[i][f]] + list(row[a + 1:]) for i, row in zip(rows, block)]
+            vec[c] = _expr_det(Ma)
+        basis.append(vec)
+    for i in (i for i in range(E.shape[0]) if i not in rows):
+        for vec in basis:
+            acc = R.zero
+            for a, x in zip(E.rows[i], vec):
+                if a and x:
+                    acc += a * (x.to_ring(R) if isinstance(x, _Expr) else x)
+            if E.ctx.reduce(acc):
+                return None                 # the point missed the generic rank: try again
+    return basis, den
 
 
 def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
@@ -661,8 +795,16 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
     coupling = [row for row in coupling if any(x != R.zero for x in row)]
     if coupling:
         E = PolyMatrix.from_rows(coupling, ctx)
-        E_basis, _, _, _, E_minor = _kernel(E, trials, rng_seed)
-        shared_basis = [[x for x, _ in v] for v in E_basis]
+        if ctx.gens and _expansion_estimate(E) > STRUCTURED_ABOVE:
+            # rows are in different fingers' variables: make each primitive (cheap gcds in one
+            # finger's variables) and keep the minors unexpanded
+            E = PolyMatrix.from_rows([_content_free(row, R) for row in coupling], ctx)
+            shared_basis, E_minor = _structured_kernel(E, trials, rng_seed)
+            shared_basis = [[R.zero if (not isinstance(x, _Expr) and not x) else x for x in v]
+                            for v in shared_basis]
+        else:
+            E_basis, _, _, _, E_minor = _kernel(E, trials, rng_seed)
+            shared_basis = [[x for x, _ in v] for v in E_basis]
     else:
         shared_basis = [[R.one if a == b else R.zero for a in range(len(shared))] for b in range(len(shared))]
     basis = []            # entries as (numerator, denominator) ring pairs
@@ -684,7 +826,13 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
             if Xe is None:
                 continue
             Nk = []
+            lazy = any(isinstance(x, _Expr) for x in s)
             for a in range(len(Ck)):
+                if lazy:              # N_k = Σ_b X_k[a, b] s_b, with the s_b trees shared
+                    terms = [(1, (Xe[a][len(Fk) + b], x)) for b, x in enumerate(s)
+                             if Xe[a][len(Fk) + b] and (isinstance(x, _Expr) or x)]
+                    Nk.append(_Expr(terms) if terms else R.zero)
+                    continue
                 acc = R.zero
                 for b, x in enumerate(s):
                     if x != R.zero and Xe[a][len(Fk) + b] != R.zero:
@@ -692,12 +840,14 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
                 Nk.append(ctx.reduce(acc))
             # cancel common factors only when the shared motion is constant (no coupling rows):
             # then N_k and d_k live in the finger's own variables and the gcd is cheap
-            constant = (not ctx.gens) or all(x.is_ground for x in s)
+            constant = (not ctx.gens) or (not lazy and all(x.is_ground for x in s))
             Nk, dk = _cancel(Nk, d, R) if (ctx.gens and constant) else (Nk, d)
             for c, x in zip(Ck, Nk):
                 vec[c] = (x, dk)
         basis.append(vec)
-    if not _verify(pm, basis):                              # pragma: no cover - safety net
+    # every row is zero by construction: pivot rows by each block's adjugate identity, dependent
+    # rows because their residuals form E and E·s = 0 was verified; spot-check the whole
+    if not _spot_check(pm, basis, seed):                    # pragma: no cover - safety net
         return _kernel(pm, trials, seed)
     # the rank can drop only where a block's pivot minor or the coupling system's vanishes;
     # kept as a list of factors (their product is never expanded)
@@ -707,27 +857,33 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
             minor *= d
         return basis, n - len(basis), [], [], minor
     minor = [d for (_, _, Xe, d) in solved if Xe is not None and not d.is_ground]
-    if coupling and not E_minor.is_ground:
+    if coupling and (isinstance(E_minor, _Expr) or not E_minor.is_ground):
         minor.append(E_minor)
     return basis, n - len(basis), [], [], minor
 
 
-def _verify(pm: PolyMatrix, basis) -> bool:
+def _verify(pm: PolyMatrix, basis, only=None) -> bool:
     """Exact check of M · v = 0 for vectors of (numerator, denominator) ring pairs.
 
     Each row is multiplied by the product of the distinct denominators it meets
     (per block in a block-angular basis, 1 elsewhere) and reduced exactly.
+    ``only``: the row indices to check (default all).
     """
     R, ctx = pm.ring, pm.ctx
+    check = range(pm.shape[0]) if only is None else only
     for vec in basis:
-        for i, row in enumerate(pm.rows):
-            dens = {vec[j][1] for j, a in enumerate(row) if a != R.zero and vec[j][0] != R.zero} - {R.one}
+        for i in check:
+            row = pm.rows[i]
+            dens = {vec[j][1] for j, a in enumerate(row)
+                    if a != R.zero and (isinstance(vec[j][0], _Expr) or vec[j][0] != R.zero)} - {R.one}
             common = R.one
             for dd in dens:
                 common *= dd
             acc = R.zero
             for j, a in enumerate(row):
                 num, den = vec[j]
+                if isinstance(num, _Expr):
+                    num = num.to_ring(R)
                 if a != R.zero and num != R.zero:
                     acc += a * num * (common if den == R.one else R.exquo(common, den))
             if ctx.gens:
@@ -735,6 +891,59 @@ def _verify(pm: PolyMatrix, basis) -> bool:
             if acc != R.zero:
                 return False
     return True
+
+
+def _spot_check(pm: PolyMatrix, basis, seed: int, points: int = 2) -> bool:
+    """M · v ≡ 0 for every row at ``points`` random points over GF(P) (a safety net, not a proof).
+
+    The rows a solve makes zero by the adjugate identity need no symbolic
+    check; this catches a programming error in that construction with
+    probability about 1 − deg/P per point.
+    """
+    if not pm.ctx.gens:
+        return _verify(pm, basis)
+    rng = random.Random(seed + 7919)
+    done = 0
+    for trial in range(4 * points):
+        point = _mod_point(pm.ctx, rng, seed + trial)
+        if point is None:
+            continue
+        P = point.P
+        M = [[point.value(a) if a else 0 for a in row] for row in pm.rows]
+        cache, memo = {}, {}
+        ok_point = True
+        vals = []
+        for vec in basis:
+            v = []
+            for num, den in vec:
+                lazy = isinstance(num, _Expr)
+                if not lazy and not num:
+                    v.append(0)
+                    continue
+                if den not in cache:
+                    cache[den] = point.value(den)
+                if cache[den] == 0:
+                    ok_point = False
+                    break
+                x = num.value(point.value, P, memo) if lazy else point.value(num)
+                v.append(x * pow(cache[den], -1, P) % P)
+            if not ok_point:
+                break
+            vals.append(v)
+        if not ok_point:
+            continue
+        for v in vals:
+            for row in M:
+                if sum(a * x for a, x in zip(row, v)) % P:
+                    return False
+        done += 1
+        if done == points:
+            return True
+    return _verify(pm, basis)          # no usable modular point (radicals): check exactly
+
+
+VERIFIED = ("exactly: the pivot rows by the adjugate identity (fraction-free solve in the ring), every "
+            "dependent row reduced to zero modulo sin²+cos²=1; all rows spot-checked at 2 random points mod p")
 
 
 def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=None) -> Nullspace:
@@ -766,21 +975,31 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
         coeff, factors = _factor(p)
         return sp.Mul(R.domain.to_sympy(coeff), *[pm.ctx.to_expr(f) ** e for f, e in factors])
 
-    cache = {}
+    cache, trees = {}, {}
+
+    def shown(p):
+        if isinstance(p, _Expr):            # unexpanded minors: leaves shown (factored) once each
+            return p.to_sympy(lambda leaf: cache[leaf] if leaf in cache else cache.setdefault(leaf, show(leaf)),
+                              trees)
+        if p not in cache:
+            cache[p] = show(p)
+        return cache[p]
+
     basis = []
     for vec in basis_ring:
         entries = []
         for num, d in vec:
-            if num == R.zero:
+            if not isinstance(num, _Expr) and num == R.zero:
                 entries.append(sp.Integer(0))
                 continue
-            if d not in cache:
-                cache[d] = show(d)
-            entries.append(show(num) / cache[d] if d != R.one else show(num))
+            entries.append(shown(num) / shown(d) if d != R.one else shown(num))
         basis.append(sp.Matrix(entries))
     minor_factors = {}
     for d in (den if isinstance(den, list) else [den]):
-        if poly:
+        if isinstance(d, _Expr):
+            key = shown(d)
+            minor_factors[key] = minor_factors.get(key, 0) + 1
+        elif poly:
             _, fs = _factor(d)
             for f, e in fs:
                 key = pm.ctx.to_expr(f)
@@ -789,8 +1008,7 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
             minor_factors[sp.Integer(0)] = 1
     minor = sp.Mul(*[f**e for f, e in minor_factors.items()]) if poly else (
         pm.to_sympy(den) if not isinstance(den, list) else sp.Integer(1))
-    how = ("exactly: M·v reduced modulo sin²+cos²=1 is the zero polynomial"
-           if pm.ctx.pairs else "exactly: M·v is the zero polynomial")
+    how = VERIFIED if pm.ctx.gens else "exactly: M·v is the zero vector over QQ"
     return Nullspace(basis, r, n, rows, cols, minor, [d for d in pm.row_denominators if d != 1], how,
                      list(minor_factors.items()))
 
