@@ -6,7 +6,11 @@ For each case, in a fresh subprocess (own timer, own peak memory):
   naive  — sympy ``A.nullspace(simplify=True)`` on A = [J −G^T] (capped; reported "> cap")
   ours   — ``world_constraints`` + ``nullspace(blocks=...)`` (verified exactly), and ``rank`` alone
 and for ours: basis size (count_ops of the factored basis), SVD agreement at random configurations,
-and the time to evaluate the compiled basis at one configuration vs a numpy SVD nullspace.
+and the time to evaluate the compiled basis vs a numpy SVD nullspace, in µs per configuration:
+at one configuration ("1 eval" vs "1 svd") and over N = 20000 configurations at once
+("N eval": ``compile_batch`` on arrays, vs "N svd": numpy's batched SVD of the stacked A).
+"MB" is the peak resident memory of building the grasp and analysing it (the compiled
+evaluations and this script's own count_ops/cse come after; "peak_mb_all" in the JSON).
 Ratios are naive / ours.  Nothing here is asserted: this is a measurement.
 """
 from __future__ import annotations
@@ -41,6 +45,34 @@ def build(name):
                 contacts.append(Contact(c, (sp.cos(phi[j]), sp.sin(phi[j])), "HF", on=(k, link)))
         return Grasp(Hand(fingers), contacts, p=sp.symbols("p_x p_y", real=True))
 
+    def spatial_fingers(n_fingers, n_joints, model, symbolic_lengths):
+        # fingers spaced evenly around a sphere on the palm: joint 1 abduction, the others flex;
+        # every joint angle symbolic, the contact at the symbolic fingertip with the nominal
+        # inward normal.  With symbolic_lengths, every link length, the base radius and the
+        # object position are symbols too.
+        from graspsym.spatial import transform
+        pi = sp.pi
+        radius = sp.Symbol("b", positive=True) if symbolic_lengths else 2
+        p = sp.symbols("p_x p_y p_z", real=True) if symbolic_lengths else (0, 0, 1)
+        # base directions with rational cosines and sines (3-4-5 triangles): exact without
+        # nested radicals such as cos(2π/5)
+        half = sp.Rational(1, 2)
+        dirs = {3: [(1, 0), (-half, sp.sqrt(3) / 2), (-half, -sp.sqrt(3) / 2)],
+                5: [(1, 0), (sp.Rational(3, 5), sp.Rational(4, 5)), (-sp.Rational(3, 5), sp.Rational(4, 5)),
+                    (-1, 0), (0, -1)]}[n_fingers]
+        fingers, contacts = [], []
+        for k in range(n_fingers):
+            cb, sb = dirs[k]
+            rot = sp.Matrix([[-cb, sb, 0], [-sb, -cb, 0], [0, 0, 1]])       # rot_z(beta + pi)
+            base = transform(rot, (radius * cb, radius * sb, 0))
+            th = sp.symbols(f"theta{k + 1}_1:{n_joints + 1}", real=True)
+            ls = sp.symbols(f"a{k + 1}_2:{n_joints + 1}", positive=True) if symbolic_lengths else [1] * (n_joints - 1)
+            dh = [(th[0], 0, 0, pi / 2)] + [(th[j], 0, ls[j - 1], 0) for j in range(1, n_joints)]
+            f = Finger(dh, base=base)
+            fingers.append(f)
+            contacts.append(Contact(f.tip(), (-cb, -sb, 0), model, on=(k, n_joints)))
+        return Grasp(Hand(fingers), contacts, p=p)
+
     cases = {
         "planar 2x2R": lambda: planar_fingers(2, 2, 1, False),
         "planar 2x2R, lengths symbolic": lambda: models.two_finger_disk("HF", symbolic=True),
@@ -49,12 +81,16 @@ def build(name):
         "spatial 3x3R HF": lambda: models.fingers_on_sphere(3, "HF", symbolic=True),
         "spatial 3x3R SF": lambda: models.fingers_on_sphere(3, "SF", symbolic=True),
         "spatial 3x3R mixed": lambda: models.fingers_on_sphere(3, ["HF", "SF", "PwoF"], symbolic=True),
+        "spatial 3x3R HF, lengths symbolic": lambda: spatial_fingers(3, 3, "HF", True),
+        "spatial 3x3R SF, lengths symbolic": lambda: spatial_fingers(3, 3, "SF", True),
+        "spatial 5x4R SF": lambda: spatial_fingers(5, 4, "SF", False),
     }
     return cases[name]()
 
 
 CASES = ["planar 2x2R", "planar 2x2R, lengths symbolic", "planar 3x3R", "planar 3x3R, 6 contacts",
-         "spatial 3x3R HF", "spatial 3x3R SF", "spatial 3x3R mixed"]
+         "spatial 3x3R HF", "spatial 3x3R SF", "spatial 3x3R mixed", "spatial 3x3R HF, lengths symbolic",
+         "spatial 3x3R SF, lengths symbolic", "spatial 5x4R SF"]
 
 
 def _naive(name, q):
@@ -71,7 +107,7 @@ def _ours(name, q):
     import sympy as sp
     from graspsym.analysis import world_constraints
     from graspsym.linalg import nullspace, rank
-    from graspsym.numeric import compile_matrix, random_configuration, svd_crosscheck
+    from graspsym.numeric import compile_batch, compile_matrix, random_configuration, svd_crosscheck
     g = build(name)
     t = time.perf_counter()
     Aw, blocks = world_constraints(g)
@@ -80,6 +116,7 @@ def _ours(name, q):
     t = time.perf_counter()
     r = rank(Aw)
     rank_seconds = time.perf_counter() - t
+    analysis_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024     # peak so far: build + analysis
     check = svd_crosscheck(g.A, ns, samples=5)
     B = ns.matrix()
     syms = sorted(g.A.free_symbols | B.free_symbols, key=str)
@@ -97,12 +134,30 @@ def _ours(name, q):
         _, s, vt = np.linalg.svd(An)
         vt[len(s[s > 1e-9 * s[0]]):]
     svd_us = (time.perf_counter() - t) / reps * 1e6
-    cse_ops = sum(sp.count_ops(e) for e in sp.cse(list(B))[0]) + sum(sp.count_ops(e) for e in sp.cse(list(B))[1])
+    # many configurations at once: the closed form compiled for arrays vs numpy's batched SVD
+    N = 20000
+    fBb, _ = compile_batch(B, syms)
+    fAb, _ = compile_batch(g.A, syms)
+    V = np.array([[random_configuration(syms, 100 + k)[s] for s in syms] for k in range(200)])
+    V = np.tile(V, (N // 200, 1))
+    fBb(V[:10])
+    t = time.perf_counter()
+    Bb = fBb(V)
+    batch_us = (time.perf_counter() - t) / N * 1e6
+    Ab = fAb(V)
+    t = time.perf_counter()
+    _, sb, vtb = np.linalg.svd(Ab)
+    batch_svd_us = (time.perf_counter() - t) / N * 1e6
+    batch_resid = float(np.max(np.linalg.norm(Ab @ Bb, axis=(1, 2))
+                               / (np.linalg.norm(Ab, axis=(1, 2)) * np.linalg.norm(Bb, axis=(1, 2)))))
+    reduced, exprs = sp.cse(list(B))
+    cse_ops = sum(sp.count_ops(e) for _, e in reduced) + sum(sp.count_ops(e) for e in exprs)
     q.put({"seconds": seconds, "rank_seconds": rank_seconds, "rank": r, "nullity": ns.nullity,
            "ops": int(sum(sp.count_ops(v) for v in ns.basis)), "cse_ops": int(cse_ops),
            "residual": check["max_residual"], "svd_agrees": check["nullity_agrees"],
-           "eval_us": eval_us, "svd_us": svd_us, "shape": list(g.A.shape),
-           "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
+           "eval_us": eval_us, "svd_us": svd_us, "batch_us": batch_us, "batch_svd_us": batch_svd_us,
+           "batch_residual": batch_resid, "shape": list(g.A.shape),
+           "peak_mb": analysis_mb, "peak_mb_all": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
 
 
 def run(target, name, cap):
@@ -125,7 +180,8 @@ def main(argv=None):
     args = ap.parse_args(argv)
     names = args.only or CASES
     rows = []
-    head = f"{'case':<30} {'A':>7} {'naive s':>9} {'ours s':>8} {'ratio':>8} {'rank s':>7} {'ops ours/naive':>15} {'cse':>6} {'resid':>8} {'eval µs':>8} {'svd µs':>7} {'MB':>5}"
+    head = (f"{'case':<34} {'A':>6} {'naive s':>8} {'ours s':>7} {'ratio':>7} {'rank s':>6} {'ops ours/naive':>15} "
+            f"{'cse':>5} {'resid':>7} {'1 eval':>7} {'1 svd':>6} {'N eval':>7} {'N svd':>6} {'MB':>4}")
     print(head)
     print("-" * len(head))
     for name in names:
@@ -137,11 +193,12 @@ def main(argv=None):
         if ours and "seconds" in ours:
             ratio = f"{naive['seconds'] / ours['seconds']:.0f}x" if naive and "seconds" in naive else f"> {args.cap / ours['seconds']:.0f}x"
             ops = f"{ours['ops']}/{naive['ops'] if naive and 'ops' in naive else '-'}"
-            print(f"{name:<30} {'x'.join(map(str, ours['shape'])):>7} {n_s:>9} {ours['seconds']:>8.2f} {ratio:>8} "
-                  f"{ours['rank_seconds']:>7.2f} {ops:>15} {ours['cse_ops']:>6} {ours['residual']:>8.1e} "
-                  f"{ours['eval_us']:>8.1f} {ours['svd_us']:>7.1f} {ours['peak_mb']:>5.0f}", flush=True)
+            print(f"{name:<34} {'x'.join(map(str, ours['shape'])):>6} {n_s:>8} {ours['seconds']:>7.2f} {ratio:>7} "
+                  f"{ours['rank_seconds']:>6.2f} {ops:>15} {ours['cse_ops']:>5} {max(ours['residual'], ours['batch_residual']):>7.1e} "
+                  f"{ours['eval_us']:>7.1f} {ours['svd_us']:>6.1f} {ours['batch_us']:>7.2f} {ours['batch_svd_us']:>6.2f} "
+                  f"{ours['peak_mb']:>4.0f}", flush=True)
         else:
-            print(f"{name:<30} {'':>7} {n_s:>9} {'> ' + str(int(args.ours_cap)):>8}  (graspsym did not finish within its cap)", flush=True)
+            print(f"{name:<34} {'':>6} {n_s:>8} {'> ' + str(int(args.ours_cap)):>7}  (graspsym did not finish within its cap)", flush=True)
     out = Path(__file__).parent / "results"
     out.mkdir(exist_ok=True)
     (out / "latest.json").write_text(json.dumps(rows, indent=1, default=str))

@@ -76,9 +76,17 @@ class PolyMatrix:
             lcm = sp.lcm_list(dens) if any(d != 1 for d in dens) else sp.Integer(1)
             self.row_denominators.append(lcm)
             row = []
-            for num, den in zip(nums, dens):
+            for j, (num, den) in enumerate(zip(nums, dens)):
                 factor = sp.cancel(lcm / den) if lcm != 1 else 1
-                row.append(self.ctx.reduce(R.from_sympy(num * factor if factor != 1 else num)))
+                try:
+                    p = R.from_sympy(num * factor if factor != 1 else num)
+                except (sp.CoercionFailed, ValueError, sp.polys.polyerrors.GeneratorsError) as exc:
+                    raise ValueError(
+                        f"M[{i}, {j}]: expected a polynomial (or ratio of polynomials) in sin/cos of the "
+                        "symbols, the symbols and square roots of integers, which graspsym handles "
+                        f"exactly; got {M[i, j]}. Nested radicals such as cos(2*pi/5) are not supported: "
+                        "use geometry with rational sines and cosines (e.g. 3/5, 4/5) or a symbol") from exc
+                row.append(self.ctx.reduce(p))
             rows.append(row)
         self.rows = rows
 

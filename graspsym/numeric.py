@@ -17,7 +17,7 @@ import sympy as sp
 
 from .linalg import numeric_rank
 
-__all__ = ["compile_matrix", "random_configuration", "svd_crosscheck"]
+__all__ = ["compile_matrix", "compile_batch", "random_configuration", "svd_crosscheck"]
 
 
 def compile_matrix(M, symbols=None):
@@ -29,6 +29,48 @@ def compile_matrix(M, symbols=None):
     M = sp.Matrix(M)
     syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
     f = sp.lambdify(syms, M, modules="numpy", cse=True)
+    return f, syms
+
+
+def compile_batch(M, symbols=None, chunk: int = 2048):
+    """``(f, symbols)``: f(values) → array (N, rows, cols) of M at N configurations at once.
+
+    ``values`` has shape (N, len(symbols)), one configuration per row.  The
+    non-zero entries are compiled together with common subexpressions shared
+    (``lambdify(..., cse=True)``) and evaluated on whole columns of
+    configurations, so the interpreter's cost per operation is paid once per
+    batch, not once per configuration.  Configurations are processed ``chunk``
+    at a time, which bounds the memory of the intermediate arrays.
+
+    >>> import sympy as sp
+    >>> q = sp.Symbol('q')
+    >>> f, syms = compile_batch(sp.Matrix([[sp.cos(q), 0], [sp.sin(q), 1]]))
+    >>> f([[0.0], [sp.pi.evalf() / 2]]).round(12).tolist()
+    [[[1.0, 0.0], [0.0, 1.0]], [[0.0, 0.0], [1.0, 1.0]]]
+    """
+    M = sp.Matrix(M)
+    syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
+    where = [(i, j) for i in range(M.rows) for j in range(M.cols) if M[i, j] != 0]
+    g = sp.lambdify(syms, [M[i, j] for i, j in where], modules="numpy", cse=True)
+    rows_idx = np.array([i for i, _ in where], dtype=int)
+    cols_idx = np.array([j for _, j in where], dtype=int)
+    shape = M.shape
+
+    def f(values):
+        V = np.asarray(values, dtype=float)
+        if V.ndim != 2 or V.shape[1] != len(syms):
+            raise ValueError(f"values: expected an array of shape (N, {len(syms)}) (one configuration per "
+                             f"row, symbols {syms}); got shape {V.shape}")
+        out = np.zeros((V.shape[0],) + shape)
+        if where:
+            # in chunks: every shared subexpression is an array alive until the call returns
+            for a in range(0, V.shape[0], chunk):
+                part = V[a:a + chunk]
+                vals = g(*part.T)
+                out[a:a + chunk, rows_idx, cols_idx] = np.stack(
+                    [np.broadcast_to(np.asarray(v, dtype=float), part.shape[:1]) for v in vals], axis=1)
+        return out
+
     return f, syms
 
 
