@@ -7,7 +7,7 @@ For each case, in a fresh subprocess (own timer, own peak memory):
   ours   — ``world_constraints`` + ``nullspace(blocks=...)`` (verified exactly), and ``rank`` alone
 and for ours: basis size (count_ops of the factored basis), SVD agreement at random configurations,
 and the time to evaluate the compiled basis vs a numpy SVD nullspace, in µs per configuration:
-at one configuration ("1 eval" vs "1 svd") and over N = 20000 configurations at once
+at one configuration ("1 eval": ``compile_matrix(backend="math")``, vs "1 svd") and over N = 20000 configurations at once
 ("N eval": ``compile_batch`` on arrays, vs "N svd": numpy's batched SVD of the stacked A).
 "MB" is the peak resident memory of building the grasp and analysing it (the compiled
 evaluations and this script's own count_ops/cse come after; "peak_mb_all" in the JSON).
@@ -120,7 +120,7 @@ def _ours(name, q):
     check = svd_crosscheck(g.A, ns, samples=5)
     B = ns.matrix()
     syms = sorted(g.A.free_symbols | B.free_symbols, key=str)
-    fB, _ = compile_matrix(B, syms)
+    fB, _ = compile_matrix(B, syms, backend="math")     # one configuration of floats at a time
     fA, _ = compile_matrix(g.A, syms)
     vals = [random_configuration(syms, 3)[s] for s in syms]
     reps = 2000

@@ -3,15 +3,26 @@
 SymPy's ``Matrix.rank``/``nullspace`` decide pivots with heuristic zero tests
 and can take ``sin(q)**2 + cos(q)**2 - 1`` for a pivot.  Here every entry is
 mapped into an explicit polynomial ring (``s = sin q``, ``c = cos q`` as
-variables, algebraic constants in their number field, see :mod:`graspsym.exact`)
+variables, square roots of primes as variables, see :mod:`graspsym.exact`)
 and:
 
-* the rank is read at exact rational points on the trigonometric circle
-  (``s, c = 2t/(1+t²), (1−t²)/(1+t²)``): a non-vanishing minor there proves
-  the generic rank from below;
-* the nullspace is solved fraction-free on the pivot block, reduced modulo
-  ``s² + c² − 1`` and verified exactly (``M · basis`` reduces to zero), which
-  proves the rank from above.
+* the rank is read at random points of the circles ``s, c = 2t/(1+t²),
+  (1−t²)/(1+t²)`` over GF(P), P a 61-bit prime (an exact rational point when
+  a radicand is not a square mod P): a non-vanishing minor there is not in the
+  ideal of the circle relations, which proves the generic rank from below;
+* the nullspace is solved fraction-free on the pivot block (Cramer for small
+  blocks, elimination in the subring of the variables used otherwise),
+  reduced modulo ``s² + c² − 1`` and verified: the pivot rows vanish by the
+  adjugate identity, every dependent row is reduced exactly to zero (this
+  proves the rank from above), and all rows are spot-checked modulo P;
+* for a block-angular matrix (a grasp, finger by finger: ``blocks=``) each
+  block is solved on its own and the leftover rows form a small coupling
+  system on the shared columns (the object twist).  When its rows belong to
+  different fingers, its minors are kept unexpanded as sums of products of
+  the rows' small polynomials (``_Expr``), which is what keeps a three-finger
+  soft-contact grasp at a fraction of a second instead of minutes;
+* entries are shown factored: after reduction every ``s`` has degree ≤ 1, so
+  ``p = a·x + b`` splits off ``p / gcd(a, b)`` irreducibly with one gcd.
 
 The symbols of a matrix are treated as independent (joint angles, lengths);
 the generic rank holds away from the singular set that ``nullspace`` reports.

@@ -20,15 +20,33 @@ from .linalg import numeric_rank
 __all__ = ["compile_matrix", "compile_batch", "random_configuration", "svd_crosscheck"]
 
 
-def compile_matrix(M, symbols=None):
-    """``(f, symbols)``: f(*values) → numpy array of M, compiled with ``lambdify`` (numpy).
+def compile_matrix(M, symbols=None, backend: str = "numpy"):
+    """``(f, symbols)``: f(*values) → numpy array of M, compiled with ``lambdify``.
 
-    ``symbols`` defaults to M's free symbols sorted by name.  Evaluating over many
-    configurations: pass arrays (broadcasting) or call in a loop.
+    ``symbols`` defaults to M's free symbols sorted by name.  ``backend="numpy"``
+    accepts arrays (broadcasting); ``backend="math"`` is for one configuration
+    of Python floats at a time and is several times faster there (``math.sin``
+    on a float, one flat list, one reshape).  For many configurations at once
+    use :func:`compile_batch`.
+
+    >>> import sympy as sp
+    >>> q = sp.Symbol('q')
+    >>> f, _ = compile_matrix(sp.Matrix([[sp.cos(q), 2]]), backend="math")
+    >>> f(0.0).tolist()
+    [[1.0, 2.0]]
     """
     M = sp.Matrix(M)
     syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
-    f = sp.lambdify(syms, M, modules="numpy", cse=True)
+    if backend == "numpy":
+        return sp.lambdify(syms, M, modules="numpy", cse=True), syms
+    if backend != "math":
+        raise ValueError(f"backend: expected 'numpy' or 'math', got {backend!r}")
+    flat = sp.lambdify(syms, list(M), modules="math", cse=True)
+    shape = M.shape
+
+    def f(*values):
+        return np.array(flat(*values), dtype=float).reshape(shape)
+
     return f, syms
 
 

@@ -141,3 +141,38 @@ def test_mixed_contacts_symbolic():
     assert ns.nullity == g.A.cols - rank(g.A)
     check = svd_crosscheck(g.A, ns, samples=4)
     assert check["max_residual"] <= 1e-12 and check["nullity_agrees"]
+
+
+def test_compile_batch_matches_one_at_a_time():
+    from graspsym.numeric import compile_batch, compile_matrix, random_configuration
+    g = models.two_finger_disk("HF", symbolic=True)
+    Aw, blocks = world_constraints(g)
+    B = nullspace(Aw, blocks=blocks).matrix()
+    syms = sorted(g.A.free_symbols | B.free_symbols, key=str)
+    f1, _ = compile_matrix(B, syms)
+    fb, _ = compile_batch(B, syms, chunk=3)           # several chunks
+    V = np.array([[random_configuration(syms, k)[s] for s in syms] for k in range(7)])
+    batch = fb(V)
+    assert batch.shape == (7,) + B.shape
+    for k in range(7):
+        assert np.allclose(batch[k], np.asarray(f1(*V[k]), dtype=float), rtol=1e-13, atol=1e-13)
+    with pytest.raises(ValueError, match="values: expected an array of shape"):
+        fb(V[:, :-1])
+
+
+def test_nested_radicals_get_a_clear_error():
+    M = sp.Matrix([[sp.cos(2 * sp.pi / 5) * a, sp.sin(2 * sp.pi / 5)], [1, a]])
+    with pytest.raises(ValueError, match=r"M\[0, 1\].*Nested radicals"):
+        nullspace(M)
+
+
+def test_math_backend_equals_numpy_backend():
+    from graspsym.numeric import compile_matrix, random_configuration
+    g = models.fingers_on_sphere(3, "HF", symbolic=True)
+    syms = sorted(g.A.free_symbols, key=str)
+    vals = [random_configuration(syms, 1)[s] for s in syms]
+    fn, _ = compile_matrix(g.A, syms)
+    fm, _ = compile_matrix(g.A, syms, backend="math")
+    assert np.allclose(np.asarray(fn(*vals), dtype=float), fm(*vals), rtol=1e-14, atol=1e-14)
+    with pytest.raises(ValueError, match="backend: expected 'numpy' or 'math', got 'c'"):
+        compile_matrix(g.A, syms, backend="c")
