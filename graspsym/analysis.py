@@ -83,10 +83,12 @@ class GraspAnalysis(Printable):
         A_w, blocks = world_constraints(grasp)
         self.N_A = nullspace(A_w, trials, blocks=blocks)
         nq, nn = grasp.nq, grasp.n_nu
-        self.N_J = _null_or_empty(grasp.J, nq, trials)
+        # J is block-diagonal by finger (rows: that finger's contacts, columns: its joints)
+        fingers = [(rows, cols) for rows, cols in blocks if cols]
+        self.N_J = _null_or_empty(grasp.J, nq, trials, fingers)
         self.N_GT = nullspace(grasp.G.T, trials)
         self.N_G = nullspace(grasp.G, trials)
-        self.N_JT = _null_or_empty(grasp.J.T, grasp.J.rows, trials)
+        self.N_JT = _null_or_empty(grasp.J.T, grasp.J.rows, trials, [(cols, rows) for rows, cols in fingers])
         self.rank_A = self.N_A.rank
         self.rank_G = self.N_G.rank
         self.rank_J = self.N_J.rank
@@ -165,10 +167,10 @@ class GraspAnalysis(Printable):
         return r"\begin{array}{l}" + r" \\[4pt] ".join(parts) + r"\end{array}"
 
 
-def _null_or_empty(M, ncols, trials) -> Nullspace:
+def _null_or_empty(M, ncols, trials, blocks=None) -> Nullspace:
     if M.rows == 0 or M.cols == 0:
         return Nullspace([sp.eye(ncols)[:, k] for k in range(ncols)] if M.rows == 0 else [], 0, ncols, [], [], sp.Integer(1))
-    return nullspace(M, trials)
+    return nullspace(M, trials, blocks=blocks or None)
 
 
 def analyze(grasp: Grasp, trials: int = 3) -> GraspAnalysis:

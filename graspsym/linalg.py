@@ -480,7 +480,16 @@ def _full_factor(p):
     return (sp.QQ(coeff) / den, [(_from_subring(f, idx, P, _qq_coeff), e) for f, e in factors])
 
 
-def _det(M, R):
+class _TooBig(Exception):
+    """An expanded minor passed EXPAND_LIMIT terms: switch to unexpanded minors."""
+
+
+#: an expanded minor with more terms than this is not worth expanding (factoring, showing and
+#: compiling it cost more than keeping it as a sum of products of the entries)
+EXPAND_LIMIT = 400
+
+
+def _det(M, R, limit=None):
     """Determinant by expansion over column subsets (no division; exact in any ring).
 
     Costs about r·2^r products, so it is used for the small pivot blocks of a
@@ -507,6 +516,8 @@ def _det(M, R):
                 if m != R.zero:
                     acc = acc + a * m if sign > 0 else acc - a * m
             sign = -sign
+        if limit is not None and len(acc) > limit:
+            raise _TooBig
         memo[key] = acc
         return acc
 
@@ -516,9 +527,9 @@ def _det(M, R):
 CRAMER_MAX = 7
 
 
-def _cramer_solve(A_rows, B_rows, R):
+def _cramer_solve(A_rows, B_rows, R, limit=None):
     """A X = den B by Cramer's rule: den = det A, X[:, k]_i = det(A with column i := B[:, k])."""
-    den = _det(A_rows, R)
+    den = _det(A_rows, R, limit)
     r = len(A_rows)
     X = [[R.zero] * len(B_rows[0]) for _ in range(r)]
     for k in range(len(B_rows[0])):
@@ -527,13 +538,15 @@ def _cramer_solve(A_rows, B_rows, R):
             continue
         for i in range(r):
             Mi = [list(row[:i]) + [b[a]] + list(row[i + 1:]) for a, row in enumerate(A_rows)]
-            X[i][k] = _det(Mi, R)
+            X[i][k] = _det(Mi, R, limit)
     return X, den
 
 
-def _subring_solve(A_rows, B_rows, R):
+def _subring_solve(A_rows, B_rows, R, limit=None):
     if len(A_rows) <= CRAMER_MAX and hasattr(R, "gens") and getattr(R, "gens", None):
-        return _cramer_solve(A_rows, B_rows, R)
+        return _cramer_solve(A_rows, B_rows, R, limit)
+    if limit is not None:      # a large symbolic pivot block: its minors stay unexpanded
+        raise _TooBig
     return _elimination_solve(A_rows, B_rows, R)
 
 
@@ -542,7 +555,6 @@ def _elimination_solve(A_rows, B_rows, R):
 
     Returns (X as nested lists of elements of R, den in R).
     """
-    from sympy.polys.rings import PolyRing
     if not hasattr(R, "ring") or R.ring is None or not getattr(R, "gens", None):
         A = DomainMatrix(A_rows, (len(A_rows), len(A_rows[0])), R)
         B = DomainMatrix(B_rows, (len(B_rows), len(B_rows[0])), R)
@@ -551,7 +563,6 @@ def _elimination_solve(A_rows, B_rows, R):
     P = R.ring
     S, idx = _subring([p for row in list(A_rows) + list(B_rows) for p in row], P)
     K = S.to_domain()
-    idx = [P.symbols.index(s) for s in syms]
     conv = lambda rows: [[_to_subring(p, idx, S) for p in row] for row in rows]
     A = DomainMatrix(conv(A_rows), (len(A_rows), len(A_rows[0])), K)
     B = DomainMatrix(conv(B_rows), (len(B_rows), len(B_rows[0])), K)
@@ -596,13 +607,29 @@ def _kernel(pm: PolyMatrix, trials: int, seed: int):
     """Ring-level kernel of ``pm``: (basis of (num, den) vectors, rank, pivot rows, pivot cols, pivot minor)."""
     n = pm.shape[1]
     R = pm.ring
+    try:
+        return _expanded_kernel(pm, trials, seed)
+    except _TooBig:
+        # expanded minors would be products of many large entries: keep them as trees
+        vecs, den, r, rows, cols = _structured_kernel(pm, trials, seed)
+        basis = [[(R.zero if (not isinstance(x, _Expr) and not x) else x, R.one) for x in v] for v in vecs]
+        if not _spot_check(pm, basis, seed):                # pragma: no cover - safety net
+            raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")
+        return basis, r, rows, cols, den
+
+
+def _expanded_kernel(pm: PolyMatrix, trials: int, seed: int):
+    """:func:`_kernel` with every minor expanded and reduced; raises _TooBig past EXPAND_LIMIT terms."""
+    n = pm.shape[1]
+    R = pm.ring
+    limit = EXPAND_LIMIT if pm.ctx.gens else None
     for attempt in range(4):
         r, cols, rows = _generic_rank(pm, trials + 2 * attempt, seed + attempt)
         free = [j for j in range(n) if j not in cols]
         basis_ring, den = [], R.one
         if free and r > 0:
             X, den = _subring_solve([[pm.rows[i][j] for j in cols] for i in rows],
-                                    [[-pm.rows[i][j] for j in free] for i in rows], R)
+                                    [[-pm.rows[i][j] for j in free] for i in rows], R, limit)
             den = pm.ctx.reduce(den)
             for k, f in enumerate(free):
                 vec = [R.zero] * n
@@ -617,7 +644,7 @@ def _kernel(pm: PolyMatrix, trials: int, seed: int):
                 basis_ring.append(vec)
         elif r > 0:            # full column rank: the pivot minor is the block's determinant
             rows_ = [[pm.rows[i][j] for j in cols] for i in rows]
-            _, den = _subring_solve(rows_, [[R.zero] for _ in rows], R)
+            _, den = _subring_solve(rows_, [[R.zero] for _ in rows], R, limit)
             den = pm.ctx.reduce(den)
         basis = [[(x, R.one) for x in v] for v in basis_ring]
         # pivot rows vanish by the adjugate identity; the dependent rows are what prove rank <= r
@@ -706,19 +733,6 @@ def _expr_det(M):
     return 0 if out is None else out
 
 
-#: above this estimated size (product over pivot rows of the largest entry's term count)
-#: a coupling system's kernel is kept as unexpanded minors (:class:`_Expr`)
-STRUCTURED_ABOVE = 1500
-
-
-def _expansion_estimate(E) -> int:
-    est = 1
-    sizes = sorted((max((len(p) for p in row if p), default=1) for row in E.rows), reverse=True)
-    for x in sizes[: min(E.shape)]:
-        est *= x
-    return est
-
-
 def _structured_kernel(E: PolyMatrix, trials: int, seed: int):
     """Kernel of E with entries as unexpanded minors: (basis of entry lists, minor as _Expr).
 
@@ -736,6 +750,8 @@ def _structured_kernel(E: PolyMatrix, trials: int, seed: int):
 
 def _structured_attempt(E: PolyMatrix, trials: int, seed: int):
     R = E.ring
+    # each row divided by the gcd of its entries (the kernel is unchanged; the minors shrink)
+    E = PolyMatrix.from_rows([_content_free(row, R) for row in E.rows], E.ctx)
     m = E.shape[1]
     r, cols, rows = _generic_rank(E, trials, seed)
     free = [j for j in range(m) if j not in cols]
@@ -757,7 +773,7 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int):
                     acc += a * (x.to_ring(R) if isinstance(x, _Expr) else x)
             if E.ctx.reduce(acc):
                 return None                 # the point missed the generic rank: try again
-    return basis, den
+    return basis, den, r, rows, cols
 
 
 def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
@@ -813,17 +829,10 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
     coupling += [[pm.rows[i][j] for j in shared] for i in range(pm.shape[0]) if i not in covered]
     coupling = [row for row in coupling if any(x != R.zero for x in row)]
     if coupling:
+        # rows in different fingers' variables: if their minors grow large, _kernel keeps them unexpanded
         E = PolyMatrix.from_rows(coupling, ctx)
-        if ctx.gens and _expansion_estimate(E) > STRUCTURED_ABOVE:
-            # rows are in different fingers' variables: make each primitive (cheap gcds in one
-            # finger's variables) and keep the minors unexpanded
-            E = PolyMatrix.from_rows([_content_free(row, R) for row in coupling], ctx)
-            shared_basis, E_minor = _structured_kernel(E, trials, rng_seed)
-            shared_basis = [[R.zero if (not isinstance(x, _Expr) and not x) else x for x in v]
-                            for v in shared_basis]
-        else:
-            E_basis, _, _, _, E_minor = _kernel(E, trials, rng_seed)
-            shared_basis = [[x for x, _ in v] for v in E_basis]
+        E_basis, _, _, _, E_minor = _kernel(E, trials, rng_seed)
+        shared_basis = [[x for x, _ in v] for v in E_basis]
     else:
         shared_basis = [[R.one if a == b else R.zero for a in range(len(shared))] for b in range(len(shared))]
     basis = []            # entries as (numerator, denominator) ring pairs

@@ -176,3 +176,42 @@ def test_math_backend_equals_numpy_backend():
     assert np.allclose(np.asarray(fn(*vals), dtype=float), fm(*vals), rtol=1e-14, atol=1e-14)
     with pytest.raises(ValueError, match="backend: expected 'numpy' or 'math', got 'c'"):
         compile_matrix(g.A, syms, backend="c")
+
+
+def test_large_pivot_block_uses_elimination():
+    # a pivot block larger than Cramer's limit (7): fraction-free elimination in the subring
+    from graspsym.linalg import CRAMER_MAX
+    n = CRAMER_MAX + 2
+    rnd = random.Random(5)
+    M = sp.Matrix(n - 1, n, lambda i, j: rnd.randint(-2, 2) + (sp.cos(q1) if i == j == 0 else 0)
+                  + (a * sp.sin(q2) if (i, j) == (3, 4) else 0))
+    ns = nullspace(M)
+    assert ns.rank == n - 1 and ns.nullity == 1
+    (v,) = ns.basis
+    assert (M * v).applyfunc(lambda e: sp.expand(sp.expand_trig(e))) == sp.zeros(n - 1, 1)
+
+
+def test_unexpanded_and_expanded_kernels_span_the_same_space(monkeypatch):
+    from graspsym import linalg
+    from graspsym.numeric import random_configuration
+    g = models.fingers_on_sphere(3, "HF", symbolic=True)
+    trees = nullspace(g.G)                       # 6x9 with symbolic fingertips: minors pass the limit
+    monkeypatch.setattr(linalg, "EXPAND_LIMIT", 10**9)
+    expanded = nullspace(g.G)
+    assert trees.nullity == expanded.nullity == 3
+    syms = sorted(g.G.free_symbols, key=str)
+    fT = sp.lambdify(syms, trees.matrix())
+    fX = sp.lambdify(syms, expanded.matrix())
+    for seed in range(3):
+        vals = [random_configuration(syms, seed)[x] for x in syms]
+        T, X = np.array(fT(*vals), dtype=float), np.array(fX(*vals), dtype=float)
+        assert np.linalg.matrix_rank(np.hstack([T, X]), tol=1e-9) == 3
+
+
+def test_analyze_symbolic_soft_finger_hand():
+    from graspsym import analyze
+    a = analyze(models.fingers_on_sphere(3, "SF", symbolic=True))
+    # each 3-joint finger cannot produce the 4 components a soft contact transmits: one load per
+    # finger is carried by the structure; 12 contact components on 6 object freedoms: 6 internal forces
+    assert a.dim == {"N(A)": 3, "N(J)": 0, "N(G^T)": 0, "N(G)": 6, "N(J^T)": 3}
+    assert a.classes == ["graspable", "defective"]
