@@ -298,19 +298,23 @@ class TrigContext:
             rep[r] = a
         return sp.sympify(expr).xreplace(rep)
 
-    def reduce(self, p):
+    def reduce(self, p, fold_cos: bool = False):
         """Normal form of ring element ``p``: ``s² → 1 − c²`` and ``r² → n`` until degrees are ≤ 1.
 
         One pass over the terms: ``s^e = s^(e mod 2)·(1 − c²)^(e div 2)`` is
         expanded binomially into a dictionary of monomials (folding an ``s``
         never creates another), so no intermediate ring products are formed.
+        ``fold_cos=True`` gives the other representative, ``c² → 1 − s²``
+        (equal modulo the relations; it can factor differently, e.g. the
+        elbow finger's ``sin θ3 (cos θ2 + cos(θ2 + θ3))``, which in the
+        sine-reduced form reads ``(1 + cos θ3)(sin(θ2 + θ3) − sin θ2)``).
         """
         if not (self.pairs or self.radicals) or not p:
             return p
         R = p.ring
         k = len(self.pairs)
         nr = len(self.radicals)
-        folds = list(range(k)) + list(range(R.ngens - nr, R.ngens))
+        folds = list(range(k, 2 * k) if fold_cos else range(k)) + list(range(R.ngens - nr, R.ngens))
         terms = p.iterterms()
         if all(m[i] < 2 for m, _ in p.iterterms() for i in folds):
             return p
@@ -325,8 +329,8 @@ class TrigContext:
             for i in high:
                 e = monom[i]
                 h = e // 2
-                if i < k:                          # s^e -> s^(e%2) (1 - c^2)^h
-                    j = k + i
+                if i < 2 * k:                      # s^e -> s^(e%2) (1 - c^2)^h (or c <-> s)
+                    j = k + i if i < k else i - k
                     nxt = []
                     for ml, cf in partial:
                         for m in range(h + 1):

@@ -471,6 +471,25 @@ def _factor(p):
     return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key() if hasattr(t[0], "sort_key") else str(t[0])))
 
 
+def _trig_factors(p, ctx):
+    """Irreducible factors of ``p`` from whichever representative factors further.
+
+    Modulo ``s² + c² − 1`` a trigonometric polynomial has several polynomial
+    representatives; the sine-reduced normal form and its cosine-reduced twin
+    are equal as functions but can split differently.  The one with more
+    non-constant factors (then fewer terms) is kept: singular conditions read
+    ``sin θ3 = 0`` rather than ``1 + cos θ3 = 0`` times a longer factor.
+    """
+    best = None
+    for fold_cos in ((False, True) if ctx.pairs else (False,)):
+        q = ctx.reduce(p, fold_cos=True) if fold_cos else p
+        fs = _factor(q)[1]
+        key = (-sum(e for f, e in fs if not f.is_ground), sum(len(f) for f, _ in fs))
+        if best is None or key < best[0]:
+            best = (key, fs)
+    return best[1]
+
+
 def _full_factor(p):
     """``p.factor_list()`` computed in the small ZZ ring of the variables p uses."""
     P = p.ring
@@ -1028,7 +1047,7 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
             key = shown(d)
             minor_factors[key] = minor_factors.get(key, 0) + 1
         elif poly:
-            _, fs = _factor(d)
+            fs = _trig_factors(d, pm.ctx)
             for f, e in fs:
                 key = pm.ctx.to_expr(f)
                 minor_factors[key] = minor_factors.get(key, 0) + e

@@ -157,3 +157,20 @@ def test_property_rank_plus_nullity_and_classes(spec):
         B = a.N_A.matrix()
         assert rank(B) == B.cols
         assert _kills(g.A, B)
+
+
+def test_elbow_finger_singularities_in_textbook_form():
+    # the spatial elbow finger (abduction, two flexion joints, unit links): det J = sin θ3 (cos θ2 + cos(θ2+θ3))
+    th = sp.symbols("t1:4", real=True)
+    f = Finger([(th[0], 0, 0, sp.pi / 2), (th[1], 0, 1, 0), (th[2], 0, 1, 0)])
+    J = f.tip().jacobian(th)
+    generic, conds = singular_set(J)
+    assert generic == 0
+    found = {c.condition for c in conds}
+    assert sp.sin(th[2]) in found
+    other = [c for c in found if c != sp.sin(th[2])]
+    assert len(other) == 1 and is_zero(sp.expand_trig(other[0]**2 - (sp.cos(th[1]) + sp.cos(th[1] + th[2]))**2))
+    # stretched (θ3 = 0): one lost direction; folded (θ3 = π) with equal links the tip sits on the
+    # abduction axis as well: two
+    mob = {c.substitution[th[2]]: c.mobility for c in conds if c.condition == sp.sin(th[2])}
+    assert mob == {0: 1, sp.pi: 2}
