@@ -105,6 +105,9 @@ class GraspAnalysis(Printable):
         stacked = self.grasp.G.col_join(self.grasp.J.T) if self.grasp.J.cols else self.grasp.G
         return stacked.cols - rank(stacked, trials)
 
+    #: bases longer than this (characters of LaTeX) are summarised in the display, not printed
+    DISPLAY_CHARS = 4000
+
     #: (class, subspace dimension key, what a non-zero subspace means), in CONVENTIONS.md's order
     _CLASSES = (
         ("redundant", "N(J)", "joint motions that move no constrained contact component (the hand moves, the object stays)"),
@@ -162,6 +165,9 @@ class GraspAnalysis(Printable):
                               ("hand motions, object still", self.N_J, r"N(J)")):
             if ns.basis:
                 vecs = r",\ ".join(printer.doprint(v) for v in ns.basis)
+                if len(vecs) > self.DISPLAY_CHARS:      # unreadable in a notebook or a handout
+                    vecs = (r"\text{%d vectors, %d characters of LaTeX: see }\texttt{.%s.basis}"
+                            % (len(ns.basis), len(vecs), {"N(G)": r"N\_G", "N(G^T)": r"N\_GT", "N(J)": r"N\_J"}[sym]))
                 parts.append(r"%s\ (\text{%s}) = \operatorname{span}\left\{%s\right\}" % (sym, name, vecs))
         parts.append(r"\text{classes: %s}" % (", ".join(self.classes) or "none"))
         return r"\begin{array}{l}" + r" \\[4pt] ".join(parts) + r"\end{array}"

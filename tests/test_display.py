@@ -31,3 +31,11 @@ def test_contact_and_mechanism_display():
     m = models.four_bar()
     assert "Planar mechanism four-bar: 4 bodies (ground included), 4 joints" in str(m)
     assert "F ≥ 3(4 − 4 − 1) + 4(1) = 1" in str(m)
+
+
+def test_long_symbolic_bases_are_summarised_in_latex():
+    from graspsym import analyze, models
+    a = analyze(models.fingers_on_sphere(3, "SF", symbolic=True))
+    text = sp.latex(a)
+    assert len(text) < 3000 and r"\texttt{.N\_G.basis}" in text
+    assert len(a.N_G.basis) == 6                       # the basis itself is all there
