@@ -483,10 +483,10 @@ def _trig_factors(p, ctx):
     best = None
     for fold_cos in ((False, True) if ctx.pairs else (False,)):
         q = ctx.reduce(p, fold_cos=True) if fold_cos else p
-        fs = _factor(q)[1]
+        coeff, fs = _factor(q)
         key = (-sum(e for f, e in fs if not f.is_ground), sum(len(f) for f, _ in fs))
         if best is None or key < best[0]:
-            best = (key, fs)
+            best = (key, (coeff, fs))
     return best[1]
 
 
@@ -1019,7 +1019,7 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
         if not (factor and poly):
             return pm.to_sympy(p)
         # factor in the ring (no round trip through expressions), then rebuild
-        coeff, factors = _factor(p)
+        coeff, factors = _trig_factors(p, pm.ctx)
         return sp.Mul(R.domain.to_sympy(coeff), *[pm.ctx.to_expr(f) ** e for f, e in factors])
 
     cache, trees = {}, {}
@@ -1047,7 +1047,7 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
             key = shown(d)
             minor_factors[key] = minor_factors.get(key, 0) + 1
         elif poly:
-            fs = _trig_factors(d, pm.ctx)
+            _, fs = _trig_factors(d, pm.ctx)
             for f, e in fs:
                 key = pm.ctx.to_expr(f)
                 minor_factors[key] = minor_factors.get(key, 0) + e
