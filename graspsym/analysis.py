@@ -25,7 +25,7 @@ import sympy as sp
 from sympy.printing.defaults import Printable
 
 from .grasp import Grasp
-from .linalg import Nullspace, PolyMatrix, _generic_rank, nullspace, rank
+from .linalg import Nullspace, nullspace, rank
 
 __all__ = ["world_constraints", "analyze", "GraspAnalysis", "singular_set", "SingularCondition",
            "mobility_analysis", "MobilityAnalysis"]

@@ -261,10 +261,11 @@ def _pivots_mod(pm: PolyMatrix, point: _ModPoint):
 def rank(M, trials: int = 3, seed: int = 0) -> int:
     """Generic rank of ``M`` (exact input).
 
-    The maximum rank over ``trials`` exact rational points (on the circle for
-    trigonometric variables); it stops early at full rank.  This proves the
-    generic rank from below; :func:`nullspace` proves it from above.  Float
-    entries are refused: use :func:`numeric_rank`.
+    The maximum rank over ``trials`` random points of the trigonometric circles
+    over GF(P) (exact rational points when a square root has no image mod P);
+    it stops early at full rank.  A non-vanishing minor proves the generic
+    rank from below; :func:`nullspace` proves it from above.  Float entries
+    are refused: use :func:`numeric_rank`.
     """
     M = sp.Matrix(M)
     if has_floats(M):
@@ -996,10 +997,13 @@ VERIFIED = ("exactly: the pivot rows by the adjugate identity (fraction-free sol
 def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=None) -> Nullspace:
     """Verified generic nullspace basis of an exact symbolic matrix.
 
-    Free columns are those off the pivot block found at a rational point; each
-    basis vector has the pivot determinant in its free entry and solves the
-    block fraction-free.  The result is reduced modulo the circle relations and
-    checked: ``M * v`` reduces exactly to zero for every basis vector.
+    Free columns are those off the pivot block found at a random circle point;
+    each basis vector has the pivot determinant in its free entry and solves
+    the block fraction-free (minors past ``EXPAND_LIMIT`` terms stay
+    unexpanded).  Checked: pivot rows vanish by the adjugate identity, every
+    dependent row of ``M * v`` reduces exactly to zero modulo the circle
+    relations, and all rows are spot-checked modulo a large prime
+    (``Nullspace.verified`` says so).
 
     ``blocks`` (optional): ``[(rows, private_cols), ...]`` of a block-angular
     matrix (see :func:`_block_kernel`); much faster for grasps with many fingers.
