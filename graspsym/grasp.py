@@ -191,6 +191,44 @@ class Grasp(Printable):
         """
         return self.moved(sp.eye(4))
 
+    def at(self, values) -> "Grasp":
+        """The grasp with symbols replaced by values: a configuration, or chosen lengths.
+
+        ``values`` maps symbols (joint angles, link lengths, contact or object
+        coordinates) to expressions, usually exact numbers.  Fingers, contacts
+        (point, normal, tangent), p and R_obj are substituted and the grasp is
+        rebuilt, so every check of the constructors runs again (a normal must
+        still be a unit vector).
+
+        >>> import sympy as sp
+        >>> from graspsym import models, rank
+        >>> g = models.fingers_on_sphere(3, "HF", symbolic=True)
+        >>> th = sp.symbols("theta1_1:4", real=True)
+        >>> stretched = g.at({th[2]: 0})             # finger 1 straight: its Jacobian loses rank
+        >>> g.J.cols - rank(g.J), stretched.J.cols - rank(stretched.J)
+        (0, 1)
+        """
+        from .hands import Finger
+        if not isinstance(values, dict):
+            raise TypeError(f"values: expected a dict {{symbol: value}}, got {describe(values)}")
+        bad = [k for k in values if not isinstance(k, sp.Symbol)]
+        if bad:
+            raise TypeError(f"values: keys must be SymPy symbols, got {bad[0]!r} ({describe(bad[0])})")
+        vals = {k: sp.sympify(v) for k, v in values.items()}
+        sub = lambda e: sp.sympify(e).subs(vals)
+        fingers = [Finger([tuple(sub(x) for x in row) + (kind,) for row, kind in zip(f.dh, f.kinds)],
+                          base=f.base.subs(vals), name=f.name, planar=f.planar)
+                   for f in self.hand.fingers]
+        d = 2 if self.planar else 3
+        contacts = [Contact(c.c.subs(vals)[:d, :], c.n.subs(vals)[:d, :], c.model, tangent=c.t.subs(vals)[:d, :],
+                            on=c.on, name=c.name) for c in self.contacts]
+        shape = self.shape
+        if shape is not None:
+            shape = (shape[0],) + tuple(tuple(sub(x) for x in a) if isinstance(a, (tuple, list)) else sub(a)
+                                        for a in shape[1:])
+        return Grasp(Hand(fingers, name=self.hand.name), contacts, p=self.p.subs(vals)[:d, :],
+                     R_obj=self.R_obj.subs(vals), name=self.name, shape=shape)
+
     def moved(self, T) -> "Grasp":
         """The grasp after moving everything by the rigid transform T (4x4); spatial result.
 

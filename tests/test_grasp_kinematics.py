@@ -183,3 +183,27 @@ def test_random_planar_grasps_shapes_ranks_and_kernels(g):
     g3 = g.spatial()
     L = L_select()
     assert (L * g3.G_tilde_i(0).T * L.T - g.G_tilde_i(0).T).applyfunc(sp.expand) == sp.zeros(3)
+
+
+def test_at_nominal_configuration_equals_the_numeric_model():
+    from graspsym.exact import is_zero
+    gs_ = models.fingers_on_sphere(3, "HF", symbolic=True)
+    nominal = {}
+    for k in range(3):
+        t = sp.symbols(f"theta{k + 1}_1:4", real=True)
+        nominal.update({t[0]: 0, t[1]: sp.pi / 2, t[2]: -sp.pi / 2})
+    g_at = gs_.at(nominal)
+    g_num = models.fingers_on_sphere(3, "HF")
+    for M, N in ((g_at.G, g_num.G), (g_at.J, g_num.J)):
+        assert M.shape == N.shape and all(is_zero(a - b) for a, b in zip(M, N))
+
+
+def test_at_planar_keeps_the_grasp_planar_and_refuses_bad_values():
+    g = models.two_finger_disk("HF", symbolic=True)
+    syms = sorted(g.A.free_symbols, key=str)
+    g2 = g.at({syms[0]: 1})
+    assert g2.planar and g2.A.shape == g.A.shape and syms[0] not in g2.A.free_symbols
+    with pytest.raises(TypeError, match="values: expected a dict"):
+        g.at([1, 2])
+    with pytest.raises(TypeError, match="values: keys must be SymPy symbols"):
+        g.at({"q1": 0})
