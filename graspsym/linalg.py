@@ -510,38 +510,16 @@ EXPAND_LIMIT = 400
 
 
 def _det(M, R, limit=None):
-    """Determinant by expansion over column subsets (no division; exact in any ring).
+    """Determinant in R by Laplace expansion over column subsets (no division; exact in any ring).
 
-    Costs about r·2^r products, so it is used for the small pivot blocks of a
-    grasp (r ≤ 7), where fraction-free elimination's exact divisions of large
-    multivariate polynomials dominate.
+    The expansion tree of :func:`_expr_det`, evaluated: each minor of a row
+    suffix is computed once, about r·2^r products, which beats fraction-free
+    elimination's exact divisions of large multivariate polynomials on the
+    small pivot blocks of a grasp (r ≤ 7).  Past ``limit`` terms in any minor
+    it raises _TooBig.
     """
-    r = len(M)
-    if r == 0:
-        return R.one
-    memo = {}
-
-    def sub(i, cols):
-        if i == r:
-            return R.one
-        key = (i, cols)
-        if key in memo:
-            return memo[key]
-        acc = R.zero
-        sign = 1
-        for pos, j in enumerate(cols):
-            a = M[i][j]
-            if a != R.zero:
-                m = sub(i + 1, cols[:pos] + cols[pos + 1:])
-                if m != R.zero:
-                    acc = acc + a * m if sign > 0 else acc - a * m
-            sign = -sign
-        if limit is not None and len(acc) > limit:
-            raise _TooBig
-        memo[key] = acc
-        return acc
-
-    return sub(0, tuple(range(r)))
+    tree = _expr_det(M)
+    return tree.to_ring(R, limit=limit) if isinstance(tree, _Expr) else R(tree)
 
 
 CRAMER_MAX = 7
@@ -713,16 +691,19 @@ class _Expr:
             return out
         return self._walk(leaf, lambda parts: sum(parts) % P, mul, {} if memo is None else memo)
 
-    def to_ring(self, R, memo=None):
+    def to_ring(self, R, memo=None, limit=None):
+        """The expanded ring element; past ``limit`` terms in any subtree, raise _TooBig."""
         def mul(c, vals):
-            out = R(c)
-            for v in vals:
+            out = vals[0]
+            for v in vals[1:]:
                 out = out * v
-            return out
+            return out if c == 1 else -out if c == -1 else out * c
         def add(parts):
             out = R.zero
             for x in parts:
                 out += x
+            if limit is not None and len(out) > limit:
+                raise _TooBig
             return out
         return self._walk(lambda f: f, add, mul, {} if memo is None else memo)
 
