@@ -23,15 +23,11 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
+from math import comb
 
 import sympy as sp
 
 __all__ = ["TrigContext", "is_zero", "reduce_trig", "circle_points", "algebraic_constants"]
-
-
-def _binomial(n: int, k: int) -> int:
-    from math import comb
-    return comb(n, k)
 
 
 def _sqrt_parts(n: int):
@@ -315,12 +311,11 @@ class TrigContext:
         k = len(self.pairs)
         nr = len(self.radicals)
         folds = list(range(k, 2 * k) if fold_cos else range(k)) + list(range(R.ngens - nr, R.ngens))
-        terms = p.iterterms()
-        if all(m[i] < 2 for m, _ in p.iterterms() for i in folds):
+        if all(m[i] < 2 for m in p.itermonoms() for i in folds):
             return p
         radicand = {R.ngens - nr + j: n for j, (_, _, n) in enumerate(self.radicals)}
         out = {}
-        for monom, coeff in terms:
+        for monom, coeff in p.iterterms():
             high = [i for i in folds if monom[i] >= 2]
             if not high:
                 out[monom] = out.get(monom, 0) + coeff
@@ -337,7 +332,7 @@ class TrigContext:
                             ml2 = list(ml)
                             ml2[i] = e % 2
                             ml2[j] += 2 * m
-                            b = _binomial(h, m)
+                            b = comb(h, m)
                             nxt.append((ml2, cf * b if m % 2 == 0 else -cf * b))
                     partial = nxt
                 else:                              # r^e -> r^(e%2) n^h

@@ -142,10 +142,6 @@ class PolyMatrix:
             data.append(out)
         return DomainMatrix(data, self.shape, K)
 
-    def block(self, rows, cols):
-        R = self.ring
-        return DomainMatrix([[self.rows[i][j] for j in cols] for i in rows], (len(rows), len(cols)), R)
-
     def to_sympy(self, p) -> sp.Expr:
         return self.ctx.to_expr(p) if self.ctx.gens else self.ring.to_sympy(p)
 
@@ -245,6 +241,11 @@ def _mod_point(ctx, rng: random.Random, trial: int):
     return None if roots is None else _ModPoint(ctx, rng, P, roots)
 
 
+def _rows_at(pm: PolyMatrix, point: _ModPoint):
+    """The matrix's entries at ``point``, as residues modulo point.P."""
+    return [[point.value(p) if p else 0 for p in row] for row in pm.rows]
+
+
 def _pivots_mod(pm: PolyMatrix, point: _ModPoint):
     """Pivot columns and rows of ``pm`` at a point over GF(P) (see :class:`_ModPoint`).
 
@@ -252,7 +253,7 @@ def _pivots_mod(pm: PolyMatrix, point: _ModPoint):
     proven lower bound for the generic rank, as with a rational point, at a
     fraction of the cost (machine-size integers instead of growing rationals).
     """
-    M = [[point.value(p) for p in row] for row in pm.rows]
+    M = _rows_at(pm, point)
     rows = _independent(M, point.P)
     cols = _independent([list(col) for col in zip(*M)], point.P) if M else []
     return cols, rows
@@ -469,7 +470,7 @@ def _factor(p):
         else:
             add(f.exquo(g))
             stack.append(g)
-    return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key() if hasattr(t[0], "sort_key") else str(t[0])))
+    return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key()))
 
 
 def _trig_factors(p, ctx):
@@ -603,7 +604,6 @@ def _cancel(nums, den, R):
 
 def _kernel(pm: PolyMatrix, trials: int, seed: int):
     """Ring-level kernel of ``pm``: (basis of (num, den) vectors, rank, pivot rows, pivot cols, pivot minor)."""
-    n = pm.shape[1]
     R = pm.ring
     try:
         return _expanded_kernel(pm, trials, seed)
@@ -766,12 +766,15 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int):
             Ma = [list(row[:a]) + [-E.rows[i][f]] + list(row[a + 1:]) for i, row in zip(rows, block)]
             vec[c] = _expr_det(Ma)
         basis.append(vec)
-    for i in (i for i in range(E.shape[0]) if i not in rows):
-        for vec in basis:
+    dependent = [i for i in range(E.shape[0]) if i not in rows]
+    for vec in basis if dependent else []:
+        memo = {}
+        expanded = [x.to_ring(R, memo) if isinstance(x, _Expr) else x for x in vec]
+        for i in dependent:
             acc = R.zero
-            for a, x in zip(E.rows[i], vec):
+            for a, x in zip(E.rows[i], expanded):
                 if a and x:
-                    acc += a * (x.to_ring(R) if isinstance(x, _Expr) else x)
+                    acc += a * x
             if E.ctx.reduce(acc):
                 return None                 # the point missed the generic rank: try again
     return basis, den, r, rows, cols
@@ -851,11 +854,11 @@ def _block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int):
         vec = [(R.zero, R.one)] * n
         for j, x in zip(shared, s):
             vec[j] = (x, R.one)
+        lazy = any(isinstance(x, _Expr) for x in s)
         for Ck, Fk, Xe, d in solved:
             if Xe is None:
                 continue
             Nk = []
-            lazy = any(isinstance(x, _Expr) for x in s)
             for a in range(len(Ck)):
                 if lazy:              # N_k = Σ_b X_k[a, b] s_b, with the s_b trees shared
                     terms = [(1, (Xe[a][len(Fk) + b], x)) for b, x in enumerate(s)
@@ -901,18 +904,17 @@ def _verify(pm: PolyMatrix, basis, only=None) -> bool:
     R, ctx = pm.ring, pm.ctx
     check = range(pm.shape[0]) if only is None else only
     for vec in basis:
+        memo = {}                         # unexpanded entries are expanded once per vector
+        vec = [(num.to_ring(R, memo) if isinstance(num, _Expr) else num, den) for num, den in vec]
         for i in check:
             row = pm.rows[i]
-            dens = {vec[j][1] for j, a in enumerate(row)
-                    if a != R.zero and (isinstance(vec[j][0], _Expr) or vec[j][0] != R.zero)} - {R.one}
+            dens = {vec[j][1] for j, a in enumerate(row) if a != R.zero and vec[j][0] != R.zero} - {R.one}
             common = R.one
             for dd in dens:
                 common *= dd
             acc = R.zero
             for j, a in enumerate(row):
                 num, den = vec[j]
-                if isinstance(num, _Expr):
-                    num = num.to_ring(R)
                 if a != R.zero and num != R.zero:
                     acc += a * num * (common if den == R.one else R.exquo(common, den))
             if ctx.gens:
@@ -938,7 +940,7 @@ def _spot_check(pm: PolyMatrix, basis, seed: int, points: int = 2) -> bool:
         if point is None:
             continue
         P = point.P
-        M = [[point.value(a) if a else 0 for a in row] for row in pm.rows]
+        M = _rows_at(pm, point)
         cache, memo = {}, {}
         ok_point = True
         vals = []
@@ -1011,8 +1013,7 @@ def _finish(pm, basis_ring, r, rows, cols, den, factor=True) -> Nullspace:
 
     def shown(p):
         if isinstance(p, _Expr):            # unexpanded minors: leaves shown (factored) once each
-            return p.to_sympy(lambda leaf: cache[leaf] if leaf in cache else cache.setdefault(leaf, show(leaf)),
-                              trees)
+            return p.to_sympy(shown, trees)
         if p not in cache:
             cache[p] = show(p)
         return cache[p]
