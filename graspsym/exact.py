@@ -379,6 +379,8 @@ def is_zero(expr) -> bool:
     """
     expr = sp.sympify(expr)
     ctx = TrigContext.from_exprs([expr])
+    if ctx.polys:                          # converted directly: already the normal form
+        return not ctx.polys[0]
     num = sp.fraction(sp.together(ctx.to_poly_expr(expr)))[0]
     R = ctx.ring()
     try:
@@ -411,6 +413,8 @@ def reduce_trig(expr) -> sp.Expr:
     if not expr.has(sp.sin, sp.cos):
         return expr
     ctx = TrigContext.from_exprs([expr])
+    if ctx.polys:                          # converted directly: already the normal form
+        return ctx.to_expr(ctx.polys[0])
     R = ctx.ring()
     try:
         p = R.from_sympy(sp.expand(ctx.to_poly_expr(expr)))
