@@ -122,7 +122,12 @@ def _ours(name, q):
     syms = sorted(g.A.free_symbols | B.free_symbols, key=str)
     fB, _ = compile_matrix(B, syms, backend="math")     # one configuration of floats at a time
     fA, _ = compile_matrix(g.A, syms)
-    vals = [random_configuration(syms, 3)[s] for s in syms]
+
+    def config(seed):            # one random configuration, in the order of syms
+        point = random_configuration(syms, seed)
+        return [point[x] for x in syms]
+
+    vals = config(3)
     reps = 2000
     t = time.perf_counter()
     for _ in range(reps):
@@ -138,7 +143,7 @@ def _ours(name, q):
     N = 20000
     fBb, _ = compile_batch(B, syms)
     fAb, _ = compile_batch(g.A, syms)
-    V = np.array([[random_configuration(syms, 100 + k)[s] for s in syms] for k in range(200)])
+    V = np.array([config(100 + k) for k in range(200)])
     V = np.tile(V, (N // 200, 1))
     fBb(V[:10])
     t = time.perf_counter()

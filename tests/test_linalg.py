@@ -151,7 +151,7 @@ def test_compile_batch_matches_one_at_a_time():
     syms = sorted(g.A.free_symbols | B.free_symbols, key=str)
     f1, _ = compile_matrix(B, syms)
     fb, _ = compile_batch(B, syms, chunk=3)           # several chunks
-    V = np.array([[random_configuration(syms, k)[s] for s in syms] for k in range(7)])
+    V = np.array([list(random_configuration(syms, k).values()) for k in range(7)])    # in the order of syms
     batch = fb(V)
     assert batch.shape == (7,) + B.shape
     for k in range(7):
@@ -170,7 +170,7 @@ def test_math_backend_equals_numpy_backend():
     from graspsym.numeric import compile_matrix, random_configuration
     g = models.fingers_on_sphere(3, "HF", symbolic=True)
     syms = sorted(g.A.free_symbols, key=str)
-    vals = [random_configuration(syms, 1)[s] for s in syms]
+    vals = list(random_configuration(syms, 1).values())
     fn, _ = compile_matrix(g.A, syms)
     fm, _ = compile_matrix(g.A, syms, backend="math")
     assert np.allclose(np.asarray(fn(*vals), dtype=float), fm(*vals), rtol=1e-14, atol=1e-14)
@@ -203,7 +203,7 @@ def test_unexpanded_and_expanded_kernels_span_the_same_space(monkeypatch):
     fT = sp.lambdify(syms, trees.matrix())
     fX = sp.lambdify(syms, expanded.matrix())
     for seed in range(3):
-        vals = [random_configuration(syms, seed)[x] for x in syms]
+        vals = list(random_configuration(syms, seed).values())
         T, X = np.array(fT(*vals), dtype=float), np.array(fX(*vals), dtype=float)
         assert np.linalg.matrix_rank(np.hstack([T, X]), tol=1e-9) == 3
 
