@@ -1,36 +1,47 @@
 """graspsym — symbolic kinematics of grasping, after Prattichizzo & Trinkle.
 
-Modules, one concept each:
+The package, bottom up (one concept per module; conventions in ``CONVENTIONS.md``):
 
+* :mod:`graspsym.algebra`   — the exact engine: trigonometric ring, verified rank and nullspace
 * :mod:`graspsym.spatial`   — rotations, S(·), transforms, P_i, R̄_i, L
 * :mod:`graspsym.contacts`  — PwoF/HF/SF as selection matrices H_i, ``Contact``
+* :mod:`graspsym.joints`    — lower pairs and their constraint rows
 * :mod:`graspsym.dof`       — Grübler–Kutzbach counts
-* :mod:`graspsym.mechanism` — bodies and joints with geometry, instantaneous mobility
 * :mod:`graspsym.hands`     — fingers (DH or planar chains) and hands
+* :mod:`graspsym.mechanism` — bodies and joints with geometry, instantaneous mobility
 * :mod:`graspsym.grasp`     — G̃, J̃, H, G, J and [J −G^T]
-* :mod:`graspsym.exact`, :mod:`graspsym.linalg` — exact zero tests, rank, nullspace
-* :mod:`graspsym.analysis`  — physical reading: motions, internal forces, classes, singularities
-* :mod:`graspsym.models`    — the lecture's systems, ready made
+* :mod:`graspsym.analysis`  — a grasp's motions, internal forces and classes
+* :mod:`graspsym.mobility`  — a mechanism's count vs. true mobility, singular sets
+* :mod:`graspsym.numeric`, :mod:`graspsym.plotting`, :mod:`graspsym.models`,
+  :mod:`graspsym.exercises` — numbers, figures, the lecture's systems, exercise checks
+* :mod:`graspsym.lectures`  — notebooks to PDF handouts (``graspsym lectures``)
 """
+import importlib
+
+from . import algebra, models, numeric, spatial
+from .algebra import Nullspace, is_zero, nullspace, rank, reduce_trig
+from .analysis import GraspAnalysis, MotionKind, analyze
 from .contacts import HF, SF, Contact, ContactModel, PwoF
-from .dof import GrublerCount, JointKind, grubler
+from .dof import GrublerCount, grubler
 from .grasp import Grasp
 from .hands import Finger, Hand, dh_transform
-from .linalg import nullspace, numeric_rank, rank
+from .joints import JointKind
 from .mechanism import Mechanism
+from .mobility import MobilityAnalysis, SecondOrder, mobility_analysis, singular_set
+from .numeric import numeric_rank
 
-__all__ = ["Contact", "ContactModel", "PwoF", "HF", "SF", "grubler", "GrublerCount", "JointKind",
-           "Mechanism", "Finger", "Hand", "dh_transform", "Grasp", "rank", "nullspace", "numeric_rank"]
+__all__ = [
+    "Contact", "ContactModel", "PwoF", "HF", "SF", "grubler", "GrublerCount", "JointKind",
+    "Mechanism", "Finger", "Hand", "dh_transform", "Grasp",
+    "rank", "nullspace", "Nullspace", "is_zero", "reduce_trig", "numeric_rank",
+    "analyze", "GraspAnalysis", "MotionKind", "mobility_analysis", "MobilityAnalysis", "singular_set", "SecondOrder",
+    "algebra", "spatial", "models", "numeric",
+]
 __version__ = "0.1.0"
-from .analysis import analyze  # noqa: E402
-
-__all__.append("analyze")
-from . import exact, models, spatial  # noqa: E402,F401
 
 
 def __getattr__(name):
-    """Import the matplotlib-based ``plotting`` (and ``numeric``) module on first use."""
-    if name in ("plotting", "numeric", "exercises"):
-        import importlib
+    """Import the matplotlib-based ``plotting`` module (and ``exercises``) on first use."""
+    if name in ("plotting", "exercises", "lectures"):
         return importlib.import_module(f"{__name__}.{name}")
     raise AttributeError(f"module 'graspsym' has no attribute {name!r}")

@@ -1,4 +1,4 @@
-"""Input validation shared by every module.
+"""Input validation shared by every module, and read-only values.
 
 Each helper raises ``TypeError`` or ``ValueError`` with a message that names
 the argument, says what was expected and shows what was given.
@@ -9,7 +9,34 @@ import numbers
 
 import sympy as sp
 
-__all__ = ["as_vector", "as_expr", "as_nonneg_int", "describe"]
+from .algebra import is_zero
+
+__all__ = ["as_vector", "as_expr", "as_nonneg_int", "describe", "vanishes", "ReadOnly", "FLOAT_TOL"]
+
+
+class ReadOnly:
+    """A value that cannot go stale: its attributes are fixed when ``__init__`` calls ``_freeze()``.
+
+    Derived quantities (a grasp's G and J) are computed once from the inputs;
+    changing an input afterwards would leave them inconsistent, so assignment
+    is refused.  Build a new value instead (``subs``, ``moved``, ``at``).
+    """
+
+    __slots__ = ()
+
+    def __setattr__(self, name, value):
+        if self.__dict__.get("_frozen"):
+            raise AttributeError(f"{type(self).__name__} is read-only: {name!r} was fixed when it was built; "
+                                 "make a new one instead (e.g. with .subs(), .moved() or .at())")
+        object.__setattr__(self, name, value)
+
+    def __delattr__(self, name):
+        if self.__dict__.get("_frozen"):
+            raise AttributeError(f"{type(self).__name__} is read-only: {name!r} cannot be deleted")
+        object.__delattr__(self, name)
+
+    def _freeze(self) -> None:
+        object.__setattr__(self, "_frozen", True)
 
 
 def describe(value) -> str:
@@ -75,7 +102,6 @@ FLOAT_TOL = 1e-9
 
 def vanishes(expr) -> bool:
     """Does ``expr`` vanish?  Exact for exact input; within FLOAT_TOL for floats."""
-    from .exact import is_zero
     expr = sp.sympify(expr)
     if expr.has(sp.Float) and not expr.free_symbols:
         return abs(complex(expr.evalf())) <= FLOAT_TOL

@@ -1,4 +1,4 @@
-"""Physical reading of a grasp: motions, internal forces, classes, singular configurations.
+"""Physical reading of a grasp: motions, internal forces, grasp classes.
 
 ``analyze(grasp)`` computes, exactly and in closed form,
 
@@ -9,10 +9,12 @@
 * the grasp classes of ``CONVENTIONS.md`` (redundant, indeterminate, graspable,
   defective, hyperstatic) with the reason for each.
 
+Mechanism mobility (counts against ranks, singular sets) is in :mod:`graspsym.mobility`.
+
 Speed comes from structure, not from ``simplify``: each contact's rows are
 rotated back to {N} (which leaves N(A) unchanged and removes the contact frame
 from hard-finger rows), and A is eliminated finger by finger
-(:func:`graspsym.linalg.nullspace` with ``blocks``).
+(:func:`graspsym.algebra.nullspace` with ``blocks``).
 
 >>> from graspsym import models
 >>> a = analyze(models.fingers_on_sphere(2, "HF"))
@@ -21,17 +23,33 @@ from hard-finger rows), and A is eliminated finger by finger
 """
 from __future__ import annotations
 
+import enum
+
 import sympy as sp
 from sympy.printing.defaults import Printable
 
+from .algebra import Nullspace, nullspace, rank
+from .contacts import ContactModel
 from .grasp import Grasp
-from .linalg import Nullspace, nullspace, rank
 
-__all__ = ["world_constraints", "analyze", "GraspAnalysis", "singular_set", "SingularCondition",
-           "mobility_analysis", "MobilityAnalysis"]
+__all__ = ["world_constraints", "analyze", "GraspAnalysis", "MotionKind"]
 
 
-def world_constraints(grasp: Grasp):
+class MotionKind(enum.Enum):
+    """How a motion in N([J −G^T]) involves hand and object."""
+
+    HAND_ONLY = "hand only (object still)"
+    OBJECT_ONLY = "object only (hand locked)"
+    COUPLED = "coupled (hand drives object)"
+
+    def __str__(self) -> str:
+        return self.value
+
+    def __format__(self, spec: str) -> str:
+        return format(self.value, spec)
+
+
+def world_constraints(grasp: Grasp) -> tuple:
     """(A_w, blocks): A with each contact's rows rotated back to {N}, and finger blocks.
 
     A_w = Q A with Q = blkdiag(Q_i) orthogonal, so N(A_w) = N(A).  For HF the
@@ -42,11 +60,11 @@ def world_constraints(grasp: Grasp):
     Qs = []
     for c in grasp.contacts:
         if grasp.planar:
-            Qs.append(c.R[:2, :2] if c.model.name == "HF" else sp.eye(1))
-        elif c.model.name == "PwoF":
+            Qs.append(c.R[:2, :2] if c.model is ContactModel.HF else sp.eye(1))
+        elif c.model is ContactModel.PwoF:
             Qs.append(sp.eye(1))
         else:
-            Qs.append(sp.diag(c.R, *([1] if c.model.name == "SF" else [])))
+            Qs.append(sp.diag(c.R, *([1] if c.model is ContactModel.SF else [])))
     A_w = sp.diag(*Qs) * grasp.A
     return A_w, _finger_blocks(grasp)
 
@@ -82,7 +100,7 @@ class GraspAnalysis(Printable):
         self.grasp = grasp
         A_w, blocks = world_constraints(grasp)
         self.N_A = nullspace(A_w, trials, blocks=blocks)
-        nq, nn = grasp.nq, grasp.n_nu
+        nq = grasp.nq
         # J is block-diagonal by finger (rows: that finger's contacts, columns: its joints)
         fingers = [(rows, cols) for rows, cols in blocks if cols]
         self.N_J = _null_or_empty(grasp.J, nq, trials, fingers)
@@ -128,22 +146,26 @@ class GraspAnalysis(Printable):
 
     # -- reading the motions ----------------------------------------------------
     def motions(self) -> list:
-        """N(A) basis split as (q̇, ν) pairs with a label: 'hand only', 'object only' or 'coupled'."""
+        """N(A) basis split as ``(MotionKind, q̇, ν)``: hand only, object only or coupled.
+
+        Returns
+        -------
+        list of (MotionKind, n_q x 1 Matrix, 6 x 1 (planar 3 x 1) Matrix), one per basis vector of N(A).
+        """
         nq = self.grasp.nq
         out = []
         for v in self.N_A.basis:
             qd, nu = v[:nq, :], v[nq:, :]
             if all(e == 0 for e in nu):
-                kind = "hand only (object still)"
+                kind = MotionKind.HAND_ONLY
             elif all(e == 0 for e in qd):
-                kind = "object only (hand locked)"
+                kind = MotionKind.OBJECT_ONLY
             else:
-                kind = "coupled (hand drives object)"
+                kind = MotionKind.COUPLED
             out.append((kind, qd, nu))
         return out
 
     def summary(self) -> str:
-        g = self.grasp
         lines = [f"rank G = {self.rank_G}, rank J = {self.rank_J}, rank [J −G^T] = {self.rank_A}",
                  f"mobility dim N([J −G^T]) = {self.dim['N(A)']} = {self.dim['N(J)']} (hand only) + "
                  f"{self.dim['N(G^T)']} (object only) + {self.coupled} (coupled)",
@@ -156,7 +178,6 @@ class GraspAnalysis(Printable):
         return self.summary()
 
     def _latex(self, printer) -> str:
-        g = self.grasp
         parts = [r"\operatorname{rank} G = %d,\ \operatorname{rank} J = %d,\ \operatorname{rank}\,[J\ -G^T] = %d"
                  % (self.rank_G, self.rank_J, self.rank_A)]
         parts.append(r"\dim N([J\ -G^T]) = %d = \underbrace{%d}_{N(J)\times 0} + \underbrace{%d}_{0\times N(G^T)} + \underbrace{%d}_{\text{coupled}}"
@@ -174,164 +195,31 @@ class GraspAnalysis(Printable):
 
 
 def _null_or_empty(M, ncols, trials, blocks=None) -> Nullspace:
+    """N(M) for M with possibly no rows (everything) or no columns (nothing)."""
     if M.rows == 0 or M.cols == 0:
         return Nullspace([sp.eye(ncols)[:, k] for k in range(ncols)] if M.rows == 0 else [], 0, ncols, [], [], sp.Integer(1))
     return nullspace(M, trials, blocks=blocks or None)
 
 
 def analyze(grasp: Grasp, trials: int = 3) -> GraspAnalysis:
-    """Closed-form analysis of ``grasp`` (see :class:`GraspAnalysis`)."""
+    """Closed-form analysis of ``grasp``: ranks, nullspaces, motions and grasp classes.
+
+    Parameters
+    ----------
+    grasp : Grasp
+        Exact (symbolic or numeric) geometry.
+    trials : int
+        Random points for each generic rank.
+
+    Returns
+    -------
+    GraspAnalysis
+        ``rank_G``, ``rank_J``, ``rank_A``; verified nullspaces ``N_A`` (of
+        A = [J −G^T], vectors (q̇; ν) of length n_q + 6, planar n_q + 3), ``N_J``
+        (length n_q), ``N_GT`` (length 6, planar 3), ``N_G`` and ``N_JT``
+        (length Σl_i); ``dim`` (their dimensions), ``coupled``, ``hyperstatic``,
+        ``classes`` and ``reasons``; ``motions()`` splits N(A).
+    """
     if not isinstance(grasp, Grasp):
         raise TypeError(f"grasp: expected a Grasp, got {type(grasp).__name__}")
     return GraspAnalysis(grasp, trials)
-
-
-# -- singular configurations and true mobility ---------------------------------------
-class SingularCondition(Printable):
-    """One factor of the pivot minor, with the mobility on its zero set.
-
-    ``condition`` is the factor (= 0); ``substitution`` the branch tried (e.g.
-    ``{q: 0}``); ``mobility`` the generic mobility there, or None when the
-    factor could not be solved for one variable (then it is only a candidate).
-    """
-
-    def __init__(self, condition, substitution, mobility, generic):
-        self.condition, self.substitution, self.mobility, self.generic = condition, substitution, mobility, generic
-
-    @property
-    def singular(self):
-        return None if self.mobility is None else self.mobility > self.generic
-
-    def _sympystr(self, printer):
-        where = ", ".join(f"{printer.doprint(k)} = {printer.doprint(v)}" for k, v in self.substitution.items())
-        if self.mobility is None:
-            return f"{printer.doprint(self.condition)} = 0: candidate (not solved for one variable)"
-        verdict = "singular" if self.singular else "not singular (a pivot artefact)"
-        return f"{printer.doprint(self.condition)} = 0 (at {where}): mobility {self.mobility}, {verdict}"
-
-    def _latex(self, printer):
-        if self.mobility is None:
-            return r"%s = 0:\ \text{candidate}" % printer.doprint(self.condition)
-        where = r",\ ".join(r"%s = %s" % (printer.doprint(k), printer.doprint(v)) for k, v in self.substitution.items())
-        return r"%s = 0\ (%s):\ \text{mobility } %d" % (printer.doprint(self.condition), where, self.mobility)
-
-
-def _branches(factor):
-    """Substitutions that make ``factor`` vanish, one variable at a time (exact)."""
-    f = sp.sympify(factor)
-    if isinstance(f, sp.sin):
-        a = f.args[0]
-        x = sorted(a.free_symbols, key=str)[0] if a.free_symbols else None
-        if x is not None and sp.degree(a, x) == 1:
-            return [{x: sp.solve(sp.Eq(a, v), x)[0]} for v in (0, sp.pi)]
-    if isinstance(f, sp.cos):
-        a = f.args[0]
-        x = sorted(a.free_symbols, key=str)[0] if a.free_symbols else None
-        if x is not None and sp.degree(a, x) == 1:
-            return [{x: sp.solve(sp.Eq(a, v), x)[0]} for v in (sp.pi / 2, -sp.pi / 2)]
-    for x in sorted(f.free_symbols, key=str):
-        if not f.has(sp.sin(x), sp.cos(x)) and f.is_polynomial(x) and sp.degree(f, x) == 1:
-            sol = sp.solve(f, x)
-            if sol:
-                return [{x: sol[0]}]
-    return []
-
-
-def singular_set(M, trials: int = 3):
-    """Generic mobility (nullity) of a symbolic matrix and the factored conditions where it grows.
-
-    The rank can drop only where the pivot minor vanishes; each irreducible
-    factor is solved for one variable where possible and the nullity there is
-    computed exactly.  Returns ``(generic_nullity, [SingularCondition, ...])``.
-    """
-    M = sp.Matrix(M)
-    ns = nullspace(M, trials)
-    generic = ns.nullity
-    conds = []
-    if ns.pivot_minor.free_symbols:
-        for f, _ in ns.minor_factors:
-            if not f.free_symbols:
-                continue
-            branches = _branches(f)
-            if not branches:
-                conds.append(SingularCondition(f, {}, None, generic))
-            for sub in branches:
-                Ms = M.subs(sub)
-                conds.append(SingularCondition(f, sub, Ms.cols - rank(Ms, trials), generic))
-    return generic, conds
-
-
-class MobilityAnalysis(Printable):
-    """Count, instantaneous mobility and singular set of a mechanism.
-
-    ``count`` (GrublerCount), ``generic`` (instantaneous mobility), ``conditions``
-    (SingularCondition list, symbolic geometry only) and ``second_order``: for a
-    planar mechanism of revolute joints with exact geometry and a one-dimensional
-    instantaneous motion, whether that motion extends to second order
-    ("extends", or "does not extend": instantaneous mobility 1, finite mobility 0),
-    else "not decided".
-    """
-
-    def __init__(self, mechanism, trials=3):
-        self.mechanism = mechanism
-        self.count = mechanism.grubler()
-        A = mechanism.constraint_matrix()
-        if A.free_symbols:
-            self.generic, self.conditions = singular_set(A, trials)
-        else:
-            self.generic, self.conditions = mechanism.mobility(), []
-        self.second_order = _second_order(mechanism) if not A.free_symbols else "not decided"
-        exceeds = self.generic > self.count.F
-        self.finite = 0 if self.second_order == "does not extend" else None
-        self.exceeds_count = exceeds
-
-    def _sympystr(self, printer):
-        lines = [printer.doprint(self.count), f"instantaneous mobility (rank-based): {self.generic}"]
-        if self.exceeds_count:
-            lines.append(f"  exceeds the count F = {self.count.F}: a singular configuration or overconstrained geometry")
-        if self.second_order == "does not extend":
-            lines.append("  the instantaneous motion does not extend to second order: finite mobility 0")
-        elif self.second_order == "extends":
-            lines.append("  the instantaneous motion extends to second order")
-        lines += ["  singular where " + printer.doprint(c) for c in self.conditions]
-        return "\n".join(lines)
-
-    def _latex(self, printer):
-        parts = [printer.doprint(self.count), r"\text{instantaneous mobility } = %d" % self.generic]
-        if self.second_order == "does not extend":
-            parts.append(r"\text{first-order motion only: finite mobility } 0")
-        parts += [printer.doprint(c) for c in self.conditions]
-        return r"\begin{array}{l}" + r"\\ ".join(parts) + r"\end{array}"
-
-
-def mobility_analysis(mechanism, trials: int = 3) -> MobilityAnalysis:
-    """Count vs. true mobility of a :class:`~graspsym.mechanism.Mechanism` (see MobilityAnalysis)."""
-    return MobilityAnalysis(mechanism, trials)
-
-
-def _second_order(mech) -> str:
-    """Second-order test for planar revolute mechanisms with a 1-D instantaneous motion.
-
-    Along exp(s ξ) the body point p accelerates by ω ẑ × v − ω² p (twist (v, ω) at
-    the origin); a pin's second-order constraint is A ξ₂ + b(ξ) = 0 with b the
-    difference of those accelerations.  Solvable iff b ∈ range(A).
-    """
-    from .dof import JointKind
-    if not mech.planar or any(j.kind is not JointKind.R for j in mech.joints):
-        return "not decided"
-    A = mech.constraint_matrix()
-    ns = nullspace(A)
-    if ns.nullity != 1:
-        return "not decided"
-    xi = ns.basis[0]
-    moving = mech.bodies[1:]
-
-    def acc(body, p):
-        if body not in moving:
-            return sp.zeros(2, 1)
-        k = moving.index(body)
-        vx, vy, w = xi[3 * k], xi[3 * k + 1], xi[3 * k + 2]
-        return sp.Matrix([-w * vy - w**2 * p[0], w * vx - w**2 * p[1]])
-
-    b = sp.Matrix.vstack(*[acc(j.b, j.point) - acc(j.a, j.point) for j in mech.joints])
-    return "extends" if rank(A.row_join(b)) == rank(A) else "does not extend"

@@ -24,8 +24,8 @@ import enum
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import as_vector, describe, vanishes
-from .spatial import contact_frame, default_tangent, embed_point
+from ._checks import ReadOnly, as_vector, describe, vanishes
+from .spatial import P_matrix, R_bar, contact_frame, default_tangent, embed_point
 
 __all__ = ["ContactModel", "Contact", "PwoF", "HF", "SF", "COMPONENTS", "PLANAR_COMPONENTS"]
 
@@ -47,14 +47,22 @@ class ContactModel(enum.Enum):
     SF = "soft finger"
 
     @classmethod
-    def parse(cls, value, name: str = "model") -> "ContactModel":
-        """A ``ContactModel`` from itself or from a name such as ``"HF"`` or ``"soft finger"``."""
+    def lookup(cls, value) -> "ContactModel | None":
+        """The model ``value`` names (itself, ``"HF"``, ``"soft finger"``, …), or None if it names none."""
         if isinstance(value, cls):
             return value
         if isinstance(value, str) and value.strip().lower() in _ALIASES:
             return cls[_ALIASES[value.strip().lower()]]
-        raise ValueError(f"{name}: expected a contact model (ContactModel.PwoF, .HF, .SF or one of "
-                         f"{sorted(_ALIASES)}), got {describe(value)}")
+        return None
+
+    @classmethod
+    def parse(cls, value, name: str = "model") -> "ContactModel":
+        """A ``ContactModel`` from itself or from a name such as ``"HF"`` or ``"soft finger"``."""
+        model = cls.lookup(value)
+        if model is None:
+            raise ValueError(f"{name}: expected a contact model (ContactModel.PwoF, .HF, .SF or one of "
+                             f"{sorted(_ALIASES)}), got {describe(value)}")
+        return model
 
     @property
     def spatial_l(self) -> int:
@@ -90,9 +98,11 @@ class ContactModel(enum.Enum):
 
 PwoF, HF, SF = ContactModel.PwoF, ContactModel.HF, ContactModel.SF
 
+_EZ = sp.Matrix([0, 0, 1])
 
-class Contact(Printable):
-    """One contact between the hand and the object.
+
+class Contact(ReadOnly, Printable):
+    """One contact between the hand and the object (read-only once built).
 
     Parameters
     ----------
@@ -111,7 +121,7 @@ class Contact(Printable):
     name : str, optional
 
     Attributes: ``c`` (3x1), ``n``, ``t``, ``o``, ``R`` = [n̂ t̂ ô] (3x3, right-handed,
-    orthonormal), ``model``, ``planar``, ``on``.
+    orthonormal; all ``ImmutableMatrix`` in {N}), ``model``, ``planar``, ``on``, ``name``.
 
     >>> c = Contact([1, 0], [-1, 0], "HF", on=(0, 2))
     >>> c.R
@@ -135,32 +145,15 @@ class Contact(Printable):
         self.model = ContactModel.parse(model)
         if self.planar and self.model is ContactModel.SF:
             self.model.H(planar=True)          # raises the lecture's reason
-        self.c = embed_point(p)
-        n3 = embed_point(n)
-        if all(vanishes(x) for x in n3):
-            raise ValueError(f"normal: expected a unit vector pointing into the object, got the zero vector {list(n)}")
-        if not vanishes(n3.dot(n3) - 1):
-            raise ValueError(f"normal: expected a unit vector (|n|² = 1), got {list(n)} with |n|² = {sp.expand(n3.dot(n3))}")
-        if tangent is None:
-            t3 = default_tangent(n3)
-        else:
-            t = as_vector(tangent, "tangent", (2, 3))
-            if len(t) != len(p):
-                raise ValueError(f"tangent: expected length {len(p)} like point, got length {len(t)}")
-            t3 = embed_point(t)
-            if not vanishes(t3.dot(t3) - 1):
-                raise ValueError(f"tangent: expected a unit vector, got {list(t)} with |t|² = {sp.expand(t3.dot(t3))}")
-            if not vanishes(t3.dot(n3)):
-                raise ValueError(f"tangent: expected a vector orthogonal to the normal {list(n)}, "
-                                 f"got {list(t)} with t·n = {sp.expand(t3.dot(n3))}")
-            if self.planar and not vanishes(t3.dot(sp.Matrix([0, 0, 1]).cross(n3)) - 1):
-                raise ValueError(f"tangent: in the plane t̂ must be ẑ × n̂ = {list(sp.Matrix([0, 0, 1]).cross(n3))[:2]} "
-                                 f"so that ô = ẑ, got {list(t)}")
-        self.n, self.t = n3, t3
-        self.R = contact_frame(n3, t3)
+        n3 = _unit_normal(n)
+        t3 = default_tangent(n3) if tangent is None else _tangent(tangent, n3, len(p))
+        self.c = sp.ImmutableMatrix(embed_point(p))
+        self.n, self.t = sp.ImmutableMatrix(n3), sp.ImmutableMatrix(t3)
+        self.R = sp.ImmutableMatrix(contact_frame(n3, t3))
         self.o = self.R[:, 2]
         self.on = _parse_on(on)
         self.name = name
+        self._freeze()
 
     @property
     def H(self) -> sp.Matrix:
@@ -169,14 +162,45 @@ class Contact(Printable):
 
     @property
     def l(self) -> int:
+        """l_i, the number of constrained components."""
         return self.H.shape[0]
 
-    def point(self):
+    def point(self) -> sp.Matrix:
         """c_i as given (2-vector for planar contacts)."""
         return self.c[:2, :] if self.planar else self.c
 
-    def normal(self):
+    def normal(self) -> sp.Matrix:
+        """n̂_i as given (2-vector for planar contacts)."""
         return self.n[:2, :] if self.planar else self.n
+
+    def G_tilde(self, p=None) -> sp.Matrix:
+        """G̃_i = P_i R̄_i for the object reference point ``p`` (default the origin).
+
+        6x6 in space; in the plane 3x3 (the selection L G̃_iᵀ Lᵀ of the spatial one,
+        built directly).  ``G_tilde(p).T`` maps the object twist ν (at p) to the
+        object's twist at c_i in {C_i}; ``G_tilde(p)`` maps a contact load in
+        {C_i} to the wrench it applies about p.
+        """
+        p = embed_point(as_vector(p if p is not None else [0, 0, 0], "p", (2, 3)))
+        if not self.planar:
+            return P_matrix(self.c, p) * R_bar(self.R)
+        r = self.c - p
+        zr = (-r[1], r[0])                          # ẑ × r
+        n, t = self.n, self.t
+        return sp.Matrix([[n[0], n[1], n[0] * zr[0] + n[1] * zr[1]],
+                          [t[0], t[1], t[0] * zr[0] + t[1] * zr[1]],
+                          [0, 0, 1]]).T
+
+    def subs(self, values: dict) -> "Contact":
+        """The same contact with symbols replaced (point, normal, tangent), checked again."""
+        d = 2 if self.planar else 3
+        return Contact(self.c.subs(values)[:d, :], self.n.subs(values)[:d, :], self.model,
+                       tangent=self.t.subs(values)[:d, :], on=self.on, name=self.name)
+
+    def moved(self, T) -> "Contact":
+        """The same contact after a rigid motion T (4x4) of the whole grasp (spatial result)."""
+        Rm, pm = T[:3, :3], T[:3, 3]
+        return Contact(Rm * self.c + pm, Rm * self.n, self.model, tangent=Rm * self.t, on=self.on, name=self.name)
 
     def _where(self) -> str:
         if self.on == "palm":
@@ -195,10 +219,30 @@ class Contact(Printable):
         return (r"\text{%s%s on %s: } c = %s^{T},\ \hat n = %s^{T}"
                 % ((self.name + ", ") if self.name else "", self.model.name, self._where(), c, n))
 
-    def moved(self, T) -> "Contact":
-        """The same contact after a rigid motion T (4x4) of the whole grasp (spatial result)."""
-        Rm, pm = T[:3, :3], T[:3, 3]
-        return Contact(Rm * self.c + pm, Rm * self.n, self.model, tangent=Rm * self.t, on=self.on, name=self.name)
+
+def _unit_normal(n) -> sp.Matrix:
+    n3 = embed_point(n)
+    if all(vanishes(x) for x in n3):
+        raise ValueError(f"normal: expected a unit vector pointing into the object, got the zero vector {list(n)}")
+    if not vanishes(n3.dot(n3) - 1):
+        raise ValueError(f"normal: expected a unit vector (|n|² = 1), got {list(n)} with |n|² = {sp.expand(n3.dot(n3))}")
+    return n3
+
+
+def _tangent(tangent, n3, dims: int) -> sp.Matrix:
+    t = as_vector(tangent, "tangent", (2, 3))
+    if len(t) != dims:
+        raise ValueError(f"tangent: expected length {dims} like point, got length {len(t)}")
+    t3 = embed_point(t)
+    if not vanishes(t3.dot(t3) - 1):
+        raise ValueError(f"tangent: expected a unit vector, got {list(t)} with |t|² = {sp.expand(t3.dot(t3))}")
+    if not vanishes(t3.dot(n3)):
+        raise ValueError(f"tangent: expected a vector orthogonal to the normal {list(n3)[:dims]}, "
+                         f"got {list(t)} with t·n = {sp.expand(t3.dot(n3))}")
+    if dims == 2 and not vanishes(t3.dot(_EZ.cross(n3)) - 1):
+        raise ValueError(f"tangent: in the plane t̂ must be ẑ × n̂ = {list(_EZ.cross(n3))[:2]} "
+                         f"so that ô = ẑ, got {list(t)}")
+    return t3
 
 
 def _parse_on(on):

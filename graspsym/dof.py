@@ -15,52 +15,15 @@ F ≥ 3(4 − 6 − 1) + 2(1) + 4(1) = -3  →  F = 0 (a negative count means no
 """
 from __future__ import annotations
 
-import enum
 from collections import Counter
 
 from sympy.printing.defaults import Printable
 
 from ._checks import as_nonneg_int, describe
 from .contacts import ContactModel
+from .joints import JointKind
 
-__all__ = ["JointKind", "joint_freedoms", "grubler", "GrublerCount"]
-
-
-class JointKind(enum.Enum):
-    """Lower pairs, with their freedoms (planar, spatial); ``None``: not a planar joint."""
-
-    R = ("revolute", 1, 1)
-    P = ("prismatic", 1, 1)
-    H = ("helical", None, 1)
-    C = ("cylindrical", None, 2)
-    U = ("universal", None, 2)
-    S = ("spherical", None, 3)
-    E = ("planar pair", None, 3)
-
-    @property
-    def title(self) -> str:
-        return self.value[0]
-
-    def freedoms(self, planar: bool = False) -> int:
-        f = self.value[1] if planar else self.value[2]
-        if f is None:
-            raise ValueError(f"joint: a {self.title} joint ({self.name}) has no planar version; "
-                             "planar mechanisms use R and P joints and PwoF/HF contacts")
-        return f
-
-    @classmethod
-    def parse(cls, value, name="joint") -> "JointKind":
-        if isinstance(value, cls):
-            return value
-        if isinstance(value, str):
-            key = value.strip()
-            for k in cls:
-                if key.upper() == k.name or key.lower() == k.title:
-                    return k
-            if key.lower() in ("planar", "plane"):
-                return cls.E
-        raise ValueError(f"{name}: expected a joint kind (R, P, H, C, U, S, E/'planar pair'), a contact "
-                         f"model (PwoF, HF, SF) or a number of freedoms, got {describe(value)}")
+__all__ = ["joint_freedoms", "grubler", "GrublerCount"]
 
 
 def joint_freedoms(joint, planar: bool = False, name: str = "joint") -> int:
@@ -72,14 +35,9 @@ def joint_freedoms(joint, planar: bool = False, name: str = "joint") -> int:
         if not 0 <= joint <= m:
             raise ValueError(f"{name}: a joint affords 0..{m} freedoms {'in the plane' if planar else 'in space'}, got {joint}")
         return joint
-    if isinstance(joint, ContactModel):
-        return joint.freedoms(planar)
-    if isinstance(joint, str):
-        try:
-            return ContactModel.parse(joint, name).freedoms(planar)
-        except ValueError as exc:
-            if "soft finger makes no sense" in str(exc):
-                raise
+    model = ContactModel.lookup(joint)
+    if model is not None:
+        return model.freedoms(planar)
     return JointKind.parse(joint, name).freedoms(planar)
 
 
@@ -166,11 +124,6 @@ def grubler(bodies, joints, planar: bool = False) -> GrublerCount:
 
 def _kind_label(joint):
     """A hashable label that groups equal joint kinds in the displayed sum."""
-    if isinstance(joint, (JointKind, ContactModel)):
-        return joint
     if isinstance(joint, str):
-        try:
-            return ContactModel.parse(joint)
-        except ValueError:
-            return JointKind.parse(joint)
+        return ContactModel.lookup(joint) or JointKind.parse(joint)
     return joint

@@ -12,7 +12,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from .exact import is_zero
+from .algebra import is_zero, rank
 
 __all__ = ["check", "same_span", "Verdict"]
 
@@ -37,18 +37,19 @@ class Verdict(Printable):
         return r"%s\ \text{%s}" % (mark, _escape_text(self.message))
 
 
+#: LaTeX's special characters inside ``\text{...}``.  SymPy's ``latex_escape`` is not used: it writes
+#: ``^`` as ``\textasciicircum`` with no terminator, so "G^T" becomes the undefined ``\textasciicircumT``.
 _TEXT_ESCAPES = {"\\": r"\textbackslash{}", "_": r"\_", "^": r"\^{}", "&": r"\&", "%": r"\%", "#": r"\#",
                  "$": r"\$", "{": r"\{", "}": r"\}", "~": r"\~{}"}
 
 
 def _escape_text(s: str) -> str:
-    """Escape LaTeX's special characters for use inside ``\text{...}``."""
+    r"""Escape LaTeX's special characters for use inside ``\text{...}``."""
     return "".join(_TEXT_ESCAPES.get(ch, ch) for ch in s)
 
 
 def same_span(A, B) -> bool:
     """Do the columns of A and B span the same space (generically, exactly)?"""
-    from .linalg import rank
     A, B = sp.Matrix(A), sp.Matrix(B)
     if A.rows != B.rows:
         return False

@@ -1,6 +1,6 @@
 """The grasp: object, contacts and hand → G̃, J̃, H, G, J and [J −G^T].
 
-Conventions (Prattichizzo & Trinkle; see ``CONVENTIONS.md``):
+Conventions (Prattichizzo & Trinkle; see ``CONVENTIONS.md`` in the repository root):
 
 * object twist ν = [v; ω] (v: velocity of the reference point p);
 * ``G_tilde`` (6 x 6n_c): G̃_i = P_i R̄_i, so G̃_i^T ν is the object's twist at
@@ -28,16 +28,17 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import as_vector, describe
+from ._checks import ReadOnly, as_vector, describe
 from .contacts import Contact
+from .dof import GrublerCount
 from .hands import Hand
-from .spatial import L_select, P_matrix, R_bar, embed_point
+from .spatial import R_bar, embed_point
 
 __all__ = ["Grasp"]
 
 
-class Grasp(Printable):
-    """A hand holding an object through contacts.
+class Grasp(ReadOnly, Printable):
+    """A hand holding an object through contacts (read-only once built: G, J, A match the inputs).
 
     Parameters
     ----------
@@ -52,8 +53,8 @@ class Grasp(Printable):
         Outline for figures only: ``("circle", centre, r)``, ``("polygon", points)``
         or ``("sphere", centre, r)``.
 
-    Attributes (all ``sympy.Matrix``, exact, never simplified)
-    ----------------------------------------------------------
+    Attributes (all ``sympy.ImmutableMatrix``, exact, never simplified)
+    -------------------------------------------------------------------
     G_tilde : complete grasp matrix, 6 x 6n_c (planar 3 x 3n_c)
     J_tilde : complete hand Jacobian, 6n_c x n_q (planar 3n_c x n_q)
     H : selection, Σl_i x 6n_c (planar Σl_i x 3n_c)
@@ -82,31 +83,22 @@ class Grasp(Printable):
             raise ValueError("hand: a planar grasp needs a planar hand (fingers built with Finger.planar or "
                              "planar=True); got a spatial hand")
         dims = 2 if self.planar else 3
-        self.p = embed_point(as_vector(p if p is not None else [0] * dims, "p", dims))
-        self.R_obj = sp.eye(3) if R_obj is None else sp.Matrix(R_obj)
-        if self.R_obj.shape != (3, 3):
-            raise ValueError(f"R_obj: expected a 3x3 rotation, got shape {self.R_obj.shape}")
-        self.hand, self.contacts, self.name = hand, contacts, name
+        self.p = sp.ImmutableMatrix(embed_point(as_vector(p if p is not None else [0] * dims, "p", dims)))
+        R_obj = sp.eye(3) if R_obj is None else sp.Matrix(R_obj)
+        if R_obj.shape != (3, 3):
+            raise ValueError(f"R_obj: expected a 3x3 rotation, got shape {R_obj.shape}")
+        self.R_obj = sp.ImmutableMatrix(R_obj)
+        _check_bodies(hand, contacts)
+        self.hand, self.contacts, self.name = hand, tuple(contacts), name
         #: optional outline for drawing: ("circle", centre, r), ("polygon", points), ("sphere", centre, r)
         self.shape = shape
-        for k, c in enumerate(contacts):
-            if c.on != "palm":
-                try:
-                    fi = hand.finger_index(c.on[0])
-                except ValueError as exc:
-                    raise ValueError(f"contacts[{k}].{exc}") from None
-                if c.on[1] > hand.fingers[fi].n:
-                    raise ValueError(f"contacts[{k}].on: finger {c.on[0]!r} has links 1..{hand.fingers[fi].n}, "
-                                     f"got link {c.on[1]}")
         self._build()
+        self._freeze()
 
     # -- per-contact blocks -------------------------------------------------
     def G_tilde_i(self, i: int) -> sp.Matrix:
         """G̃_i: 6x6 (P_i R̄_i), planar 3x3."""
-        c = self.contacts[i]
-        if self.planar:
-            return self._planar_Gt_T(c).T
-        return P_matrix(c.c, self.p) * R_bar(c.R)
+        return self.contacts[i].G_tilde(self.p)
 
     def J_tilde_i(self, i: int) -> sp.Matrix:
         """J̃_i: 6 x n_q (R̄_i^T Z_i), planar 3 x n_q."""
@@ -123,14 +115,6 @@ class Grasp(Printable):
         """J_i = H_i J̃_i."""
         return self.contacts[i].H * self.J_tilde_i(i)
 
-    def _planar_Gt_T(self, c) -> sp.Matrix:
-        r = c.c - self.p
-        zr = (-r[1], r[0])                          # ẑ × r
-        n, t = c.n, c.t
-        return sp.Matrix([[n[0], n[1], n[0] * zr[0] + n[1] * zr[1]],
-                          [t[0], t[1], t[0] * zr[0] + t[1] * zr[1]],
-                          [0, 0, 1]])
-
     def _planar_Jt(self, c) -> sp.Matrix:
         Z = self.hand.Z(c.on, c.c)                   # world-frame d (rows 0..2) and l (rows 3..5)
         n, t = c.n, c.t
@@ -141,12 +125,13 @@ class Grasp(Printable):
 
     def _build(self):
         nc = len(self.contacts)
-        self.G_tilde = sp.Matrix.hstack(*[self.G_tilde_i(i) for i in range(nc)])
-        self.J_tilde = sp.Matrix.vstack(*[self.J_tilde_i(i) for i in range(nc)])
-        self.H = sp.diag(*[c.H for c in self.contacts])
-        self.G = self.G_tilde * self.H.T
-        self.J = self.H * self.J_tilde
-        self.A = sp.Matrix.hstack(self.J, -self.G.T)
+        G_tilde = sp.Matrix.hstack(*[self.G_tilde_i(i) for i in range(nc)])
+        J_tilde = sp.Matrix.vstack(*[self.J_tilde_i(i) for i in range(nc)])
+        H = sp.diag(*[c.H for c in self.contacts])
+        G, J = G_tilde * H.T, H * J_tilde
+        for name, M in (("G_tilde", G_tilde), ("J_tilde", J_tilde), ("H", H), ("G", G), ("J", J),
+                        ("A", sp.Matrix.hstack(J, -G.T))):
+            setattr(self, name, sp.ImmutableMatrix(M))
 
     # -- sizes and labels ---------------------------------------------------
     @property
@@ -167,16 +152,12 @@ class Grasp(Printable):
         """Rows per contact, l_i."""
         return [c.l for c in self.contacts]
 
-    def twist_labels(self) -> list:
-        return ["v_x", "v_y", "ω_z"] if self.planar else ["v_x", "v_y", "v_z", "ω_x", "ω_y", "ω_z"]
-
     def constraint_labels(self) -> list:
         """Row labels of J, G^T and A: the constrained component and its contact."""
         return [f"{name},{i + 1}" for i, c in enumerate(self.contacts) for name in c.model.constrained(self.planar)]
 
-    def constraint_count(self):
+    def constraint_count(self) -> GrublerCount:
         """Grübler count with each contact as a joint (fingers' joints + contacts)."""
-        from .dof import GrublerCount
         m = self.n_nu
         links = sum(f.n for f in self.hand.fingers)
         kinds = [k for f in self.hand.fingers for k in f.kinds]
@@ -208,7 +189,6 @@ class Grasp(Printable):
         >>> g.J.cols - rank(g.J), stretched.J.cols - rank(stretched.J)
         (0, 1)
         """
-        from .hands import Finger
         if not isinstance(values, dict):
             raise TypeError(f"values: expected a dict {{symbol: value}}, got {describe(values)}")
         bad = [k for k in values if not isinstance(k, sp.Symbol)]
@@ -216,17 +196,13 @@ class Grasp(Printable):
             raise TypeError(f"values: keys must be SymPy symbols, got {bad[0]!r} ({describe(bad[0])})")
         vals = {k: sp.sympify(v) for k, v in values.items()}
         sub = lambda e: sp.sympify(e).subs(vals)
-        fingers = [Finger([tuple(sub(x) for x in row) + (kind,) for row, kind in zip(f.dh, f.kinds)],
-                          base=f.base.subs(vals), name=f.name, planar=f.planar)
-                   for f in self.hand.fingers]
-        d = 2 if self.planar else 3
-        contacts = [Contact(c.c.subs(vals)[:d, :], c.n.subs(vals)[:d, :], c.model, tangent=c.t.subs(vals)[:d, :],
-                            on=c.on, name=c.name) for c in self.contacts]
         shape = self.shape
         if shape is not None:
             shape = (shape[0],) + tuple(tuple(sub(x) for x in a) if isinstance(a, (tuple, list)) else sub(a)
                                         for a in shape[1:])
-        return Grasp(Hand(fingers, name=self.hand.name), contacts, p=self.p.subs(vals)[:d, :],
+        d = 2 if self.planar else 3
+        return Grasp(Hand([f.subs(vals) for f in self.hand.fingers], name=self.hand.name),
+                     [c.subs(vals) for c in self.contacts], p=self.p.subs(vals)[:d, :],
                      R_obj=self.R_obj.subs(vals), name=self.name, shape=shape)
 
     def moved(self, T) -> "Grasp":
@@ -235,13 +211,11 @@ class Grasp(Printable):
         G̃ becomes blkdiag(R_T, R_T) G̃ and J̃ is unchanged: contact-frame components
         do not depend on where the grasp stands.
         """
-        from .hands import Finger
         T = sp.Matrix(T)
         if T.shape != (4, 4):
             raise ValueError(f"T: expected a 4x4 homogeneous transform, got shape {T.shape}")
-        fingers = [Finger([(*r, k) for r, k in zip(f.dh, f.kinds)], base=T * f.base, name=f.name)
-                   for f in self.hand.fingers]
-        return Grasp(Hand(fingers, name=self.hand.name), [c.moved(T) for c in self.contacts],
+        return Grasp(Hand([f.moved(T) for f in self.hand.fingers], name=self.hand.name),
+                     [c.moved(T) for c in self.contacts],
                      p=T[:3, :3] * self.p + T[:3, 3], R_obj=T[:3, :3] * self.R_obj, name=self.name)
 
     # -- display --------------------------------------------------------------
@@ -283,3 +257,17 @@ class Grasp(Printable):
         out.append("J (rows " + ", ".join(self.constraint_labels()) + ")")
         out.append(sp.pretty(self.J, use_unicode=True))
         return "\n".join(out)
+
+
+def _check_bodies(hand: Hand, contacts) -> None:
+    """Every contact's body exists: the palm, or a link of one of the hand's fingers."""
+    for k, c in enumerate(contacts):
+        if c.on == "palm":
+            continue
+        try:
+            fi = hand.finger_index(c.on[0])
+        except ValueError as exc:
+            raise ValueError(f"contacts[{k}].{exc}") from None
+        if c.on[1] > hand.fingers[fi].n:
+            raise ValueError(f"contacts[{k}].on: finger {c.on[0]!r} has links 1..{hand.fingers[fi].n}, "
+                             f"got link {c.on[1]}")

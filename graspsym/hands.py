@@ -5,6 +5,8 @@ A finger is built from a standard Denavit–Hartenberg table (rows
 ``A_k = Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)``) or, in the plane, from link
 lengths.  Link ``k`` is moved by joints ``1..k``; link 0 is the finger's base,
 fixed to the palm.  Forward kinematics is exact; nothing is simplified.
+Fingers and hands are read-only values: ``Finger.subs`` and ``Finger.moved``
+make new ones.
 
 >>> import sympy as sp
 >>> q1, q2 = sp.symbols('q1 q2')
@@ -17,10 +19,13 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import as_expr, as_vector, describe
-from .spatial import apply_transform, rot_x, rot_z, transform
+from ._checks import ReadOnly, as_expr, as_vector, describe
+from .joints import JointKind
+from .spatial import apply_transform, rot_z, transform
 
 __all__ = ["Finger", "Hand", "dh_transform"]
+
+_FINGER_JOINTS = (JointKind.R, JointKind.P)
 
 
 def dh_transform(theta, d, a, alpha) -> sp.Matrix:
@@ -33,50 +38,59 @@ def dh_transform(theta, d, a, alpha) -> sp.Matrix:
                       [0, 0, 0, 1]])
 
 
-class Finger(Printable):
-    """A serial chain of revolute (R) and prismatic (P) joints.
+def _joint_kind(kind, k: int) -> JointKind:
+    found = kind if isinstance(kind, JointKind) else JointKind.__members__.get(kind) if isinstance(kind, str) else None
+    if found not in _FINGER_JOINTS:
+        raise ValueError(f"dh[{k}]: joint kind must be 'R' or 'P' (fingers are serial R/P chains), got {kind!r}")
+    return found
+
+
+class Finger(ReadOnly, Printable):
+    """A serial chain of revolute (R) and prismatic (P) joints (read-only once built).
 
     Parameters
     ----------
     dh : sequence of rows
         Each row ``(θ, d, a, α)`` or ``(θ, d, a, α, kind)`` with kind ``"R"``
-        (θ is the joint variable) or ``"P"`` (d is the joint variable).
+        (θ is the joint variable) or ``"P"`` (d is the joint variable), or a
+        :class:`~graspsym.joints.JointKind`.
     base : 4x4 transform, optional
         Pose of the finger's frame 0 in the palm frame {N}.
     name : str, optional
     planar : bool
         True for chains in the xy-plane (joint axes ẑ).
 
-    Attributes: ``kinds`` ("R"/"P" per joint), ``q`` (joint variables, symbols or
-    numbers), ``n`` (number of joints), ``frames`` (T_0 … T_n in {N}).
+    Attributes: ``kinds`` (a ``JointKind`` per joint), ``q`` (joint variables,
+    symbols or numbers), ``n`` (number of joints), ``dh`` (the rows ``(θ, d, a, α)``),
+    ``base``, ``frames`` (T_0 … T_n in {N}, ``ImmutableMatrix``).
     """
 
     def __init__(self, dh, base=None, name=None, planar=False):
         if isinstance(dh, (str, bytes)) or not hasattr(dh, "__iter__"):
             raise TypeError(f"dh: expected a sequence of DH rows (θ, d, a, α[, kind]), got {describe(dh)}")
-        rows = list(dh)
-        self.kinds, self.q, self.dh = [], [], []
-        for k, row in enumerate(rows):
+        kinds, q, table = [], [], []
+        for k, row in enumerate(dh):
             if not isinstance(row, (tuple, list)) or len(row) not in (4, 5):
                 got = f"length {len(row)}" if isinstance(row, (tuple, list)) else describe(row)
                 raise ValueError(f"dh[{k}]: expected a DH row (θ, d, a, α) or (θ, d, a, α, kind), got {got}: {row!r}")
-            kind = row[4] if len(row) == 5 else "R"
-            if kind not in ("R", "P"):
-                raise ValueError(f"dh[{k}]: joint kind must be 'R' or 'P' (fingers are serial R/P chains), got {kind!r}")
+            kind = _joint_kind(row[4] if len(row) == 5 else "R", k)
             theta, d, a, alpha = (as_expr(v, f"dh[{k}][{i}]") for i, v in enumerate(row[:4]))
-            self.kinds.append(kind)
-            self.q.append(theta if kind == "R" else d)
-            self.dh.append((theta, d, a, alpha))
-        self.n = len(rows)
-        self.base = transform() if base is None else sp.Matrix(base)
-        if self.base.shape != (4, 4):
-            raise ValueError(f"base: expected a 4x4 homogeneous transform, got shape {self.base.shape}")
+            kinds.append(kind)
+            q.append(theta if kind is JointKind.R else d)
+            table.append((theta, d, a, alpha))
+        self.kinds, self.q, self.dh = tuple(kinds), tuple(q), tuple(table)
+        self.n = len(table)
+        base = transform() if base is None else sp.Matrix(base)
+        if base.shape != (4, 4):
+            raise ValueError(f"base: expected a 4x4 homogeneous transform, got shape {base.shape}")
+        self.base = sp.ImmutableMatrix(base)
         self.name = name
         self.planar = bool(planar)
         frames = [self.base]
-        for theta, d, a, alpha in self.dh:
+        for theta, d, a, alpha in table:
             frames.append(frames[-1] * dh_transform(theta, d, a, alpha))
-        self.frames = frames
+        self.frames = tuple(sp.ImmutableMatrix(F) for F in frames)
+        self._freeze()
 
     @classmethod
     def planar(cls, lengths, q, base=(0, 0), base_angle=0, name=None) -> "Finger":
@@ -92,6 +106,18 @@ class Finger(Printable):
         T = transform(rot_z(base_angle), (bx, by, 0))
         return cls([(qk, 0, lk, 0) for lk, qk in zip(lengths, q)], base=T, name=name, planar=True)
 
+    def subs(self, values: dict) -> "Finger":
+        """The finger with symbols replaced in its DH table and base (a configuration, chosen lengths)."""
+        rows = [tuple(sp.sympify(x).subs(values) for x in row) + (kind,) for row, kind in zip(self.dh, self.kinds)]
+        return Finger(rows, base=self.base.subs(values), name=self.name, planar=self.planar)
+
+    def moved(self, T) -> "Finger":
+        """The finger with its base moved by the 4x4 transform T (``base → T·base``); a spatial finger."""
+        T = sp.Matrix(T)
+        if T.shape != (4, 4):
+            raise ValueError(f"T: expected a 4x4 homogeneous transform, got shape {T.shape}")
+        return Finger([(*row, kind) for row, kind in zip(self.dh, self.kinds)], base=T * self.base, name=self.name)
+
     # -- kinematics -------------------------------------------------------
     def link_frame(self, k: int) -> sp.Matrix:
         """T_k, the pose of link k in {N} (k = 0: the base)."""
@@ -104,7 +130,7 @@ class Finger(Printable):
         return apply_transform(self.frames[k], _as3(local))
 
     def tip(self) -> sp.Matrix:
-        """Origin of the last link frame in {N}."""
+        """Origin of the last link frame in {N} (3x1)."""
         return self.frames[-1][:3, 3]
 
     def joint_axes(self) -> list:
@@ -117,13 +143,13 @@ class Finger(Printable):
             raise ValueError(f"link: finger {self.name or ''} has links {lo}..{self.n}, got {k!r}")
 
     def _sympystr(self, printer) -> str:
-        head = f"Finger {self.name or ''} ({''.join(self.kinds)}, {self.n} joints)"
-        rows = [f"  {j + 1}: {kind}  θ={printer.doprint(r[0])}  d={printer.doprint(r[1])}  "
+        head = f"Finger {self.name or ''} ({''.join(k.name for k in self.kinds)}, {self.n} joints)"
+        rows = [f"  {j + 1}: {kind.name}  θ={printer.doprint(r[0])}  d={printer.doprint(r[1])}  "
                 f"a={printer.doprint(r[2])}  α={printer.doprint(r[3])}" for j, (kind, r) in enumerate(zip(self.kinds, self.dh))]
         return "\n".join([head] + rows)
 
     def _latex(self, printer) -> str:
-        body = r"\\ ".join(r"%d & \mathrm{%s} & %s & %s & %s & %s" % (j + 1, kind, *(printer.doprint(x) for x in r))
+        body = r"\\ ".join(r"%d & \mathrm{%s} & %s & %s & %s & %s" % (j + 1, kind.name, *(printer.doprint(x) for x in r))
                            for j, (kind, r) in enumerate(zip(self.kinds, self.dh)))
         return (r"\begin{array}{cccccc} j & & \theta_j & d_j & a_j & \alpha_j \\ \hline %s \end{array}" % body)
 
@@ -133,8 +159,8 @@ def _as3(local) -> sp.Matrix:
     return v if len(v) == 3 else sp.Matrix([v[0], v[1], 0])
 
 
-class Hand(Printable):
-    """A fixed palm (frame {N}) and fingers.
+class Hand(ReadOnly, Printable):
+    """A fixed palm (frame {N}) and fingers (read-only once built).
 
     The joint vector ``q`` stacks the fingers' joint variables finger by finger.
 
@@ -142,27 +168,29 @@ class Hand(Printable):
     >>> q = sp.symbols('q1:3')
     >>> h = Hand([Finger.planar([1], [q[0]], base=(-1, 0)), Finger.planar([1], [q[1]], base=(1, 0))])
     >>> h.nq, h.q
-    (2, [q1, q2])
+    (2, (q1, q2))
     """
 
     def __init__(self, fingers=(), name=None):
-        fingers = list(fingers)
+        fingers = tuple(fingers)
         for k, f in enumerate(fingers):
             if not isinstance(f, Finger):
                 raise TypeError(f"fingers[{k}]: expected a Finger, got {describe(f)}")
-        self.fingers = fingers
-        self.name = name
         names = [f.name for f in fingers if f.name is not None]
         if len(set(names)) != len(names):
             raise ValueError(f"fingers: finger names must be distinct, got {names}")
+        self.fingers = fingers
+        self.name = name
+        self._freeze()
 
     @property
     def planar(self) -> bool:
         return all(f.planar for f in self.fingers)
 
     @property
-    def q(self) -> list:
-        return [qj for f in self.fingers for qj in f.q]
+    def q(self) -> tuple:
+        """All joint variables, finger by finger."""
+        return tuple(qj for f in self.fingers for qj in f.q)
 
     @property
     def nq(self) -> int:
@@ -183,9 +211,6 @@ class Hand(Printable):
         """Column of the finger's first joint in q."""
         return sum(f.n for f in self.fingers[:finger])
 
-    def joint_labels(self) -> list:
-        return [sp.latex(q) if isinstance(q, sp.Symbol) else f"q_{{{k + 1}}}" for k, q in enumerate(self.q)]
-
     def Z(self, on, c) -> sp.Matrix:
         """Z_i = [[d_i,1 … d_i,nq], [l_i,1 … l_i,nq]] (6 x n_q) for a point c on body ``on``.
 
@@ -201,7 +226,7 @@ class Hand(Printable):
             raise ValueError(f"on: finger {on[0]!r} has links 1..{finger.n}, got link {on[1]}")
         off = self.offset(fi)
         for j, (kind, z, zeta) in enumerate(finger.joint_axes()[: on[1]]):
-            if kind == "R":
+            if kind is JointKind.R:
                 Z[:3, off + j] = z.cross(c - zeta)
                 Z[3:, off + j] = z
             else:

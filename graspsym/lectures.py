@@ -1,5 +1,8 @@
 """Build lecture PDFs from the notebooks: nbconvert (LaTeX) + XeLaTeX via latexmk.
 
+nbconvert, nbformat and nbclient come with the ``pdf`` extra and are imported
+where they are used, so that ``import graspsym`` works without them.
+
 ``build(...)`` converts each notebook with the project's template
 (``lectures/template/graspsym.tex.j2``), runs ``latexmk -xelatex`` and reports one
 line per notebook; ``check_pdf`` verifies a built PDF (pages, text, fonts, log).
@@ -8,7 +11,6 @@ The command line is ``graspsym lectures`` (see :mod:`graspsym.cli`).
 from __future__ import annotations
 
 import copy
-import os
 import re
 import shutil
 import subprocess

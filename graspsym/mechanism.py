@@ -22,136 +22,16 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import as_expr, as_vector, describe, vanishes
-from .contacts import ContactModel
-from .dof import GrublerCount, JointKind
-from .spatial import R_bar, contact_frame, default_tangent, embed_point, perpendicular_pair, skew
+from ._checks import describe
+from .algebra import rank
+from .algebra.convert import has_floats
+from .dof import GrublerCount
+from .joints import Joint
+from .numeric import numeric_rank
 
-__all__ = ["Mechanism", "Joint", "GROUND"]
+__all__ = ["Mechanism", "GROUND"]
 
 GROUND = "ground"
-
-
-def _velocity_rows(p) -> sp.Matrix:
-    """[I, −S(p)] (3x6): the velocity of the point p from a twist referred to the origin."""
-    return sp.Matrix.hstack(sp.eye(3), -skew(p))
-
-
-class Joint(Printable):
-    """A joint between bodies ``a`` and ``b`` with its geometry.
-
-    ``kind`` is a :class:`JointKind` or a :class:`ContactModel` (a maintained
-    contact as a joint).  Geometry: ``point`` (R, P, H, C, E, contacts: a point
-    on the axis or the contact point; S, U: the centre), ``axis`` (R, P, H, C, E:
-    the unit direction or plane normal; U: two axes ``(u_a, u_b)``), ``pitch`` (H),
-    ``normal`` and optional ``tangent`` (contacts).
-    """
-
-    def __init__(self, kind, a, b, planar, point=None, axis=None, pitch=None, normal=None, tangent=None, name=None):
-        self.planar = planar
-        self.a, self.b, self.name = a, b, name
-        if isinstance(kind, ContactModel) or (isinstance(kind, str) and _is_contact(kind)):
-            self.kind = ContactModel.parse(kind, "kind")
-        else:
-            self.kind = JointKind.parse(kind, "kind")
-        dims = 2 if planar else 3
-        where = "planar" if planar else "spatial"
-        if point is None and not (self.kind is JointKind.P or self.kind is JointKind.E):
-            raise ValueError(f"point: a {self._title()} joint needs a point ({dims}-vector), got None")
-        self.point = embed_point(as_vector(point, "point", dims)) if point is not None else sp.zeros(3, 1)
-        self.axis = None
-        self.f = self.kind.freedoms(planar)
-        if isinstance(self.kind, ContactModel):
-            if normal is None:
-                raise ValueError(f"normal: a contact joint needs its unit normal ({dims}-vector), got None")
-            n = embed_point(as_vector(normal, "normal", dims))
-            if not vanishes(n.dot(n) - 1):
-                raise ValueError(f"normal: expected a unit vector, got {list(n)[:dims]}")
-            t = default_tangent(n) if tangent is None else embed_point(as_vector(tangent, "tangent", dims))
-            if not vanishes(t.dot(n)):
-                raise ValueError(f"tangent: expected a vector orthogonal to the normal, got {list(t)[:dims]}")
-            self.normal, self.R = n, contact_frame(n, t)
-        elif self.kind is JointKind.U:
-            if not (isinstance(axis, (tuple, list)) and len(axis) == 2):
-                raise ValueError(f"axis: a universal joint needs two axes (u_a, u_b), got {describe(axis)}")
-            self.axis = tuple(as_vector(u, "axis", 3) for u in axis)
-            if all(vanishes(x) for x in self.axis[0].cross(self.axis[1])):
-                raise ValueError("axis: the two axes of a universal joint must not be parallel")
-        elif self.kind in (JointKind.P, JointKind.H, JointKind.C, JointKind.E) or (self.kind is JointKind.R and not planar):
-            if axis is None:
-                raise ValueError(f"axis: a {where} {self._title()} joint needs an axis ({dims}-vector), got None")
-            u = embed_point(as_vector(axis, "axis", dims))
-            if all(vanishes(x) for x in u):
-                raise ValueError(f"axis: expected a non-zero direction, got {list(u)[:dims]}")
-            self.axis = u
-        if self.kind is JointKind.H:
-            self.pitch = as_expr(pitch if pitch is not None else 0, "pitch")
-
-    def _title(self) -> str:
-        return self.kind.value if isinstance(self.kind, ContactModel) else self.kind.title
-
-    def rows(self) -> sp.Matrix:
-        """Constraint rows C (l x m) with C (t_b − t_a) = 0."""
-        p, u = self.point, self.axis
-        k = self.kind
-        if self.planar:
-            return _planar_rows(self)
-        Z = sp.zeros(1, 3)
-        if isinstance(k, ContactModel):
-            G_t = R_bar(self.R).T * sp.Matrix.vstack(_velocity_rows(p), sp.Matrix.hstack(sp.zeros(3), sp.eye(3)))
-            return k.H() * G_t
-        if k is JointKind.S:
-            return _velocity_rows(p)
-        if k is JointKind.U:
-            w = self.axis[0].cross(self.axis[1])
-            return sp.Matrix.vstack(_velocity_rows(p), sp.Matrix.hstack(Z, w.T))
-        w1, w2 = perpendicular_pair(u)
-        ang = sp.Matrix.vstack(sp.Matrix.hstack(Z, w1.T), sp.Matrix.hstack(Z, w2.T))
-        V = _velocity_rows(p)
-        if k is JointKind.R:
-            return sp.Matrix.vstack(V, ang)
-        if k is JointKind.P:
-            return sp.Matrix.vstack(sp.Matrix.hstack(sp.zeros(3), sp.eye(3)),
-                                    sp.Matrix.hstack(w1.T, Z), sp.Matrix.hstack(w2.T, Z))
-        if k is JointKind.C:
-            return sp.Matrix.vstack(w1.T * V, w2.T * V, ang)
-        if k is JointKind.H:
-            along = u.T * V - self.pitch * sp.Matrix.hstack(Z, u.T)
-            return sp.Matrix.vstack(w1.T * V, w2.T * V, ang, along)
-        if k is JointKind.E:
-            return sp.Matrix.vstack(ang, u.T * V)
-        raise AssertionError(k)   # pragma: no cover
-
-    def _sympystr(self, printer) -> str:
-        return f"{self.kind.name} joint {self.a}–{self.b} at {printer.doprint(list(self.point)[: 2 if self.planar else 3])}"
-
-    def _latex(self, printer) -> str:
-        return r"\text{%s joint %s--%s at } %s" % (self.kind.name, self.a, self.b,
-                                                   printer.doprint(sp.Matrix(list(self.point)[: 2 if self.planar else 3]).T))
-
-
-def _is_contact(kind: str) -> bool:
-    try:
-        ContactModel.parse(kind)
-        return True
-    except ValueError:
-        return False
-
-
-def _planar_rows(j: Joint) -> sp.Matrix:
-    px, py = j.point[0], j.point[1]
-    k = j.kind
-    if isinstance(k, ContactModel):
-        rows = []
-        for d in (j.R[:, 0], j.R[:, 1])[: k.l(planar=True)]:
-            rows.append([d[0], d[1], -d[0] * py + d[1] * px])     # d · (v + ω ẑ × c)
-        return sp.Matrix(rows)
-    if k is JointKind.R:
-        return sp.Matrix([[1, 0, -py], [0, 1, px]])
-    if k is JointKind.P:
-        ux, uy = j.axis[0], j.axis[1]
-        return sp.Matrix([[0, 0, 1], [-uy, ux, 0]])
-    raise AssertionError(k)   # pragma: no cover
 
 
 class Mechanism(Printable):
@@ -220,12 +100,6 @@ class Mechanism(Printable):
             return sp.zeros(0, self.m * len(moving))
         return sp.Matrix.vstack(*blocks)
 
-    def twist_labels(self, ground_as_body: bool = False) -> list:
-        """Column labels of the constraint matrix, e.g. ``v_x[link 1]``."""
-        comps = ("v_x", "v_y", "ω") if self.planar else ("v_x", "v_y", "v_z", "ω_x", "ω_y", "ω_z")
-        bodies = self.bodies if ground_as_body else self.bodies[1:]
-        return [f"{c}[{b}]" for b in bodies for c in comps]
-
     def mobility(self, rtol: float = 1e-9) -> int:
         """Instantaneous mobility: nullity of the constraint matrix.
 
@@ -233,7 +107,6 @@ class Mechanism(Printable):
         :func:`graspsym.analysis.mobility_analysis` for the singular set);
         float input gets an SVD rank with relative tolerance ``rtol``.
         """
-        from .linalg import has_floats, numeric_rank, rank
         A = self.constraint_matrix()
         if A.rows == 0:
             return A.cols

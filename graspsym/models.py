@@ -15,9 +15,9 @@ import sympy as sp
 
 from .contacts import Contact
 from .grasp import Grasp
-from .hands import Finger, Hand
+from .hands import Finger, Hand, dh_transform
 from .mechanism import GROUND, Mechanism
-from .spatial import rot_x, rot_z, transform
+from .spatial import rot_x, transform
 
 __all__ = [
     "free_body", "pinned_body", "four_bar", "three_bar", "PUMA560_DH", "PUMA560_CONFIG", "puma560_chain",
@@ -149,7 +149,6 @@ def bennett_linkage(theta1=pi / 2) -> Mechanism:
     tan(θ1/2) tan(θ2/2) = sin((β + α)/2) / sin((β − α)/2) = −√3; the default θ1 = π/2
     gives θ2 = −2π/3.
     """
-    from .hands import dh_transform
     a, al, b, be = 2, pi / 2, 1, pi / 6
     t1 = sp.sympify(theta1)
     t2 = 2 * sp.atan(-sp.sqrt(3) / sp.tan(t1 / 2))
@@ -262,35 +261,74 @@ def two_finger_disk(model="HF", symbolic: bool = False) -> Grasp:
                  shape=None if symbolic else ("circle", (0, 2), 1))
 
 
-def fingers_on_sphere(n_fingers: int = 3, model="HF", symbolic: bool = False) -> Grasp:
-    """Fingers of three revolute joints spaced evenly around a sphere, touching its equator.
+def fingers_on_sphere(n_fingers: int = 3, model="HF", symbolic: bool = False, joints: int = 3,
+                      symbolic_lengths: bool = False, directions=None) -> Grasp:
+    """Fingers of revolute joints spaced evenly around a sphere, touching its equator.
 
-    Sphere of radius 1 centred at p = (0, 0, 1).  Finger k's base is at radius 2
-    on the palm (z = 0), at angle 2πk/n; joint 1 turns about the vertical
-    (abduction), joints 2 and 3 flex in the finger's vertical plane (DH
-    (θ1, 0, 0, π/2), (θ2, 0, 1, 0), (θ3, 0, 1, 0)).  At θ = (0, π/2, −π/2) the tip
-    touches the sphere at its equator with the inward normal.  ``model`` is one
-    model or one per finger; ``symbolic=True`` makes every joint angle a symbol
-    θ_k,j and puts the contacts at the symbolic fingertips with the normals of
-    the nominal pose.
+    ::
+
+              z
+              |   sphere, radius 1, centre p = (0, 0, 1)
+            .-+-.
+           (  |  )<-- tip k on the equator, normal -(cos β_k, sin β_k, 0)
+            `-+-'  \
+        ------o-----o------ palm (z = 0); finger k's base at radius 2, angle β_k
+
+    Finger k's base is at radius 2 on the palm, at angle β_k = 2πk/n (or the
+    given ``directions``); joint 1 turns about the vertical (abduction), the
+    others flex in the finger's vertical plane with unit links (DH (θ1, 0, 0, π/2),
+    (θj, 0, 1, 0)).  With three joints at θ = (0, π/2, −π/2) the tip touches the
+    sphere at its equator with the inward normal.
+
+    Parameters
+    ----------
+    n_fingers : int
+    model : contact model, or one per finger
+    symbolic : bool
+        Every joint angle a symbol θ_k,j; the contacts sit at the symbolic
+        fingertips with the normals of the nominal pose.
+    joints : int
+        Joints per finger (≥ 2; numeric poses exist for 3 only).
+    symbolic_lengths : bool
+        With ``symbolic``: every link length a_k,j, the base radius b and the
+        object position (p_x, p_y, p_z) are symbols too.
+    directions : list of (cos β_k, sin β_k), optional
+        Base directions, e.g. rational ones (3/5, 4/5) where cos(2π/5) would
+        bring in nested radicals.
     """
+    models, directions = _sphere_request(n_fingers, model, symbolic, joints, symbolic_lengths, directions)
+    radius = sp.Symbol("b", positive=True) if symbolic_lengths else 2
+    fingers, contacts = [], []
+    for k, (cb, sb) in enumerate(directions):
+        rot = sp.Matrix([[-cb, sb, 0], [-sb, -cb, 0], [0, 0, 1]])          # rot_z(β_k + π)
+        base = transform(rot, (radius * cb, radius * sb, 0))
+        th = sp.symbols(f"theta{k + 1}_1:{joints + 1}", real=True) if symbolic else (0, pi / 2, -pi / 2)
+        ls = sp.symbols(f"a{k + 1}_2:{joints + 1}", positive=True) if symbolic_lengths else [1] * (joints - 1)
+        dh = [(th[0], 0, 0, pi / 2)] + [(th[j], 0, ls[j - 1], 0) for j in range(1, joints)]
+        f = Finger(dh, base=base, name=f"finger {k + 1}")
+        fingers.append(f)
+        contacts.append(Contact(f.tip(), (-cb, -sb, 0), models[k], on=(k, joints), name=f"tip {k + 1}"))
+    p = sp.symbols("p_x p_y p_z", real=True) if symbolic_lengths else (0, 0, 1)
+    return Grasp(Hand(fingers, name=f"{n_fingers} fingers"), contacts, p=p, name="fingers on a sphere",
+                 shape=None if symbolic_lengths else ("sphere", (0, 0, 1), 1))
+
+
+def _sphere_request(n_fingers, model, symbolic, joints, symbolic_lengths, directions) -> tuple:
+    """Check a :func:`fingers_on_sphere` request: ``(models, directions)``, one per finger."""
     models = [model] * n_fingers if isinstance(model, str) or not hasattr(model, "__iter__") else list(model)
     if len(models) != n_fingers:
         raise ValueError(f"model: expected one model or {n_fingers}, got {len(models)}")
-    fingers, contacts = [], []
-    for k in range(n_fingers):
-        beta = 2 * pi * k / n_fingers
-        cb, sb = sp.cos(beta), sp.sin(beta)
-        base = transform(rot_z(beta + pi), (2 * cb, 2 * sb, 0))
-        if symbolic:
-            th = sp.symbols(f"theta{k + 1}_1:4", real=True)
-        else:
-            th = (0, pi / 2, -pi / 2)
-        f = Finger([(th[0], 0, 0, pi / 2), (th[1], 0, 1, 0), (th[2], 0, 1, 0)], base=base, name=f"finger {k + 1}")
-        fingers.append(f)
-        contacts.append(Contact(f.tip(), (-cb, -sb, 0), models[k], on=(k, 3), name=f"tip {k + 1}"))
-    return Grasp(Hand(fingers, name=f"{n_fingers} fingers"), contacts, p=(0, 0, 1), name="fingers on a sphere",
-                 shape=("sphere", (0, 0, 1), 1))
+    if not isinstance(joints, int) or joints < 2 or (joints != 3 and not symbolic):
+        raise ValueError(f"joints: expected an integer >= 2 (and 3 unless symbolic=True: the nominal pose is for "
+                         f"three joints), got {joints!r}")
+    if symbolic_lengths and not symbolic:
+        raise ValueError("symbolic_lengths: needs symbolic=True (a numeric pose of a symbolic-length finger "
+                         "does not touch the sphere)")
+    if directions is None:
+        directions = [(sp.cos(2 * pi * k / n_fingers), sp.sin(2 * pi * k / n_fingers)) for k in range(n_fingers)]
+    if len(directions) != n_fingers:
+        raise ValueError(f"directions: expected {n_fingers} (cos, sin) pairs, got {len(directions)}")
+    return models, list(directions)
 
 
 def three_finger_sphere(model="HF", symbolic: bool = False) -> Grasp:

@@ -1,4 +1,4 @@
-"""Numbers when wanted: compiled evaluation of derived matrices and SVD cross-checks.
+"""Numbers when wanted: compiled evaluation of derived matrices, numeric ranks and SVD cross-checks.
 
 >>> import sympy as sp
 >>> from graspsym import models, nullspace
@@ -15,12 +15,39 @@ import random
 import numpy as np
 import sympy as sp
 
-from .linalg import numeric_rank
-
-__all__ = ["compile_matrix", "compile_batch", "random_configuration", "svd_crosscheck"]
+__all__ = ["numeric_rank", "compile_matrix", "compile_batch", "random_configuration", "svd_crosscheck"]
 
 
-def compile_matrix(M, symbols=None, backend: str = "numpy"):
+def numeric_rank(M, rtol: float = 1e-9, atol: float = 0.0) -> tuple:
+    """Rank of a numeric matrix by SVD, with a stated tolerance.
+
+    A singular value σ counts when σ > max(atol, rtol · σ_max).  The default
+    ``rtol = 1e-9`` accepts data accurate to about 10 digits (a linkage closed
+    by a numeric solver) while rounding errors of 1e-10 do not create rank.
+
+    Parameters
+    ----------
+    M : sympy.Matrix or array-like (m x n)
+        Numbers (floats or exact numbers, evaluated to floats).
+
+    Returns
+    -------
+    (rank, singular_values, threshold)
+        ``rank`` an int; ``singular_values`` a numpy array of the min(m, n)
+        singular values, largest first; ``threshold`` the cut-off used.
+
+    >>> numeric_rank([[1.0, 2.0], [2.0, 4.0 + 1e-12]])[0]
+    1
+    """
+    A = np.array(sp.Matrix(M).evalf(), dtype=float) if isinstance(M, sp.MatrixBase) else np.asarray(M, dtype=float)
+    if A.size == 0:
+        return 0, np.zeros(0), 0.0
+    sv = np.linalg.svd(A, compute_uv=False)
+    threshold = max(atol, rtol * (sv[0] if sv.size else 0.0))
+    return int((sv > threshold).sum()), sv, threshold
+
+
+def compile_matrix(M, symbols=None, backend: str = "numpy") -> tuple:
     """``(f, symbols)``: f(*values) → numpy array of M, compiled with ``lambdify``.
 
     ``symbols`` defaults to M's free symbols sorted by name.  ``backend="numpy"``
@@ -50,7 +77,7 @@ def compile_matrix(M, symbols=None, backend: str = "numpy"):
     return f, syms
 
 
-def compile_batch(M, symbols=None, chunk: int = 2048):
+def compile_batch(M, symbols=None, chunk: int = 2048) -> tuple:
     """``(f, symbols)``: f(values) → array (N, rows, cols) of M at N configurations at once.
 
     ``values`` has shape (N, len(symbols)), one configuration per row.  The
@@ -102,7 +129,7 @@ def random_configuration(symbols, seed: int = 0) -> dict:
 
 
 def svd_crosscheck(M, ns, samples: int = 5, seed: int = 0, rtol: float = 1e-9) -> dict:
-    """Check a closed-form :class:`~graspsym.linalg.Nullspace` against numbers.
+    """Check a closed-form :class:`~graspsym.algebra.Nullspace` against numbers.
 
     At ``samples`` random configurations: relative residual ‖M B‖ / (‖M‖ ‖B‖)
     of the evaluated basis B, and numeric nullity (SVD, ``rtol``) vs len(basis).

@@ -11,6 +11,8 @@ import numpy as np
 import sympy as sp
 
 from .grasp import Grasp
+from .hands import Finger, Hand, dh_transform
+from .joints import JointKind
 from .mechanism import GROUND, Mechanism
 
 __all__ = ["draw_mechanism", "draw_grasp", "draw_spatial", "figure_grid"]
@@ -31,7 +33,7 @@ def _ax(ax, three_d=False):
     return fig.add_subplot(projection="3d") if three_d else fig.add_subplot()
 
 
-def figure_grid(n: int, width: float = 4.0, height: float = 3.4):
+def figure_grid(n: int, width: float = 4.0, height: float = 3.4) -> tuple:
     """A row of ``n`` axes, equal aspect: ``(fig, axes)``."""
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(1, n, figsize=(width * n, height))
@@ -114,11 +116,10 @@ def _finger_points(finger, q_values=None):
 
 def _displaced_finger(finger, dq):
     """Frame origins after adding dq to the joint values (numeric joints)."""
-    from .hands import Finger, dh_transform
     T = finger.base
     pts = [np.array([_f(T[0, 3]), _f(T[1, 3]), _f(T[2, 3])])]
     for (theta, d, a, alpha), kind, step in zip(finger.dh, finger.kinds, dq):
-        if kind == "R":
+        if kind is JointKind.R:
             theta = theta + step
         else:
             d = d + step
@@ -221,7 +222,6 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60)
     normals, and an optional sphere ``(centre, radius)`` (taken from the grasp's
     shape when it has one).
     """
-    from .hands import Finger, Hand
     ax = _ax(ax, three_d=True)
     drawn = {"links": [], "contacts": [], "sphere": None}
     if isinstance(obj, Grasp):

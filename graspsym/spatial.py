@@ -1,7 +1,7 @@
 """Spatial algebra: rotations, S(·), homogeneous transforms, twist transforms.
 
-Conventions (see ``CONVENTIONS.md`` and Prattichizzo & Trinkle, Handbook of
-Robotics): twists are ``[v; ω]`` with the translational part first; every
+Conventions (see ``CONVENTIONS.md`` in the repository root, after
+Prattichizzo & Trinkle, Handbook of Robotics): twists are ``[v; ω]`` with the translational part first; every
 matrix is a ``sympy.Matrix`` with exact entries.  Nothing is simplified.
 
 >>> import sympy as sp
@@ -17,11 +17,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ._checks import as_expr, as_vector
+from ._checks import as_expr, as_vector, vanishes
+from .algebra import reduce_trig
 
 __all__ = [
     "skew", "rot_x", "rot_y", "rot_z", "rot_axis", "transform", "transform_parts",
-    "apply_transform", "P_matrix", "R_bar", "embed_point", "embed_direction",
+    "apply_transform", "P_matrix", "R_bar", "embed_point",
     "L_select", "perpendicular_pair", "default_tangent", "contact_frame",
 ]
 
@@ -114,11 +115,6 @@ def embed_point(p2) -> sp.Matrix:
     return p if len(p) == 3 else sp.Matrix([p[0], p[1], 0])
 
 
-def embed_direction(d2) -> sp.Matrix:
-    """A planar direction (x, y) as (x, y, 0)."""
-    return embed_point(d2)
-
-
 def L_select() -> sp.Matrix:
     """The planar selection L (3x6): keeps (v_n, v_t, ω_o) of a contact twist.
 
@@ -132,7 +128,6 @@ def L_select() -> sp.Matrix:
 
 def _norm_exact(v: sp.Matrix) -> sp.Expr:
     """|v| with the square reduced exactly (so |(cos a, sin a, 0)| is 1, not a sqrt)."""
-    from .exact import reduce_trig
     return sp.sqrt(reduce_trig(sp.expand(v.dot(v))))
 
 
@@ -142,7 +137,6 @@ def default_tangent(n) -> sp.Matrix:
     t̂ = ẑ × n̂ / |ẑ × n̂|, which is the planar rule t̂ = ẑ × n̂ for normals in the
     xy-plane; where n̂ is parallel to ẑ, t̂ = x̂.
     """
-    from ._checks import vanishes
     n = as_vector(n, "normal", 3)
     if vanishes(n[0]) and vanishes(n[1]):
         return sp.Matrix([1, 0, 0])
@@ -156,7 +150,6 @@ def perpendicular_pair(u) -> tuple:
 
     Not normalised: they serve as constraint directions, where only the span matters.
     """
-    from ._checks import vanishes
     u = as_vector(u, "axis", 3)
     if vanishes(u[0]) and vanishes(u[1]):
         a = sp.Matrix([1, 0, 0])
@@ -167,7 +160,6 @@ def perpendicular_pair(u) -> tuple:
 
 def contact_frame(n, t) -> sp.Matrix:
     """R_i = [n̂ t̂ ô] with ô = n̂ × t̂ (columns in {N})."""
-    from .exact import reduce_trig
     n = as_vector(n, "normal", 3)
     t = as_vector(t, "tangent", 3)
     return sp.Matrix.hstack(n, t, n.cross(t).applyfunc(reduce_trig))

@@ -1,33 +1,16 @@
-"""Closed-form analysis: textbook grasps, singular sets, properties, numeric agreement."""
-import numpy as np
+"""Grasp analysis: textbook grasps, motions, classes, properties, numeric agreement, display."""
 import pytest
 import sympy as sp
 from hypothesis import given, settings, strategies as st, HealthCheck
 
-from graspsym import Contact, Finger, Grasp, Hand, analyze, models, nullspace, rank
-from graspsym.analysis import mobility_analysis, singular_set, world_constraints
-from graspsym.linalg import numeric_rank
+from graspsym import Contact, Finger, Grasp, Hand, MotionKind, analyze, is_zero, models, nullspace, numeric_rank, rank
+from graspsym.analysis import world_constraints
 from graspsym.numeric import svd_crosscheck
-from graspsym.exact import is_zero
 
 
 def _kills(A, B):
     """A · B is exactly zero (rational entries, trig identities)."""
     return all(is_zero(e) for e in A * B)
-
-
-def test_trig_identity_is_zero_in_rank():
-    q = sp.Symbol("q", real=True)
-    M = sp.Matrix([[sp.sin(q) ** 2 + sp.cos(q) ** 2 - 1, sp.sin(2 * q) - 2 * sp.sin(q) * sp.cos(q)], [sp.cos(q), 1]])
-    assert rank(M) == 1
-    ns = nullspace(M)
-    assert ns.nullity == 1
-
-
-def test_nonzero_never_taken_for_zero():
-    q = sp.Symbol("q", real=True)
-    tiny = sp.sin(q) ** 2 + sp.cos(q) ** 2 - 1 + sp.Rational(1, 10**30)
-    assert rank(sp.Matrix([[tiny]])) == 1
 
 
 def test_two_hard_fingers_opposite_on_sphere():
@@ -60,12 +43,11 @@ def test_four_frictionless_contacts_on_a_box():
 
 
 def test_redundant_and_defective_planar_hands():
-    q = sp.symbols("q1:4")
     f = Finger.planar([1, 1, 1], [sp.pi / 2, -sp.pi / 2, sp.pi / 2])
     tip = f.tip()[:2, :]
     red = analyze(Grasp(Hand([f]), [Contact(tip, (0, 1), "PwoF", on=(0, 3))], p=(1, 3)))
     assert "redundant" in red.classes and red.dim["N(J)"] == 2
-    assert all(kind.startswith("hand only") for kind, _, _ in red.motions()[:2])
+    assert all(kind is MotionKind.HAND_ONLY for kind, _, _ in red.motions()[:2])
     dfc = analyze(models.palm_two_fingers(4, "PwoF"))
     assert "defective" in dfc.classes and dfc.dim["N(J^T)"] == 2
 
@@ -74,36 +56,9 @@ def test_palm_grasp_motions_and_hyperstatic():
     a = analyze(models.palm_two_fingers(4, "PwoF"))
     assert a.dim["N(A)"] == 1 and a.coupled == 1
     kind, qd, nu = a.motions()[0]
-    assert kind.startswith("coupled") and nu[1] == 0 and nu[2] == 0 and nu[0] != 0   # slides along x
+    assert kind is MotionKind.COUPLED and str(kind) == "coupled (hand drives object)" and nu[1] == 0 and nu[2] == 0 and nu[0] != 0   # slides along x
     hf = analyze(models.palm_two_fingers(4, "HF"))
     assert hf.dim["N(A)"] == 0 and hf.hyperstatic > 0 and "hyperstatic" in hf.classes
-
-
-def test_three_bar_aligned_found_in_closed_form_and_first_order_only():
-    x, y = sp.symbols("x y", real=True)
-    generic, conds = singular_set(models.three_bar((x, y)).constraint_matrix())
-    assert generic == 0
-    assert [(c.condition, c.mobility) for c in conds] == [(y, 1)]
-    ma = mobility_analysis(models.three_bar((1, 0)))
-    assert ma.generic == 1 and ma.count.raw == 0 and ma.second_order == "does not extend" and ma.finite == 0
-    assert mobility_analysis(models.four_bar()).second_order == "extends"
-
-
-def test_concurrent_normals_and_bennett():
-    assert models.concurrent_contacts(True).mobility() == 1
-    assert models.concurrent_contacts(False).mobility() == 0
-    b = mobility_analysis(models.bennett_linkage())
-    assert b.count.raw == -2 and b.generic == 1 and b.exceeds_count
-
-
-def test_two_finger_singularity_sin_q2():
-    q = sp.symbols("q1:3", real=True)
-    f = Finger.planar([1, 1], q)
-    J = f.link_point(2, (0, 0))[:2, :].jacobian(q)
-    generic, conds = singular_set(J)
-    assert generic == 0
-    assert {c.condition for c in conds} == {sp.sin(q[1])}
-    assert all(c.mobility == 1 for c in conds)
 
 
 def test_world_rotation_keeps_nullspace():
@@ -120,14 +75,6 @@ def test_symbolic_basis_matches_numeric_svd():
     ns = nullspace(Aw, blocks=blocks)
     check = svd_crosscheck(g.A, ns, samples=6)
     assert check["max_residual"] <= 1e-12 and check["nullity_agrees"]
-
-
-def test_float_input_numeric_rank_with_tolerance():
-    # a four-bar closed by a numeric solver to ~10 digits: exact rank of rounded numbers would be wrong
-    m = models.three_bar((sp.Float("1.00000000003"), sp.Float("0.00000000002")))
-    assert m.mobility() == 1
-    r, sv, thr = numeric_rank(m.constraint_matrix())
-    assert r == 5 and sv[-1] < thr
 
 
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -159,18 +106,33 @@ def test_property_rank_plus_nullity_and_classes(spec):
         assert _kills(g.A, B)
 
 
-def test_elbow_finger_singularities_in_textbook_form():
-    # the spatial elbow finger (abduction, two flexion joints, unit links): det J = sin θ3 (cos θ2 + cos(θ2+θ3))
-    th = sp.symbols("t1:4", real=True)
-    f = Finger([(th[0], 0, 0, sp.pi / 2), (th[1], 0, 1, 0), (th[2], 0, 1, 0)])
-    J = f.tip().jacobian(th)
-    generic, conds = singular_set(J)
-    assert generic == 0
-    found = {c.condition for c in conds}
-    assert sp.sin(th[2]) in found
-    other = [c for c in found if c != sp.sin(th[2])]
-    assert len(other) == 1 and is_zero(sp.expand_trig(other[0]**2 - (sp.cos(th[1]) + sp.cos(th[1] + th[2]))**2))
-    # stretched (θ3 = 0): one lost direction; folded (θ3 = π) with equal links the tip sits on the
-    # abduction axis as well: two
-    mob = {c.substitution[th[2]]: c.mobility for c in conds if c.condition == sp.sin(th[2])}
-    assert mob == {0: 1, sp.pi: 2}
+@pytest.fixture(scope="module")
+def soft_sphere_analysis():
+    return analyze(models.fingers_on_sphere(3, "SF", symbolic=True))
+
+
+def test_analyze_symbolic_soft_finger_hand(soft_sphere_analysis):
+    a = soft_sphere_analysis
+    # each 3-joint finger cannot produce the 4 components a soft contact transmits: one load per
+    # finger is carried by the structure; 12 contact components on 6 object freedoms: 6 internal forces
+    assert a.dim == {"N(A)": 3, "N(J)": 0, "N(G^T)": 0, "N(G)": 6, "N(J^T)": 3}
+    assert a.classes == ["graspable", "defective"]
+
+
+def test_long_symbolic_bases_are_summarised_in_latex(soft_sphere_analysis):
+    a = soft_sphere_analysis
+    text = sp.latex(a)
+    assert len(text) < 3000 and r"\texttt{.N\_G.basis}" in text
+    assert len(a.N_G.basis) == 6                       # the basis itself is all there
+
+
+def test_summary_names_every_class_with_its_reason():
+    text = str(analyze(models.palm_two_fingers(4, "HF")))
+    assert "classes: graspable, defective, hyperstatic" in text
+    assert "hyperstatic: N(G) ∩ N(J^T) has dimension" in text
+
+
+def test_analyze_refuses_what_is_not_a_grasp():
+    with pytest.raises(TypeError, match="grasp: expected a Grasp, got Mechanism"):
+        analyze(models.four_bar())
+

@@ -1,4 +1,4 @@
-"""G̃, J̃, planar/spatial agreement and frame invariance, checked independently."""
+"""The grasp: G̃, J̃, planar/spatial agreement, frame invariance, read-only values, at/moved, bad input."""
 import random
 
 import numpy as np
@@ -6,19 +6,12 @@ import pytest
 import sympy as sp
 from hypothesis import given, settings, strategies as st, HealthCheck
 
-from graspsym import Contact, Finger, Grasp, Hand, models, nullspace, numeric_rank, rank
-from graspsym.exact import is_zero
+from graspsym import Contact, Finger, Grasp, Hand, is_zero, models, nullspace, numeric_rank, rank
 from graspsym.spatial import L_select, rot_axis, transform
 
 
 def _num(M):
     return np.array(sp.Matrix(M).evalf(30), dtype=float)
-
-
-def _random_rotation(rng):
-    axis = np.array([rng.uniform(-1, 1) for _ in range(3)])
-    axis /= np.linalg.norm(axis)
-    return sp.Matrix(axis), rng.uniform(-3, 3)
 
 
 def test_G_tilde_T_is_object_velocity_at_contact_in_contact_frame():
@@ -71,7 +64,7 @@ def test_J_tilde_is_derivative_of_contact_forward_kinematics_numeric():
         q0 = {qj: sp.Rational(rng.randint(-30, 30), 10) for qj in q}
         c0 = c_q.subs(q0)
         contact = Contact(c0, (0, 0, 1), "SF", tangent=(1, 0, 0), on=(0, n))
-        g = Grasp(Hand([finger]), [contact]).__class__(Hand([_subs_finger(finger, q0)]), [contact])
+        g = Grasp(Hand([finger.subs(q0)]), [contact])
         Jt = _num(g.J_tilde)
         R = _num(contact.R)
         f = sp.lambdify(q, c_q, "numpy")
@@ -88,14 +81,8 @@ def test_J_tilde_is_derivative_of_contact_forward_kinematics_numeric():
             assert np.allclose(R @ Jt[3:, j], w, atol=1e-6)
 
 
-def _subs_finger(finger, values):
-    rows = [tuple(sp.sympify(x).subs(values) for x in r) + (k,) for r, k in zip(finger.dh, finger.kinds)]
-    return Finger(rows, base=finger.base)
-
-
 def test_J_tilde_is_derivative_of_contact_forward_kinematics_symbolic():
     q = sp.symbols("q1:4", real=True)
-    rng = random.Random(3)
     finger = Finger([(q[0], 0, 0, sp.pi / 2), (q[1], 0, 1, 0), (q[2], 0, sp.Rational(1, 2), 0)])
     c = finger.link_point(3, (0, 0, 0))
     contact = Contact(c, (0, 0, 1), "SF", tangent=(1, 0, 0), on=(0, 3))
@@ -186,7 +173,6 @@ def test_random_planar_grasps_shapes_ranks_and_kernels(g):
 
 
 def test_at_nominal_configuration_equals_the_numeric_model():
-    from graspsym.exact import is_zero
     gs_ = models.fingers_on_sphere(3, "HF", symbolic=True)
     nominal = {}
     for k in range(3):
@@ -207,3 +193,52 @@ def test_at_planar_keeps_the_grasp_planar_and_refuses_bad_values():
         g.at([1, 2])
     with pytest.raises(TypeError, match="values: keys must be SymPy symbols"):
         g.at({"q1": 0})
+
+
+def test_grasp_is_read_only_and_consistent():
+    g = models.two_finger_disk("HF")
+    with pytest.raises(AttributeError, match="Grasp is read-only"):
+        g.contacts = ()
+    with pytest.raises(TypeError):
+        g.G[0, 0] = 1
+    assert isinstance(g.contacts, tuple) and g.A == g.J.row_join(-g.G.T)
+
+
+def test_moved_keeps_names_and_moves_every_part():
+    g = models.two_finger_disk("HF")
+    T = transform(sp.eye(3), (0, 0, 5))
+    gm = g.moved(T)
+    assert not gm.planar and gm.p == sp.Matrix([0, 2, 5])
+    assert [c.name for c in gm.contacts] == [c.name for c in g.contacts]
+    assert [f.tip() - sp.Matrix([0, 0, 5]) for f in gm.hand.fingers] == [f.tip() for f in g.hand.fingers]
+
+
+def test_mismatched_dimensions():
+    f = Finger([(0, 0, 1, 0)])                    # a spatial finger
+    with pytest.raises(ValueError, match="hand: a planar grasp needs a planar hand"):
+        Grasp(Hand([f]), [Contact((1, 0), (1, 0), on=(0, 1))])
+    with pytest.raises(ValueError, match="contacts: planar .* cannot be mixed"):
+        Grasp(Hand([]), [Contact((1, 0), (1, 0)), Contact((1, 0, 0), (1, 0, 0))])
+    with pytest.raises(ValueError, match="contacts: expected at least one Contact"):
+        Grasp(Hand([]), [])
+    with pytest.raises(TypeError, match=r"contacts\[0\]: expected a Contact"):
+        Grasp(Hand([]), ["tip"])
+
+
+def test_contact_on_missing_link_or_finger():
+    f = Finger.planar([1, 1], [0, 0])
+    with pytest.raises(ValueError, match=r"contacts\[0\].on: finger 0 has links 1..2, got link 3"):
+        Grasp(Hand([f]), [Contact((1, 0), (1, 0), on=(0, 3))])
+    with pytest.raises(ValueError, match=r"contacts\[0\].on: the hand has fingers \[0\]"):
+        Grasp(Hand([f]), [Contact((1, 0), (1, 0), on=(4, 1))])
+
+
+def test_grasp_shows_contacts_and_block_labelled_matrices():
+    g = models.palm_two_fingers(4, "PwoF")
+    text = str(g)
+    assert "PwoF contact at [-1, 1], n = [1, 0], on finger 1, link 1" in text
+    assert "G (columns by contact: PwoF×1 | PwoF×1 | PwoF×1 | PwoF×1)" in text
+    assert "J (rows v_n,1, v_n,2, v_n,3, v_n,4)" in text
+    tex = sp.latex(g)
+    assert r"\begin{array}{c|c|c|c}" in tex and r"G = " in tex and r"J = " in tex
+    assert r"\hline" in tex

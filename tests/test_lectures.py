@@ -1,26 +1,11 @@
-"""The lecture builder's pieces that need no TeX: errors, notebook preparation, log reading."""
+"""The lecture builder's pieces that need no TeX: notebook preparation, log reading, PDF checks."""
 from pathlib import Path
 
 import nbformat
-import pytest
 
-from graspsym import cli, lectures
+from graspsym import lectures
 
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def test_unknown_notebook_is_a_clear_error(capsys, monkeypatch):
-    monkeypatch.setattr(lectures, "missing_tools", lambda: [])
-    assert cli.main(["lectures", "no_such_lecture", "--root", str(ROOT)]) == 2
-    err = capsys.readouterr().err
-    assert "notebooks: no notebook matches 'no_such_lecture'" in err and "01_degrees_of_freedom" in err
-
-
-def test_missing_tex_says_what_to_install(capsys, monkeypatch):
-    monkeypatch.setattr(lectures, "missing_tools", lambda: ["xelatex"])
-    assert cli.main(["lectures", "--root", str(ROOT)]) == 2
-    err = capsys.readouterr().err
-    assert "missing xelatex" in err and "apt-get install" in err and "texlive-xetex" in err
 
 
 def test_prepare_drops_setup_cell_and_promotes_headings():

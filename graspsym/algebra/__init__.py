@@ -1,0 +1,43 @@
+"""The exact engine: ranks and nullspaces of trigonometric matrices, proven, without ``simplify``.
+
+SymPy's ``Matrix.rank``/``nullspace`` decide pivots with heuristic zero tests
+and can take ``sin(q)**2 + cos(q)**2 - 1`` for a pivot.  Here every entry is
+mapped into an explicit polynomial ring and:
+
+* the rank is read at random points of the circles ``s, c = 2t/(1+t²),
+  (1−t²)/(1+t²)`` over GF(P), P a 61-bit prime: a non-vanishing minor there
+  is not in the ideal of the circle relations, which proves the generic rank
+  from below (:mod:`.rank`);
+* the nullspace is solved fraction-free on the pivot block, reduced modulo
+  ``s² + c² − 1`` and verified: the pivot rows vanish by the adjugate
+  identity, every dependent row is reduced exactly to zero (this proves the
+  rank from above), and all rows are spot-checked modulo P (:mod:`.kernel`);
+* a block-angular matrix (a grasp, finger by finger) is solved block by
+  block, the leftover rows forming a small coupling system whose minors stay
+  unexpanded when they mix fingers (:mod:`.blocks`, :mod:`.minors`).
+
+The modules, bottom up: :mod:`.trig` (the ring: sin/cos and √p as variables,
+the normal form), :mod:`.convert` (expressions into the ring; ``is_zero``,
+``reduce_trig``), :mod:`.polymatrix` (ring matrices, exact and modular
+evaluation), :mod:`.rank`, :mod:`.factor` (gcd and factoring in subrings),
+:mod:`.minors` (unexpanded determinants), :mod:`.solve` (Cramer,
+elimination), :mod:`.kernel` (kernels and their verification), :mod:`.blocks`,
+:mod:`.nullspace`.  The symbols of a matrix are treated as independent (joint
+angles, lengths); the generic rank holds away from the singular set that
+``nullspace`` reports.  This package depends on SymPy only.
+
+>>> import sympy as sp
+>>> q = sp.Symbol('q')
+>>> M = sp.Matrix([[sp.sin(q)**2 + sp.cos(q)**2 - 1, 0], [0, 1]])
+>>> rank(M)
+1
+>>> nullspace(M).basis
+[Matrix([
+[1],
+[0]])]
+"""
+from .convert import is_zero, reduce_trig
+from .nullspace import Nullspace, nullspace
+from .rank import rank
+
+__all__ = ["is_zero", "reduce_trig", "rank", "nullspace", "Nullspace"]

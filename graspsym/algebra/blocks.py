@@ -1,0 +1,149 @@
+"""Kernels of block-angular matrices, block by block.
+
+A grasp's constraint matrix is block-angular: each finger's rows touch its
+own joint columns and the shared object twist.  :func:`block_kernel` solves
+each block's private pivots fraction-free in the block's own small ring;
+the rows left over give constraints on the shared columns alone (the
+coupling system), solved last by :func:`~graspsym.algebra.kernel.kernel`.
+When the coupling rows belong to different fingers, their minors stay
+unexpanded, which is what keeps a three-finger soft-contact grasp at a
+fraction of a second instead of minutes.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .factor import cancel, content_free
+from .kernel import Kernel, kernel, spot_check
+from .minors import Unexpanded
+from .polymatrix import PolyMatrix
+from .rank import generic_rank
+from .solve import solve
+
+__all__ = ["block_kernel"]
+
+
+@dataclass
+class _Block:
+    """One block solved: pivot columns, free private columns, X (pivots in terms of the rest), den."""
+
+    cols: list
+    free: list
+    X: list | None
+    den: object
+
+
+class _Unlucky(Exception):
+    """A random point missed a block's generic rank: solve the whole matrix instead."""
+
+
+def _solve_block(pm: PolyMatrix, rows_k, priv, shared, trials, seed) -> tuple:
+    """``(_Block, coupling rows)``: the block's pivots solved, and its residual rows on the shared columns."""
+    R, ctx = pm.ring, pm.ctx
+    sub = PolyMatrix.from_rows([[pm.rows[i][j] for j in priv] for i in rows_k], ctx)
+    piv = generic_rank(sub, trials, seed)
+    Ck = [priv[c] for c in piv.cols]
+    Fk = [j for j in priv if j not in Ck]
+    Ik = [rows_k[i] for i in piv.rows]
+    if piv.rank == 0:
+        return _Block(Ck, Fk, None, R.one), [[pm.rows[i][j] for j in shared] for i in rows_k]
+    rhs_cols = Fk + shared
+    X, d = solve([[pm.rows[i][j] for j in Ck] for i in Ik], [[-pm.rows[i][j] for j in rhs_cols] for i in Ik], R)
+    d = ctx.reduce(d)
+    Xe = [[ctx.reduce(X[a][b]) for b in range(len(rhs_cols))] for a in range(len(Ck))]
+    coupling = []
+    for i in (i for i in rows_k if i not in Ik):       # residual of a dependent row after substituting the pivots
+        res = []
+        for b, j in enumerate(rhs_cols):
+            acc = d * pm.rows[i][j]
+            for a, c in enumerate(Ck):
+                if pm.rows[i][c] != R.zero and Xe[a][b] != R.zero:
+                    acc += pm.rows[i][c] * Xe[a][b]
+            res.append(ctx.reduce(acc))
+        if any(x != R.zero for x in res[: len(Fk)]):
+            raise _Unlucky
+        coupling.append(res[len(Fk):])
+    return _Block(Ck, Fk, Xe, d), coupling
+
+
+def _follow(s, blocks, n, shared, R, ctx) -> list:
+    """A shared motion ``s`` with every block following: ``x_C = N_k / d_k``, ``N_k = X_k[:, shared] s``."""
+    vec = [(R.zero, R.one)] * n
+    for j, x in zip(shared, s):
+        vec[j] = (x, R.one)
+    lazy = any(isinstance(x, Unexpanded) for x in s)
+    for blk in blocks:
+        if blk.X is None:
+            continue
+        nf = len(blk.free)
+        Nk = []
+        for a in range(len(blk.cols)):
+            if lazy:              # N_k = Σ_b X_k[a, b] s_b, with the s_b trees shared
+                terms = [(1, (blk.X[a][nf + b], x)) for b, x in enumerate(s)
+                         if blk.X[a][nf + b] and (isinstance(x, Unexpanded) or x)]
+                Nk.append(Unexpanded(terms) if terms else R.zero)
+                continue
+            acc = R.zero
+            for b, x in enumerate(s):
+                if x != R.zero and blk.X[a][nf + b] != R.zero:
+                    acc += blk.X[a][nf + b] * x
+            Nk.append(ctx.reduce(acc))
+        # cancel common factors only when the shared motion is constant (no coupling rows):
+        # then N_k and d_k live in the finger's own variables and the gcd is cheap
+        constant = (not ctx.gens) or (not lazy and all(x.is_ground for x in s))
+        Nk, dk = cancel(Nk, blk.den, R) if (ctx.gens and constant) else (Nk, blk.den)
+        for c, x in zip(blk.cols, Nk):
+            vec[c] = (x, dk)
+    return vec
+
+
+def block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int) -> Kernel:
+    """Kernel of a block-angular matrix, eliminating block by block.
+
+    ``blocks`` lists ``(rows, private_cols)``; the columns in no block are
+    shared.  Falls back to :func:`kernel` of the whole matrix when a random
+    point misses a block's generic rank.
+    """
+    R, ctx = pm.ring, pm.ctx
+    n = pm.shape[1]
+    in_block = {j for _, cols in blocks for j in cols}
+    shared = [j for j in range(n) if j not in in_block]
+    solved, coupling, covered = [], [], set()
+    block_seed = seed
+    try:
+        for rows_k, priv in blocks:
+            covered |= set(rows_k)
+            if not priv:
+                coupling += [[pm.rows[i][j] for j in shared] for i in rows_k]
+                continue
+            blk, rows = _solve_block(pm, rows_k, priv, shared, trials, block_seed)
+            block_seed += 1
+            solved.append(blk)
+            coupling += rows
+    except _Unlucky:
+        return kernel(pm, trials, seed)
+    coupling += [[pm.rows[i][j] for j in shared] for i in range(pm.shape[0]) if i not in covered]
+    coupling = [row for row in coupling if any(x != R.zero for x in row)]
+    minors = [blk.den for blk in solved]
+    if coupling:
+        # rows in different fingers' variables: if their minors grow large, kernel() keeps them unexpanded
+        E = kernel(PolyMatrix.from_rows(coupling, ctx), trials, block_seed)
+        shared_basis = [[x for x, _ in v] for v in E.vectors]
+        minors += E.minors
+    else:
+        shared_basis = [[R.one if a == b else R.zero for a in range(len(shared))] for b in range(len(shared))]
+    vectors = []
+    for blk in solved:                     # motions of one block, the shared columns at rest
+        for b, f in enumerate(blk.free):
+            vec = [R.zero] * n
+            vec[f] = blk.den
+            for a, c in enumerate(blk.cols):
+                vec[c] = blk.X[a][b]
+            vec = content_free(vec, R) if ctx.gens else vec
+            vectors.append([(x, R.one) for x in vec])
+    vectors += [_follow(s, solved, n, shared, R, ctx) for s in shared_basis]
+    # every row is zero by construction: pivot rows by each block's adjugate identity, dependent
+    # rows because their residuals form E and E·s = 0 was verified; spot-check the whole
+    if not spot_check(pm, vectors, seed):                    # pragma: no cover - safety net
+        return kernel(pm, trials, seed)
+    return Kernel(vectors, n - len(vectors), [], [], minors)

@@ -1,0 +1,209 @@
+"""gcd and factoring in small subrings, and the content of vectors.
+
+SymPy's multivariate algorithms (gcd, factor, solve) work on dense recursive
+representations whose cost grows with every generator of the ring, used or
+not; a grasp's ring has dozens of generators, one element a handful.  So each
+operation maps its operands to the ring of the variables they use
+(:func:`subring`), works there (over ZZ where possible, which has the fast
+heuristic gcd) and maps back.
+"""
+from __future__ import annotations
+
+import sympy as sp
+from sympy.polys.polyerrors import DomainError
+from sympy.polys.rings import PolyRing
+
+from .trig import TrigContext
+
+__all__ = ["subring", "to_subring", "from_subring", "gcd", "factor", "trig_factors", "content_free", "cancel"]
+
+_SUBRINGS: dict = {}
+
+
+def subring(polys, P, domain=None) -> tuple:
+    """``(S, idx)``: the ring on the generators ``idx`` of P that ``polys`` actually use."""
+    used = set()
+    for p in polys:
+        for m in p.itermonoms():
+            used.update(i for i, e in enumerate(m) if e)
+    idx = sorted(used) or [0]
+    syms = tuple(P.symbols[i] for i in idx)
+    dom = domain or P.domain
+    key = (syms, dom)
+    if key not in _SUBRINGS:
+        _SUBRINGS[key] = PolyRing(syms, dom, P.order)
+    return _SUBRINGS[key], idx
+
+
+def to_subring(p, idx, S, coeff=None):
+    """Map p to the subring S on generators ``idx``; coefficients pass unchanged unless ``coeff`` maps them."""
+    if coeff is None:
+        return S.dtype({tuple(m[i] for i in idx): c for m, c in p.iterterms()})
+    return S.dtype({tuple(m[i] for i in idx): coeff(c) for m, c in p.iterterms()})
+
+
+def from_subring(p, idx, P, coeff=None):
+    """Inverse of :func:`to_subring`: back to the full ring P."""
+    n = P.ngens
+    out = {}
+    for m, c in p.iterterms():
+        full = [0] * n
+        for i, e in zip(idx, m):
+            full[i] = e
+        out[tuple(full)] = c if coeff is None else coeff(c)
+    return P.dtype(out)
+
+
+def _zz_coeff(c):
+    return sp.ZZ.convert_from(c, sp.QQ)
+
+
+def _qq_coeff(c):
+    return sp.QQ.convert_from(c, sp.ZZ)
+
+
+def gcd(a, b):
+    """gcd of two ring elements, computed in the small ring of the variables they use.
+
+    Over QQ the multivariate gcd runs a slow pseudo-remainder sequence; over ZZ
+    with only the variables present it uses the fast heuristic gcd.
+    """
+    P = a.ring
+    if not a or not b:
+        return b if not a else a
+    if a.is_ground or b.is_ground:
+        return P.one
+    if P.domain == sp.QQ:
+        S, idx = subring((a, b), P, sp.ZZ)
+        a, b = a.clear_denoms()[1], b.clear_denoms()[1]
+        g = to_subring(a, idx, S, _zz_coeff).gcd(to_subring(b, idx, S, _zz_coeff))
+        return from_subring(g, idx, P, _qq_coeff)
+    S, idx = subring((a, b), P)
+    g = to_subring(a, idx, S).gcd(to_subring(b, idx, S))
+    return from_subring(g, idx, P).monic()
+
+
+def _full_factor(p):
+    """``p.factor_list()`` computed in the small ZZ ring of the variables p uses."""
+    P = p.ring
+    S, idx = subring((p,), P, sp.ZZ)
+    den, pz = p.clear_denoms()
+    coeff, factors = to_subring(pz, idx, S, _zz_coeff).factor_list()
+    return (sp.QQ(coeff) / den, [(from_subring(f, idx, P, _qq_coeff), e) for f, e in factors])
+
+
+def _split_linear(f, lin):
+    """``f = a·x + b`` for the generator ``x`` of index ``lin`` (f has degree 1 in x): ``(a, b)``."""
+    P = f.ring
+    a, b = {}, {}
+    for m, c in f.iterterms():
+        if m[lin]:
+            a[m[:lin] + (0,) + m[lin + 1:]] = c
+        else:
+            b[m] = c
+    return P.dtype(a), P.dtype(b)
+
+
+def factor(p) -> tuple:
+    """Irreducible factorisation ``(coeff, [(factor, multiplicity), ...])`` of a ring element.
+
+    After reduction modulo ``s² + c² − 1`` every ``s`` has degree ≤ 1, and so do
+    lengths, positions and the object twist: most entries are linear in some
+    variable x.  Then ``p = a·x + b``, and ``p / gcd(a, b)`` is irreducible
+    (a factor free of x would divide a and b), so one cheap gcd splits off an
+    irreducible factor; only polynomials of degree ≥ 2 in every variable go to
+    SymPy's full factoriser.  The result is the same factorisation (unique up
+    to sign, normalised to positive leading coefficients), found much faster.
+    """
+    P = p.ring
+    if not p or p.is_ground:
+        return (p.LC if p else P.domain.zero), []
+    if P.domain not in (sp.QQ, sp.ZZ):
+        return p.factor_list()
+    coeff, q = p.primitive()
+    found = {}
+
+    def add(f, e=1):
+        nonlocal coeff
+        if f.LC < 0:
+            f = -f
+            coeff = coeff * (-1) ** e
+        found[f] = found.get(f, 0) + e
+
+    monoms = list(q.itermonoms())
+    low = [min(m[i] for m in monoms) for i in range(P.ngens)]
+    if any(low):                       # monomial content: powers of single generators
+        for i, e in enumerate(low):
+            if e:
+                add(P.gens[i], e)
+        q = P.dtype({tuple(a - b for a, b in zip(m, low)): c for m, c in q.iterterms()})
+    stack = [q]
+    while stack:
+        f = stack.pop()
+        if f.is_ground:
+            coeff = coeff * f.LC
+            continue
+        lin = next((i for i, d in enumerate(f.degrees()) if d == 1), None)
+        if lin is None:
+            c, fs = _full_factor(f)
+            coeff = coeff * c
+            for g, e in fs:
+                add(g, e)
+            continue
+        g = gcd(*_split_linear(f, lin))
+        if g.is_ground:
+            add(f)
+        else:
+            add(f.exquo(g))
+            stack.append(g)
+    return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key()))
+
+
+def trig_factors(p, ctx: TrigContext) -> tuple:
+    """Irreducible factors of ``p`` from whichever representative factors further.
+
+    Modulo ``s² + c² − 1`` a trigonometric polynomial has several polynomial
+    representatives; the sine-reduced normal form and its cosine-reduced twin
+    are equal as functions but can split differently.  The one with more
+    non-constant factors (then fewer terms) is kept: singular conditions read
+    ``sin θ3 = 0`` rather than ``1 + cos θ3 = 0`` times a longer factor.
+    """
+    best = None
+    for fold_cos in ((False, True) if ctx.pairs else (False,)):
+        q = ctx.reduce(p, fold_cos=True) if fold_cos else p
+        coeff, fs = factor(q)
+        key = (-sum(e for f, e in fs if not f.is_ground), sum(len(f) for f, _ in fs))
+        if best is None or key < best[0]:
+            best = (key, (coeff, fs))
+    return best[1]
+
+
+def content_free(vec, R) -> list:
+    """Divide a ring vector by the gcd of its entries and fix the sign."""
+    g = R.zero
+    for p in vec:
+        if p != R.zero:
+            try:
+                g = p if g == R.zero else gcd(g, p)
+            except (NotImplementedError, DomainError):
+                return vec
+    if g == R.zero or g.is_ground:
+        return vec
+    out = [R.exquo(p, g) if p != R.zero else p for p in vec]
+    lead = next((p for p in out if p != R.zero), None)
+    if lead is not None and R.domain in (sp.QQ, sp.ZZ) and lead.LC < 0:
+        out = [-p for p in out]
+    return out
+
+
+def cancel(nums, den, R) -> tuple:
+    """Divide ``nums`` and ``den`` by their common polynomial factor: ``(nums, den)``."""
+    g = den
+    for p in nums:
+        if g == R.one:
+            break
+        if p != R.zero:
+            g = gcd(g, p)
+    if g.is_ground:
+        return nums, den
+    return [R.exquo(p, g) if p != R.zero else p for p in nums], R.exquo(den, g)

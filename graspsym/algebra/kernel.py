@@ -1,0 +1,232 @@
+"""Kernels in the ring, and their verification.
+
+A kernel vector solves the pivot block fraction-free: for a free column f,
+``v_f = det M_IC`` and ``v_C = −adj(M_IC) M_If``.  The pivot rows I then
+vanish by the adjugate identity; what proves the rank from above is that
+every *dependent* row of ``M v`` reduces exactly to zero modulo the circle
+relations (:func:`verify`).  All rows are also spot-checked at random points
+modulo a large prime (:func:`spot_check`), a safety net against a
+programming error in the construction.
+
+Two constructions: :func:`kernel` expands every minor and reduces it; when a
+minor would pass ``EXPAND_LIMIT`` terms it keeps them unexpanded
+(:class:`~graspsym.algebra.minors.Unexpanded`) instead.
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+
+from . import minors
+from .factor import content_free
+from .minors import TooBig, Unexpanded, det_tree
+from .polymatrix import PolyMatrix, mod_point
+from .rank import generic_rank
+from .solve import solve
+
+__all__ = ["Kernel", "kernel", "verify", "spot_check", "VERIFIED"]
+
+VERIFIED = ("exactly: the pivot rows by the adjugate identity (fraction-free solve in the ring), every "
+            "dependent row reduced to zero modulo sin²+cos²=1; all rows spot-checked at 2 random points mod p")
+
+
+@dataclass
+class Kernel:
+    """A verified kernel basis in the ring, before it is shown.
+
+    ``vectors``: each a list of ``(numerator, denominator)`` pairs, the
+    numerator a ring element or an :class:`Unexpanded` tree, the denominator a
+    ring element (1 except in block solves, where each finger's entries share
+    its pivot minor).  ``rank``: the generic rank.  ``pivot_rows``,
+    ``pivot_cols``: the non-singular block (empty for block solves).
+    ``minors``: factors whose product is the pivot minor (ring elements or
+    trees; constants included): the rank can drop only where one vanishes.
+    """
+
+    vectors: list
+    rank: int
+    pivot_rows: list = field(default_factory=list)
+    pivot_cols: list = field(default_factory=list)
+    minors: list = field(default_factory=list)
+
+
+def kernel(pm: PolyMatrix, trials: int, seed: int) -> Kernel:
+    """Verified kernel of ``pm``: expanded minors, or unexpanded trees when they grow large."""
+    R = pm.ring
+    try:
+        return _expanded(pm, trials, seed)
+    except TooBig:
+        # expanded minors would be products of many large entries: keep them as trees
+        k = _structured(pm, trials, seed)
+        k.vectors = [[(R.zero if (not isinstance(x, Unexpanded) and not x) else x, R.one) for x in v]
+                     for v in k.vectors]
+        if not spot_check(pm, k.vectors, seed):                # pragma: no cover - safety net
+            raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")
+        return k
+
+
+def _solved_vectors(pm: PolyMatrix, piv, limit) -> tuple:
+    """Kernel vectors from the pivot block ``piv`` (fraction-free), and the block's determinant."""
+    n, R, ctx = pm.shape[1], pm.ring, pm.ctx
+    cols, rows = piv.cols, piv.rows
+    free = [j for j in range(n) if j not in cols]
+    block = [[pm.rows[i][j] for j in cols] for i in rows]
+    if free and piv.rank > 0:
+        X, den = solve(block, [[-pm.rows[i][j] for j in free] for i in rows], R, limit)
+        den = ctx.reduce(den)
+        vectors = []
+        for k, f in enumerate(free):
+            vec = [R.zero] * n
+            for i, j in enumerate(cols):
+                vec[j] = ctx.reduce(X[i][k])
+            vec[f] = den
+            vectors.append(content_free(vec, R) if ctx.gens else vec)
+        return vectors, den
+    if free:                       # rank 0: the unit vectors
+        return [[R.one if j == f else R.zero for j in range(n)] for f in free], R.one
+    if piv.rank > 0:               # full column rank: the pivot minor is the block's determinant
+        _, den = solve(block, [[R.zero] for _ in rows], R, limit)
+        return [], ctx.reduce(den)
+    return [], R.one
+
+
+def _expanded(pm: PolyMatrix, trials: int, seed: int) -> Kernel:
+    """:func:`kernel` with every minor expanded and reduced; raises TooBig past EXPAND_LIMIT terms."""
+    R = pm.ring
+    limit = minors.EXPAND_LIMIT if pm.ctx.gens else None
+    for attempt in range(4):
+        piv = generic_rank(pm, trials + 2 * attempt, seed + attempt)
+        vectors, den = _solved_vectors(pm, piv, limit)
+        pairs = [[(x, R.one) for x in v] for v in vectors]
+        # pivot rows vanish by the adjugate identity; the dependent rows are what prove rank <= r
+        dependent = [i for i in range(pm.shape[0]) if i not in piv.rows]
+        if verify(pm, pairs, dependent) and spot_check(pm, pairs, seed + attempt):
+            return Kernel(pairs, piv.rank, piv.rows, piv.cols, [den])
+    raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover
+
+
+def _structured(E: PolyMatrix, trials: int, seed: int) -> Kernel:
+    """Kernel of E with entries as unexpanded minors (vectors of entries, not yet pairs).
+
+    Cramer on a non-singular pivot block I × C: for each free column f,
+    ``s_f = det E_IC`` and ``s_C[i] = det(E_IC with column i := −E_If)``; the
+    pivot rows vanish by the Laplace identity (a determinant with a repeated
+    row).  Dependent rows are checked exactly on the expanded products.
+    """
+    for attempt in range(4):
+        out = _structured_attempt(E, trials + 2 * attempt, seed + attempt)
+        if out is not None:
+            return out
+    raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover
+
+
+def _structured_attempt(E: PolyMatrix, trials: int, seed: int) -> Kernel | None:
+    R = E.ring
+    # each row divided by the gcd of its entries (the kernel is unchanged; the minors shrink)
+    E = PolyMatrix.from_rows([content_free(row, R) for row in E.rows], E.ctx)
+    m = E.shape[1]
+    piv = generic_rank(E, trials, seed)
+    cols, rows = piv.cols, piv.rows
+    free = [j for j in range(m) if j not in cols]
+    block = [[E.rows[i][j] for j in cols] for i in rows]
+    den = det_tree(block)
+    vectors = []
+    for f in free:
+        vec = [0] * m
+        vec[f] = den
+        for a, c in enumerate(cols):
+            Ma = [list(row[:a]) + [-E.rows[i][f]] + list(row[a + 1:]) for i, row in zip(rows, block)]
+            vec[c] = det_tree(Ma)
+        vectors.append(vec)
+    dependent = [i for i in range(E.shape[0]) if i not in rows]
+    for vec in vectors if dependent else []:
+        memo = {}
+        expanded = [x.to_ring(R, memo) if isinstance(x, Unexpanded) else x for x in vec]
+        for i in dependent:
+            acc = R.zero
+            for a, x in zip(E.rows[i], expanded):
+                if a and x:
+                    acc += a * x
+            if E.ctx.reduce(acc):
+                return None                 # the point missed the generic rank: try again
+    return Kernel(vectors, piv.rank, rows, cols, [den])
+
+
+def verify(pm: PolyMatrix, vectors, only=None) -> bool:
+    """Exact check of M · v = 0 for vectors of (numerator, denominator) ring pairs.
+
+    Each row is multiplied by the product of the distinct denominators it meets
+    (per block in a block-angular basis, 1 elsewhere) and reduced exactly.
+    ``only``: the row indices to check (default all).
+    """
+    R, ctx = pm.ring, pm.ctx
+    check = range(pm.shape[0]) if only is None else only
+    for vec in vectors:
+        memo = {}                         # unexpanded entries are expanded once per vector
+        vec = [(num.to_ring(R, memo) if isinstance(num, Unexpanded) else num, den) for num, den in vec]
+        for i in check:
+            row = pm.rows[i]
+            dens = {vec[j][1] for j, a in enumerate(row) if a != R.zero and vec[j][0] != R.zero} - {R.one}
+            common = R.one
+            for dd in dens:
+                common *= dd
+            acc = R.zero
+            for j, a in enumerate(row):
+                num, den = vec[j]
+                if a != R.zero and num != R.zero:
+                    acc += a * num * (common if den == R.one else R.exquo(common, den))
+            if ctx.gens:
+                acc = ctx.reduce(acc)
+            if acc != R.zero:
+                return False
+    return True
+
+
+def _values_at(point, vectors, cache, memo):
+    """The vectors' entries at a modular point, or None when a denominator vanishes there."""
+    P = point.P
+    vals = []
+    for vec in vectors:
+        v = []
+        for num, den in vec:
+            lazy = isinstance(num, Unexpanded)
+            if not lazy and not num:
+                v.append(0)
+                continue
+            if den not in cache:
+                cache[den] = point.value(den)
+            if cache[den] == 0:
+                return None
+            x = num.value(point.value, P, memo) if lazy else point.value(num)
+            v.append(x * pow(cache[den], -1, P) % P)
+        vals.append(v)
+    return vals
+
+
+def spot_check(pm: PolyMatrix, vectors, seed: int, points: int = 2) -> bool:
+    """M · v ≡ 0 for every row at ``points`` random points over GF(P) (a safety net, not a proof).
+
+    The rows a solve makes zero by the adjugate identity need no symbolic
+    check; this catches a programming error in that construction with
+    probability about 1 − deg/P per point.
+    """
+    if not pm.ctx.gens:
+        return verify(pm, vectors)
+    rng = random.Random(seed + 7919)
+    done = 0
+    for trial in range(4 * points):
+        point = mod_point(pm.ctx, rng, seed + trial)
+        if point is None:
+            continue
+        vals = _values_at(point, vectors, {}, {})
+        if vals is None:
+            continue
+        M = pm.at_mod(point)
+        for v in vals:
+            for row in M:
+                if sum(a * x for a, x in zip(row, v)) % point.P:
+                    return False
+        done += 1
+        if done == points:
+            return True
+    return verify(pm, vectors)          # no usable modular point (radicals): check exactly

@@ -1,0 +1,107 @@
+"""Unexpanded minors: determinants kept as shared sum-of-products trees.
+
+The coupling system of a many-finger grasp has rows in different fingers'
+variables, so its minors expanded are products of every finger's
+polynomials (thousands of terms).  Kept as an :class:`Unexpanded` tree — a
+Laplace expansion whose subtrees are shared, never copied — they stay as
+small as the rows they come from, and are evaluated only where needed:
+shown (``to_sympy``), modulo a prime for spot checks (``value``) or expanded
+for exact checks (``to_ring``).
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+__all__ = ["Unexpanded", "det_tree", "TooBig", "EXPAND_LIMIT"]
+
+#: an expanded minor with more terms than this is not worth expanding (factoring, showing and
+#: compiling it cost more than keeping it as a sum of products of the entries)
+EXPAND_LIMIT = 400
+
+
+class TooBig(Exception):
+    """An expanded minor passed its term limit: switch to unexpanded minors."""
+
+
+class Unexpanded:
+    """An unexpanded sum of products over ring elements: ``Σ c · Π factors``.
+
+    ``terms`` is a list of ``(int, tuple of factors)``; a factor is a ring
+    element (a small polynomial, kept factored when shown) or another
+    ``Unexpanded``; subtrees are shared, never copied.
+    """
+
+    __slots__ = ("terms",)
+
+    def __init__(self, terms):
+        self.terms = terms
+
+    def _walk(self, leaf, add, mul, memo):
+        key = id(self)
+        if key not in memo:
+            parts = []
+            for c, factors in self.terms:
+                vals = [f._walk(leaf, add, mul, memo) if isinstance(f, Unexpanded) else leaf(f) for f in factors]
+                parts.append(mul(c, vals))
+            memo[key] = add(parts)
+        return memo[key]
+
+    def to_sympy(self, leaf, memo=None) -> sp.Expr:
+        """The tree as an (unexpanded) SymPy expression, ``leaf`` showing each ring element."""
+        return self._walk(leaf, lambda parts: sp.Add(*parts), lambda c, vals: sp.Mul(c, *vals),
+                          {} if memo is None else memo)
+
+    def value(self, leaf, P: int, memo=None) -> int:
+        """The tree modulo P, ``leaf`` evaluating each ring element there."""
+        def mul(c, vals):
+            out = c % P
+            for v in vals:
+                out = out * v % P
+            return out
+        return self._walk(leaf, lambda parts: sum(parts) % P, mul, {} if memo is None else memo)
+
+    def to_ring(self, R, memo=None, limit: int | None = None):
+        """The expanded ring element; past ``limit`` terms in any subtree, raise :class:`TooBig`."""
+        def mul(c, vals):
+            out = vals[0]
+            for v in vals[1:]:
+                out = out * v
+            return out if c == 1 else -out if c == -1 else out * c
+
+        def add(parts):
+            out = R.zero
+            for x in parts:
+                out += x
+            if limit is not None and len(out) > limit:
+                raise TooBig
+            return out
+        return self._walk(lambda f: f, add, mul, {} if memo is None else memo)
+
+
+def det_tree(M):
+    """Laplace expansion of the square matrix M (rows of ring elements) as a shared tree, or 0.
+
+    Each minor of a row suffix is built once: about r·2^r products.
+    """
+    r = len(M)
+    memo = {}
+
+    def sub(i, cols):
+        if i == r:
+            return 1
+        key = (i, cols)
+        if key not in memo:
+            terms = []
+            sign = 1
+            for pos, j in enumerate(cols):
+                a = M[i][j]
+                if a:
+                    m = sub(i + 1, cols[:pos] + cols[pos + 1:])
+                    if m is not None:
+                        terms.append((sign, (a,) if m == 1 else (a, m)))
+                sign = -sign
+            memo[key] = Unexpanded(terms) if terms else None
+        return memo[key]
+
+    out = sub(0, tuple(range(r)))
+    return 0 if out is None else out

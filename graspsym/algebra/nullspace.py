@@ -1,0 +1,176 @@
+"""Verified nullspaces of exact symbolic matrices: :func:`nullspace` and its result :class:`Nullspace`.
+
+Free columns are those off a pivot block found at a random circle point;
+each basis vector solves the block fraction-free in the ring
+(:mod:`~graspsym.algebra.kernel`, or block by block for a block-angular matrix,
+:mod:`~graspsym.algebra.blocks`), is verified, and is shown factored: after
+reduction every ``s`` has degree ≤ 1, so most entries split with one gcd
+(:func:`~graspsym.algebra.factor.factor`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+from .blocks import block_kernel
+from .factor import trig_factors
+from .kernel import VERIFIED, Kernel, kernel
+from .minors import Unexpanded
+from .polymatrix import PolyMatrix
+from .rank import refuse_floats
+
+__all__ = ["Nullspace", "nullspace"]
+
+
+@dataclass
+class Nullspace:
+    """A verified nullspace basis of an m x n matrix M.
+
+    Attributes
+    ----------
+    basis : list of n x 1 sympy.Matrix
+        Columns spanning N(M) for generic values of the symbols; entries
+        polynomial (or, in block solves, rational) in sin/cos and the symbols,
+        factored.
+    rank : int
+        Generic rank; ``len(basis) == ncols - rank``.
+    ncols : int
+        n.
+    pivot_rows, pivot_cols : lists of int
+        The non-singular block used (empty for block-angular solves).
+    pivot_minor : sympy expression
+        Factored determinant (up to a constant) of the pivot block: the rank
+        can drop only where it vanishes (necessary, not sufficient).  For a
+        block-angular solve, the product of every block's and the coupling
+        system's minors.  For a matrix of numbers, the determinant itself.
+    row_denominators : list of sympy expressions
+        Factors rows were multiplied by to clear their denominators (≠ 1 only).
+    verified : str
+        How ``M * basis == 0`` was checked.
+    minor_factors : list of (expression, multiplicity)
+        The irreducible factors of ``pivot_minor`` (constants dropped).
+    """
+
+    basis: list
+    rank: int
+    ncols: int
+    pivot_rows: list
+    pivot_cols: list
+    pivot_minor: sp.Expr
+    row_denominators: list = field(default_factory=list)
+    verified: str = ""
+    minor_factors: list = field(default_factory=list)
+
+    @property
+    def nullity(self) -> int:
+        """n − rank = len(basis)."""
+        return self.ncols - self.rank
+
+    def matrix(self) -> sp.Matrix:
+        """The basis as the columns of one n x nullity matrix."""
+        return sp.Matrix.hstack(*self.basis) if self.basis else sp.zeros(self.ncols, 0)
+
+
+def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=None) -> Nullspace:
+    """Verified generic nullspace basis of an exact symbolic matrix.
+
+    Checked: pivot rows vanish by the adjugate identity, every dependent row
+    of ``M * v`` reduces exactly to zero modulo the circle relations, and all
+    rows are spot-checked modulo a large prime (``Nullspace.verified`` says
+    so).  Minors past ``EXPAND_LIMIT`` terms stay unexpanded.
+
+    Parameters
+    ----------
+    M : sympy.Matrix (m x n)
+        Exact entries (floats are refused: see :func:`graspsym.numeric.numeric_rank`).
+    trials, seed : int
+        Random points for the rank, and the seed that makes them reproducible.
+    factor : bool
+        Show entries factored (default) or expanded.
+    blocks : list of (rows, private_cols), optional
+        The blocks of a block-angular matrix (a grasp, finger by finger: each
+        block's rows touch only its private columns and the shared ones);
+        much faster for grasps with many fingers.
+
+    Returns
+    -------
+    Nullspace
+        ``basis``: ``n - rank`` column vectors (n x 1) with ``M * v = 0``; ``rank``;
+        ``pivot_minor`` and ``minor_factors``: where the rank can drop.
+
+    >>> q = sp.Symbol('q')
+    >>> M = sp.Matrix([[sp.sin(q)**2 + sp.cos(q)**2 - 1, 0], [0, 1]])
+    >>> nullspace(M).basis
+    [Matrix([
+    [1],
+    [0]])]
+    """
+    M = sp.Matrix(M)
+    refuse_floats(M)
+    pm = PolyMatrix.from_matrix(M)
+    k = block_kernel(pm, blocks, trials, seed) if blocks else kernel(pm, trials, seed)
+    return _present(pm, k, factor)
+
+
+class _Shown:
+    """Ring elements and trees as SymPy expressions, each leaf factored and shown once."""
+
+    def __init__(self, pm: PolyMatrix, factor: bool):
+        self.pm, self.factor = pm, factor
+        self.poly = bool(pm.ctx.gens)
+        self.cache, self.trees = {}, {}
+
+    def _show(self, p):
+        pm = self.pm
+        if not (self.factor and self.poly):
+            return pm.to_sympy(p)
+        # factor in the ring (no round trip through expressions), then rebuild
+        coeff, factors = trig_factors(p, pm.ctx)
+        return sp.Mul(pm.ring.domain.to_sympy(coeff), *[pm.ctx.to_expr(f) ** e for f, e in factors])
+
+    def __call__(self, p):
+        if isinstance(p, Unexpanded):            # unexpanded minors: leaves shown (factored) once each
+            return p.to_sympy(self, self.trees)
+        if p not in self.cache:
+            self.cache[p] = self._show(p)
+        return self.cache[p]
+
+
+def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
+    """``(pivot_minor, minor_factors)`` from the kernel's list of minors."""
+    R = pm.ring
+    if not shown.poly:
+        value = R.one
+        for d in k.minors:
+            value *= d
+        return pm.to_sympy(value), ([(sp.Integer(0), 1)] if value == R.zero else [])
+    factors = {}
+    for d in k.minors:
+        if isinstance(d, Unexpanded):
+            key = shown(d)
+            factors[key] = factors.get(key, 0) + 1
+            continue
+        for f, e in trig_factors(d, pm.ctx)[1]:
+            key = pm.ctx.to_expr(f)
+            factors[key] = factors.get(key, 0) + e
+    return sp.Mul(*[f**e for f, e in factors.items()]), list(factors.items())
+
+
+def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:
+    """The ring kernel as a :class:`Nullspace` of SymPy expressions."""
+    R = pm.ring
+    shown = _Shown(pm, factor)
+    basis = []
+    for vec in k.vectors:
+        entries = []
+        for num, d in vec:
+            if not isinstance(num, Unexpanded) and num == R.zero:
+                entries.append(sp.Integer(0))
+                continue
+            entries.append(shown(num) / shown(d) if d != R.one else shown(num))
+        basis.append(sp.Matrix(entries))
+    minor, factors = _minor(pm, k, shown)
+    how = VERIFIED if pm.ctx.gens else "exactly: M·v is the zero vector over QQ"
+    dens = [pm.to_sympy(d) for d in pm.row_denominators if d != R.one]
+    return Nullspace(basis, k.rank, pm.shape[1], k.pivot_rows, k.pivot_cols, minor, dens, how, factors)

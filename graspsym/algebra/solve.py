@@ -1,0 +1,74 @@
+"""Fraction-free solving in the ring: determinants, Cramer's rule, elimination.
+
+``solve(A, B)`` returns ``(X, den)`` with ``A X = den B``, every entry a ring
+element: Cramer's rule for the small pivot blocks of a grasp (r ≤
+``CRAMER_MAX``), whose Laplace determinants beat fraction-free elimination's
+exact divisions of large multivariate polynomials; elimination in the
+subring of the variables used for larger blocks.
+"""
+from __future__ import annotations
+
+from sympy.polys.matrices import DomainMatrix
+
+from . import minors
+from .factor import from_subring, subring, to_subring
+
+__all__ = ["det", "solve", "CRAMER_MAX"]
+
+#: largest pivot block solved by Cramer's rule
+CRAMER_MAX = 7
+
+
+def det(M, R, limit: int | None = None):
+    """Determinant of the square matrix M (rows of elements of R) by Laplace expansion.
+
+    Evaluates :func:`~graspsym.algebra.minors.det_tree` (no division; exact in
+    any ring).  Past ``limit`` terms in any minor it raises ``TooBig``.
+    """
+    tree = minors.det_tree(M)
+    return tree.to_ring(R, limit=limit) if isinstance(tree, minors.Unexpanded) else R(tree)
+
+
+def _cramer(A_rows, B_rows, R, limit=None):
+    """A X = den B: den = det A, X[:, k]_i = det(A with column i := B[:, k])."""
+    den = det(A_rows, R, limit)
+    r = len(A_rows)
+    X = [[R.zero] * len(B_rows[0]) for _ in range(r)]
+    for k in range(len(B_rows[0])):
+        b = [row[k] for row in B_rows]
+        if all(x == R.zero for x in b):
+            continue
+        for i in range(r):
+            Mi = [list(row[:i]) + [b[a]] + list(row[i + 1:]) for a, row in enumerate(A_rows)]
+            X[i][k] = det(Mi, R, limit)
+    return X, den
+
+
+def solve(A_rows, B_rows, R, limit: int | None = None) -> tuple:
+    """``(X, den)`` with ``A X = den B`` (A square and non-singular, rows of ring elements).
+
+    With ``limit``, a block beyond Cramer's size (or a minor past ``limit``
+    terms) raises ``TooBig``: its minors are to be kept unexpanded.
+    """
+    if len(A_rows) <= CRAMER_MAX and getattr(R, "gens", None):
+        return _cramer(A_rows, B_rows, R, limit)
+    if limit is not None:
+        raise minors.TooBig
+    return _elimination(A_rows, B_rows, R)
+
+
+def _elimination(A_rows, B_rows, R) -> tuple:
+    """Fraction-free solve A X = B (ring-element rows) in the small ring of the variables used."""
+    shape = lambda rows: (len(rows), len(rows[0]))
+    if getattr(R, "ring", None) is None or not getattr(R, "gens", None):
+        A, B = DomainMatrix(A_rows, shape(A_rows), R), DomainMatrix(B_rows, shape(B_rows), R)
+        X, den = A.solve_den(B)
+        return [[X[i, j].element for j in range(X.shape[1])] for i in range(X.shape[0])], den
+    P = R.ring
+    S, idx = subring([p for row in list(A_rows) + list(B_rows) for p in row], P)
+    K = S.to_domain()
+    conv = lambda rows: [[to_subring(p, idx, S) for p in row] for row in rows]
+    A, B = DomainMatrix(conv(A_rows), shape(A_rows), K), DomainMatrix(conv(B_rows), shape(B_rows), K)
+    X, den = A.solve_den(B)
+    back = [[from_subring(X[i, j].element, idx, P) for j in range(X.shape[1])] for i in range(X.shape[0])]
+    return back, from_subring(den, idx, P)

@@ -1,0 +1,64 @@
+"""Block-angular kernels: finger by finger, with unexpanded coupling minors."""
+import random
+
+import sympy as sp
+
+from graspsym import models, nullspace, rank
+from graspsym.algebra.blocks import block_kernel
+from graspsym.algebra.minors import Unexpanded
+from graspsym.algebra.polymatrix import PolyMatrix
+from graspsym.analysis import world_constraints
+from graspsym.numeric import svd_crosscheck
+
+
+def _exact_point_check(A, basis, seed=0):
+    """A·v at an exact rational point of the circles, evaluated through cse (exact numbers)."""
+    rng = random.Random(seed)
+    angles = sorted({f.args[0] for e in list(A) + [x for v in basis for x in v] for f in e.atoms(sp.sin, sp.cos)},
+                    key=sp.default_sort_key)
+    rep = {}
+    for ang in angles:
+        t = sp.Rational(rng.randint(1, 9), rng.randint(1, 9))
+        rep[sp.sin(ang)] = 2 * t / (1 + t**2)
+        rep[sp.cos(ang)] = (1 - t**2) / (1 + t**2)
+    B = sp.Matrix.hstack(*basis)
+    subs, (Bc,) = sp.cse([B])
+    values = {}
+    for sym, e in subs:
+        values[sym] = sp.expand(e.xreplace(rep).xreplace(values))
+    Bx = Bc.xreplace(rep).xreplace(values).applyfunc(sp.expand)
+    return (A.xreplace(rep) * Bx).applyfunc(lambda e: sp.expand(sp.radsimp(e)))
+
+
+def test_soft_fingers_on_a_sphere_structured_kernel():
+    # three 3R fingers with soft contacts, every joint angle symbolic: the coupling system's
+    # minors mix all three fingers and are kept unexpanded (this case did not finish in 150 s
+    # when expanded)
+    g = models.fingers_on_sphere(3, "SF", symbolic=True)
+    Aw, blocks = world_constraints(g)
+    ns = nullspace(Aw, blocks=blocks)
+    assert ns.nullity == 3 and ns.rank == rank(g.A) == 12
+    k = block_kernel(PolyMatrix.from_matrix(Aw), blocks, 3, 0)
+    assert any(isinstance(num, Unexpanded) for vec in k.vectors for num, _ in vec)
+    assert any(isinstance(m, Unexpanded) for m in k.minors)
+    check = svd_crosscheck(g.A, ns, samples=4)
+    assert check["max_residual"] <= 1e-12 and check["nullity_agrees"]
+    assert _exact_point_check(g.A, ns.basis) == sp.zeros(g.A.rows, ns.nullity)
+    assert "adjugate" in ns.verified
+
+
+def test_mixed_contacts_symbolic():
+    g = models.fingers_on_sphere(3, ["HF", "SF", "PwoF"], symbolic=True)
+    Aw, blocks = world_constraints(g)
+    ns = nullspace(Aw, blocks=blocks)
+    assert ns.nullity == g.A.cols - rank(g.A)
+    check = svd_crosscheck(g.A, ns, samples=4)
+    assert check["max_residual"] <= 1e-12 and check["nullity_agrees"]
+
+
+def test_block_and_whole_matrix_solves_agree():
+    g = models.two_finger_disk("HF", symbolic=True)
+    Aw, blocks = world_constraints(g)
+    by_block, whole = nullspace(Aw, blocks=blocks), nullspace(Aw)
+    assert by_block.nullity == whole.nullity
+    assert rank(by_block.matrix().row_join(whole.matrix())) == whole.nullity

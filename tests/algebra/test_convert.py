@@ -1,0 +1,68 @@
+"""Expressions into the ring: the direct walk, the general path, is_zero and reduce_trig."""
+import pytest
+import sympy as sp
+
+from graspsym import is_zero, reduce_trig
+from graspsym.algebra.convert import NotConvertible, from_exprs, has_floats
+
+q1, q2, q3, a, b = sp.symbols("q1 q2 q3 a b", real=True)
+
+
+@pytest.mark.parametrize("expr", [
+    sp.sin(q1 + q2) * a - sp.cos(2 * q1 - q3) * b**2,
+    sp.sqrt(3) * sp.cos(q1 + q2 + q3) ** 3 + sp.sin(-q2) / 2,
+    (a * sp.sin(3 * q1) - sp.sqrt(2) ** 3 * sp.cos(q2)) ** 2,
+    sp.Rational(7, 3) * a * b + sp.sin(q1) ** 4,
+])
+def test_direct_conversion_equals_the_function(expr):
+    ctx, [(p, den)] = from_exprs([expr])
+    assert den == ctx.ring().one
+    back = ctx.to_expr(p)
+    assert is_zero(sp.expand_trig(back - expr))
+    pt = {q1: 0.3, q2: -1.1, q3: 2.0, a: 0.7, b: -1.3}
+    assert abs(complex(back.subs(pt)) - complex(expr.subs(pt))) < 1e-12
+
+
+def test_outside_the_grammar_takes_the_general_path():
+    ctx, [(p, den)] = from_exprs([sp.sin(q1 / 2) + 3])
+    assert ctx.angles == [q1 / 2] and den == ctx.ring().one
+    assert ctx.to_expr(p) == sp.sin(q1 / 2) + 3
+
+
+def test_general_path_keeps_denominators_as_fractions():
+    ctx, [(num, den)] = from_exprs([a / (b + 1) + sp.sin(q1 / 2)])
+    assert den != ctx.ring().one
+    value = ctx.to_expr(num) / ctx.to_expr(den)
+    pt = {a: 0.7, b: 1.3, q1: 0.4}
+    assert abs(float(value.subs(pt)) - float((a / (b + 1) + sp.sin(q1 / 2)).subs(pt))) < 1e-12
+
+
+def test_nested_radicals_are_not_convertible():
+    with pytest.raises(NotConvertible) as info:
+        from_exprs([a, sp.sin(2 * sp.pi / 5) * a])
+    assert info.value.index == 1
+
+
+def test_is_zero_identities():
+    q = sp.Symbol("q")
+    assert is_zero(sp.sin(q) ** 2 + sp.cos(q) ** 2 - 1)
+    assert is_zero(sp.sin(2 * q) - 2 * sp.sin(q) * sp.cos(q))
+    assert not is_zero(sp.sin(q) ** 2 - 1)
+    assert is_zero(sp.Mul(sp.sqrt(2), sp.sqrt(3), evaluate=False) - sp.sqrt(6))
+    assert not is_zero(sp.sin(q) ** 2 + sp.cos(q) ** 2 - 1 + sp.Rational(1, 10**30))
+
+
+def test_is_zero_of_nested_radical_numbers_is_exact():
+    assert is_zero(sp.sqrt(5 + 2 * sp.sqrt(6)) - sp.sqrt(2) - sp.sqrt(3))
+    assert not is_zero(sp.sqrt(5 + 2 * sp.sqrt(6)) - sp.sqrt(2))
+
+
+def test_reduce_trig_folds_sines_and_leaves_other_input():
+    assert reduce_trig(sp.cos(a) ** 2 + sp.sin(a) ** 2) == 1
+    assert reduce_trig(sp.sin(a) ** 3) == sp.sin(a) - sp.sin(a) * sp.cos(a) ** 2
+    assert reduce_trig(a / (b + sp.sin(q1))) == a / (b + sp.sin(q1))        # not a polynomial: unchanged
+    assert reduce_trig(a + b) == a + b
+
+
+def test_has_floats():
+    assert has_floats(sp.Matrix([[1, sp.Float(0.5)]])) and not has_floats(sp.Matrix([[1, sp.Rational(1, 2)]]))

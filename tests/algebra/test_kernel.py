@@ -1,0 +1,47 @@
+"""Kernels in the ring: the Kernel record, expanded vs unexpanded minors, verification."""
+import numpy as np
+import sympy as sp
+
+from graspsym import models, nullspace
+from graspsym.algebra import minors
+from graspsym.algebra.kernel import Kernel, kernel, spot_check, verify
+from graspsym.algebra.polymatrix import PolyMatrix
+from graspsym.numeric import random_configuration
+
+q, a = sp.symbols("q a", real=True)
+
+
+def test_kernel_is_a_typed_record_with_a_list_of_minors():
+    M = sp.Matrix([[sp.cos(q), sp.sin(q), a], [1, 0, 1]])
+    pm = PolyMatrix.from_matrix(M)
+    k = kernel(pm, 3, 0)
+    assert isinstance(k, Kernel) and k.rank == 2 and len(k.vectors) == 1
+    assert isinstance(k.minors, list) and len(k.minors) == 1
+    assert all(len(entry) == 2 for entry in k.vectors[0])          # (numerator, denominator) pairs
+    assert verify(pm, k.vectors) and spot_check(pm, k.vectors, 0)
+
+
+def test_verification_rejects_a_wrong_vector():
+    M = sp.Matrix([[sp.cos(q), sp.sin(q)]])
+    pm = PolyMatrix.from_matrix(M)
+    R = pm.ring
+    c, s = (R.gens[i] for i in (1, 0))
+    right = [[(-s, R.one), (c, R.one)]]
+    wrong = [[(s, R.one), (c, R.one)]]
+    assert verify(pm, right) and spot_check(pm, right, 0)
+    assert not verify(pm, wrong) and not spot_check(pm, wrong, 0)
+
+
+def test_unexpanded_and_expanded_kernels_span_the_same_space(monkeypatch):
+    g = models.fingers_on_sphere(3, "HF", symbolic=True)
+    trees = nullspace(g.G)                       # 6x9 with symbolic fingertips: minors pass the limit
+    monkeypatch.setattr(minors, "EXPAND_LIMIT", 10**9)
+    expanded = nullspace(g.G)
+    assert trees.nullity == expanded.nullity == 3
+    syms = sorted(g.G.free_symbols, key=str)
+    fT = sp.lambdify(syms, trees.matrix())
+    fX = sp.lambdify(syms, expanded.matrix())
+    for seed in range(3):
+        vals = list(random_configuration(syms, seed).values())
+        T, X = np.array(fT(*vals), dtype=float), np.array(fX(*vals), dtype=float)
+        assert np.linalg.matrix_rank(np.hstack([T, X]), tol=1e-9) == 3

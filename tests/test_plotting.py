@@ -1,0 +1,43 @@
+"""Figures: every drawing function returns what it drew, and refuses what it cannot draw."""
+import matplotlib
+import pytest
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from graspsym import analyze, models, nullspace  # noqa: E402
+from graspsym.plotting import draw_grasp, draw_mechanism, draw_spatial, figure_grid  # noqa: E402
+
+
+def teardown_function(_):
+    plt.close("all")
+
+
+def test_mechanism_with_its_motion():
+    fb = models.four_bar()
+    drawn = draw_mechanism(fb, motion=nullspace(fb.constraint_matrix()).basis[0])
+    assert len(drawn["joints"]) == 4 and len(drawn["bodies"]) == 3 and len(drawn["arrows"]) >= 2
+
+
+def test_planar_grasp_with_a_ghosted_motion():
+    g = models.palm_two_fingers(4, "PwoF")
+    drawn = draw_grasp(g, motion=analyze(g).N_A.basis[0])
+    assert len(drawn["contacts"]) == 4 and len(drawn["frames"]) == 8
+    assert drawn["object"] is not None and len(drawn["ghost"]) == 3      # two fingers and the object arrow
+
+
+def test_spatial_views():
+    drawn = draw_spatial(models.three_finger_sphere("HF"))
+    assert len(drawn["links"]) == 3 and len(drawn["contacts"]) == 3 and drawn["sphere"] is not None
+    assert len(draw_spatial(models.puma560_chain())["links"]) == 1
+    fig, axes = figure_grid(3)
+    assert len(axes) == 3
+
+
+def test_drawing_the_wrong_kind_is_refused():
+    with pytest.raises(ValueError, match="mech: draw_mechanism draws planar mechanisms"):
+        draw_mechanism(models.puma560())
+    with pytest.raises(ValueError, match="grasp: draw_grasp draws planar grasps"):
+        draw_grasp(models.three_finger_sphere())
+    with pytest.raises(TypeError, match="obj: expected a Grasp, Hand or Finger"):
+        draw_spatial(models.four_bar())
