@@ -45,33 +45,9 @@ def build(name):
                 contacts.append(Contact(c, (sp.cos(phi[j]), sp.sin(phi[j])), "HF", on=(k, link)))
         return Grasp(Hand(fingers), contacts, p=sp.symbols("p_x p_y", real=True))
 
-    def spatial_fingers(n_fingers, n_joints, model, symbolic_lengths):
-        # fingers spaced evenly around a sphere on the palm: joint 1 abduction, the others flex;
-        # every joint angle symbolic, the contact at the symbolic fingertip with the nominal
-        # inward normal.  With symbolic_lengths, every link length, the base radius and the
-        # object position are symbols too.
-        from graspsym.spatial import transform
-        pi = sp.pi
-        radius = sp.Symbol("b", positive=True) if symbolic_lengths else 2
-        p = sp.symbols("p_x p_y p_z", real=True) if symbolic_lengths else (0, 0, 1)
-        # base directions with rational cosines and sines (3-4-5 triangles): exact without
-        # nested radicals such as cos(2π/5)
-        half = sp.Rational(1, 2)
-        dirs = {3: [(1, 0), (-half, sp.sqrt(3) / 2), (-half, -sp.sqrt(3) / 2)],
-                5: [(1, 0), (sp.Rational(3, 5), sp.Rational(4, 5)), (-sp.Rational(3, 5), sp.Rational(4, 5)),
-                    (-1, 0), (0, -1)]}[n_fingers]
-        fingers, contacts = [], []
-        for k in range(n_fingers):
-            cb, sb = dirs[k]
-            rot = sp.Matrix([[-cb, sb, 0], [-sb, -cb, 0], [0, 0, 1]])       # rot_z(beta + pi)
-            base = transform(rot, (radius * cb, radius * sb, 0))
-            th = sp.symbols(f"theta{k + 1}_1:{n_joints + 1}", real=True)
-            ls = sp.symbols(f"a{k + 1}_2:{n_joints + 1}", positive=True) if symbolic_lengths else [1] * (n_joints - 1)
-            dh = [(th[0], 0, 0, pi / 2)] + [(th[j], 0, ls[j - 1], 0) for j in range(1, n_joints)]
-            f = Finger(dh, base=base)
-            fingers.append(f)
-            contacts.append(Contact(f.tip(), (-cb, -sb, 0), model, on=(k, n_joints)))
-        return Grasp(Hand(fingers), contacts, p=p)
+    # base directions with rational cosines and sines for five fingers (3-4-5 triangles): exact
+    # without the nested radicals of cos(2π/5)
+    five = [(1, 0), (sp.Rational(3, 5), sp.Rational(4, 5)), (-sp.Rational(3, 5), sp.Rational(4, 5)), (-1, 0), (0, -1)]
 
     cases = {
         "planar 2x2R": lambda: planar_fingers(2, 2, 1, False),
@@ -81,9 +57,9 @@ def build(name):
         "spatial 3x3R HF": lambda: models.fingers_on_sphere(3, "HF", symbolic=True),
         "spatial 3x3R SF": lambda: models.fingers_on_sphere(3, "SF", symbolic=True),
         "spatial 3x3R mixed": lambda: models.fingers_on_sphere(3, ["HF", "SF", "PwoF"], symbolic=True),
-        "spatial 3x3R HF, lengths symbolic": lambda: spatial_fingers(3, 3, "HF", True),
-        "spatial 3x3R SF, lengths symbolic": lambda: spatial_fingers(3, 3, "SF", True),
-        "spatial 5x4R SF": lambda: spatial_fingers(5, 4, "SF", False),
+        "spatial 3x3R HF, lengths symbolic": lambda: models.fingers_on_sphere(3, "HF", True, symbolic_lengths=True),
+        "spatial 3x3R SF, lengths symbolic": lambda: models.fingers_on_sphere(3, "SF", True, symbolic_lengths=True),
+        "spatial 5x4R SF": lambda: models.fingers_on_sphere(5, "SF", True, joints=4, directions=five),
     }
     return cases[name]()
 
@@ -105,8 +81,8 @@ def _naive(name, q):
 def _ours(name, q):
     import numpy as np
     import sympy as sp
+    from graspsym.algebra import nullspace, rank
     from graspsym.analysis import world_constraints
-    from graspsym.linalg import nullspace, rank
     from graspsym.numeric import compile_batch, compile_matrix, random_configuration, svd_crosscheck
     g = build(name)
     t = time.perf_counter()
