@@ -1,46 +1,47 @@
 """From SymPy expressions to the trigonometric ring, and the exact tests built on it.
 
-:func:`from_exprs` maps expressions into the ring of a :class:`TrigContext`
-(sin/cos and square roots of primes as variables).  Entries that are
-polynomials in symbols, square roots of positive integers and ``sin``/``cos``
-of integer combinations of symbols (the common case) are converted in one
-memoised walk of the expression trees: the angle-addition and multiple-angle
-formulas are applied in the ring, never through ``expand_trig``.  Anything
-else goes through a general path (``expand_trig``, substitution,
-``from_sympy``), which also takes rational functions.
+:func:`from_exprs` maps expressions into the ring of a :class:`TrigContext` in
+one memoised walk of their trees.  It takes polynomials (and ratios of
+polynomials) in the symbols, in ``sin``/``cos`` of polynomial arguments, in π,
+and in algebraic constants.  The arguments are written over one angle basis
+(:mod:`.angles`: ``sin q`` and ``sin(q/2)`` share ``q/2``), rational multiples
+of π and the constants over generators with their minimal polynomials
+(:mod:`.constants`); the angle-addition and multiple-angle formulas are
+applied in the ring, never through ``expand_trig``.  Whatever cannot be
+decided exactly (floats, ``I``, ``e``, ``log``, a constant whose relations
+with the others cannot be proven) raises :class:`NotConvertible` naming it.
 
 >>> import sympy as sp
 >>> q = sp.Symbol('q')
 >>> is_zero(sp.sin(q)**2 + sp.cos(q)**2 - 1)
 True
->>> is_zero(sp.sin(2*q) - 2*sp.sin(q)*sp.cos(q))
+>>> is_zero(sp.sin(q) - 2*sp.sin(q/2)*sp.cos(q/2))
+True
+>>> is_zero(sp.cos(2*sp.pi/7) - 2*sp.cos(sp.pi/7)**2 + 1)
 True
 >>> is_zero(sp.sin(q)**2 - 1)
 False
 """
 from __future__ import annotations
 
-import sympy as sp
-from sympy.polys.polyerrors import CoercionFailed, GeneratorsError
+from math import gcd
 
-from .trig import TrigContext, prime_radicals, sqrt_parts
+import sympy as sp
+from sympy.polys.polyerrors import PolynomialError
+
+from .angles import AngleBasis, AngleError
+from .constants import ConstantError, cos_table, degree_bound, gauss_sum, minimal_poly, recognize_cos
+from .trig import TrigContext, sqrt_parts
 
 __all__ = ["from_exprs", "is_zero", "reduce_trig", "has_floats", "NotConvertible"]
 
-_RING_ERRORS = (CoercionFailed, NotImplementedError, GeneratorsError, ValueError)
-
 
 class NotConvertible(ValueError):
-    """Entry ``index`` (the expression ``expr``) is not a polynomial or rational function in the ring."""
+    """Entry ``index`` (the expression ``expr``) is outside what the ring decides exactly; ``reason`` says why."""
 
-    def __init__(self, index: int, expr, cause: Exception):
-        super().__init__(f"entry {index} ({expr}) is not a polynomial in sin/cos of its angles, its symbols "
-                         f"and square roots of integers: {cause}")
-        self.index, self.expr, self.cause = index, expr, cause
-
-
-class _NotDirect(Exception):
-    """An expression outside the direct converter's grammar."""
+    def __init__(self, index: int, expr, reason: str):
+        super().__init__(f"entry {index} ({expr}): {reason}")
+        self.index, self.expr, self.reason = index, expr, reason
 
 
 def has_floats(M) -> bool:
@@ -48,102 +49,240 @@ def has_floats(M) -> bool:
     return any(e.has(sp.Float) for e in M)
 
 
-def from_exprs(exprs) -> tuple:
-    """``(ctx, fractions)``: the context of ``exprs`` and each one as a ring fraction.
+_INVERSE_TRIG = (sp.atan, sp.asin, sp.acos, sp.atan2, sp.acot)
 
-    Every fraction is a pair ``(num, den)`` of ring elements; ``num`` is in
-    normal form (:meth:`TrigContext.reduce`) whenever ``den`` is 1, which it
-    is for every polynomial entry.  Raises :class:`NotConvertible` (naming the
-    entry) for an expression outside the ring, e.g. a nested radical.
+
+def _inverse_trig_expanded(e):
+    """sin/cos of angles built from inverse trigonometric functions, expanded into algebraic numbers.
+
+    ``sin(2 atan 3)`` is ``2·(3/√10)(1/√10) = 3/5``: the angle addition formulas meet
+    ``sin(atan c) = c/√(1 + c²)`` and ``cos(atan c) = 1/√(1 + c²)``, which SymPy evaluates.
     """
-    exprs = [sp.sympify(e) for e in exprs]
-    try:
-        ctx, polys = _direct(exprs)
-    except _NotDirect:
-        return _general(exprs)
-    one = ctx.ring().one
-    return ctx, [(p, one) for p in polys]
+    if not e.has(*_INVERSE_TRIG):
+        return e
+    return e.replace(lambda x: isinstance(x, (sp.sin, sp.cos)) and x.args[0].has(*_INVERSE_TRIG),
+                     lambda x: sp.expand_trig(x))
 
 
-# -- the direct walk -------------------------------------------------------------------
-def _linear_form(arg) -> dict:
-    """``arg`` as ``{symbol: integer}`` (an integer combination of symbols, no constant), else _NotDirect."""
-    out = {}
-    for term, k in arg.as_coefficients_dict().items():
-        if not (term.is_Symbol and k.is_Integer):
-            raise _NotDirect
-        out[term] = int(k)
-    return out
+def _split(e):
+    """``(num, den)``: one fraction when ``e`` has negative powers, else ``(e, 1)``."""
+    e = _inverse_trig_expanded(e)
+    if any(p.exp.is_negative for p in e.atoms(sp.Pow)):
+        return sp.fraction(sp.together(e))
+    return e, sp.Integer(1)
 
 
-def _scan(exprs) -> TrigContext:
-    """The context of expressions in the direct grammar (raises _NotDirect outside it)."""
-    angles, others, roots = set(), set(), set()
-    seen = set()
-    stack = list(exprs)
-    while stack:
-        e = stack.pop()
-        if e in seen:
-            continue
-        seen.add(e)
-        if e.is_Symbol:
-            others.add(e)
-        elif e.is_Rational:
-            pass
-        elif e.is_Add or e.is_Mul:
-            stack.extend(e.args)
-        elif e.is_Pow:
-            b, x = e.args
-            if x.is_Integer and x >= 0:
-                stack.append(b)
-            elif b.is_Integer and b > 0 and x.is_Rational and x.q == 2:
-                roots.update(sqrt_parts(int(b))[1])
+class _Scan:
+    """What the expressions contain: symbols, trig arguments, radicands, other algebraic atoms, polynomial π."""
+
+    def __init__(self):
+        self.symbols, self.args, self.primes, self.atoms = set(), set(), set(), set()
+        self.pi = False
+        self._seen = set()
+
+    def walk(self, e):
+        stack = [e]
+        while stack:
+            e = stack.pop()
+            if e in self._seen:
+                continue
+            self._seen.add(e)
+            if e.is_Symbol:
+                self.symbols.add(e)
+            elif e.is_Rational:
+                pass
+            elif e is sp.pi:
+                self.pi = True
+            elif e.is_Add or e.is_Mul:
+                stack.extend(e.args)
+            elif e.is_Pow:
+                self._power(e, stack)
+            elif isinstance(e, (sp.sin, sp.cos)):
+                self.args.add(e.args[0])
+            elif isinstance(e, sp.CRootOf):
+                self.atoms.add(e)
             else:
-                raise _NotDirect
-        elif isinstance(e, (sp.sin, sp.cos)):
-            angles.update(_linear_form(e.args[0]))
+                raise _Refused(_why(e))
+
+    def _power(self, e, stack):
+        b, x = e.args
+        if x.is_Integer and x >= 0:
+            stack.append(b)
+        elif b.is_Integer and b > 0 and x.is_Rational and x.q == 2:
+            self.primes.update(sqrt_parts(int(b))[1])
+        elif b.is_number and x.is_Rational and not x.is_Integer and not b.is_negative and not b.has(sp.I):
+            self.atoms.add(sp.Pow(b, sp.Rational(1, x.q)))
         else:
-            raise _NotDirect
-    angles = sorted(angles, key=sp.default_sort_key)
-    pairs = [(sp.Dummy(f"s_{a}"), sp.Dummy(f"c_{a}")) for a in angles]
-    return TrigContext(angles, pairs, sorted(others, key=sp.default_sort_key), prime_radicals(roots))
+            raise _Refused(_why(e))
+
+
+class _Refused(Exception):
+    def __init__(self, reason):
+        self.reason = reason
+
+
+def _why(e) -> str:
+    if isinstance(e, sp.Float) or e.has(sp.Float):
+        return "floating-point numbers are measured data: use graspsym.numeric.numeric_rank, or nsimplify them first"
+    if e.has(sp.I):
+        return f"{e} is complex; graspsym works with real quantities"
+    if e.is_Pow:
+        return (f"{e} is not a polynomial: only integer powers of expressions, and roots of positive numbers, "
+                "are decided exactly")
+    return (f"{e} is outside what graspsym decides exactly (polynomials in symbols, sin/cos, π and algebraic "
+            "numbers)")
+
+
+def _classify_atoms(atoms, primes) -> tuple:
+    """Denest, recognise cyclotomic numbers: ``(denested {atom: expr}, cos {atom: r}, general atoms)``."""
+    denested, cosines, general = {}, {}, []
+    for a in sorted(atoms, key=sp.default_sort_key):
+        if isinstance(a, sp.Pow) and a.base.is_Integer:
+            general.append(a)
+            continue
+        d = sp.sqrtdenest(a)
+        if d != a and all(p.base.is_Integer for p in d.atoms(sp.Pow) if not p.exp.is_Integer):
+            denested[a] = d
+            for p in d.atoms(sp.Pow):
+                if p.base.is_Integer and p.exp.is_Rational and p.exp.q == 2:
+                    primes.update(sqrt_parts(int(p.base))[1])
+            continue
+        r = recognize_cos(a) if degree_bound(a) <= 32 else None
+        if r is not None:
+            cosines[a] = r
+        else:
+            general.append(a)
+    return denested, cosines, general
+
+
+def _context(scan: _Scan) -> tuple:
+    """The ring's TrigContext from a scan, and the conversion tables: ``(ctx, basis, tables)``."""
+    basis = AngleBasis(sorted(scan.args, key=sp.default_sort_key))
+    if scan.pi and basis.has_numeric:
+        raise _Refused("π enters polynomially beside numeric angles such as sin(1/3): their algebraic independence "
+                       "is not a theorem; use symbols for the lengths or the angles")
+    denested, cosines, general = _classify_atoms(scan.atoms, scan.primes)
+    fractions_of_pi = list(basis.pi_parts) + list(cosines.values())
+    M = 0
+    if fractions_of_pi:
+        M = 4
+        for r in fractions_of_pi:
+            M = M * (2 * r.q) // gcd(M, 2 * r.q)
+    cyc = cos_table(M) if M else None
+    u = sp.Dummy("u") if cyc is not None and cyc.D > 1 else None
+    inside = {p for p in scan.primes if u is not None and ((p % 2 and M % p == 0) or (p == 2 and M % 8 == 0))}
+    kept = sorted(scan.primes - inside)
+    radicals = [(sp.sqrt(p), sp.Dummy(f"r_{p}"), sp.Integer(p)) for p in kept]
+    degree = (cyc.D if u is not None else 1) * 2 ** len(kept)
+    algebraics, rational_atoms = [], {}
+    for a in general:
+        try:
+            f = minimal_poly(a)
+        except ConstantError as exc:
+            raise _Refused(str(exc)) from None
+        if len(f) == 2:
+            rational_atoms[a] = -f[0]
+        elif gcd(len(f) - 1, degree) == 1 or (not algebraics and _prime_not_normal(f)):
+            algebraics.append((a, sp.Dummy("b"), f))
+            degree *= len(f) - 1
+        else:
+            raise _Refused(f"the algebraic number {a} has degree {len(f) - 1}, not coprime to the degree {degree} "
+                           "of the other constants' field: graspsym cannot prove the relations between them "
+                           "complete; use a symbol or rational geometry for it")
+    others = sorted(scan.symbols, key=sp.default_sort_key) + ([sp.pi] if scan.pi else [])
+    ctx = TrigContext([d.angle for d in basis.directions],
+                      [(sp.Dummy(f"s_{d.angle}"), sp.Dummy(f"c_{d.angle}")) for d in basis.directions],
+                      others, radicals, cyc if u is not None else None, u, algebraics)
+    tables = {"M": M, "cyc": cyc, "inside": inside, "denested": denested, "cosines": cosines,
+              "rational": rational_atoms}
+    return ctx, basis, tables
+
+
+def _prime_not_normal(f) -> bool:
+    """Is f of prime degree with a non-real root?  Then it stays irreducible over any abelian field.
+
+    The cyclotomic numbers and square roots generate an abelian extension K of QQ, whose every
+    subfield is normal over QQ.  Q(β) for a root β of f has prime degree, so Q(β) ∩ K is QQ or
+    Q(β); and Q(β) ⊂ R is not normal (f has a non-real root), so it is QQ and [K(β) : K] = deg f.
+    """
+    d = len(f) - 1
+    poly = sp.Poly(list(reversed(f)), sp.Dummy("x"))
+    return sp.isprime(d) and poly.count_roots() < d
 
 
 class _Builder:
-    """Ring elements from expression trees of the direct grammar, memoised per subtree."""
+    """Ring elements from expression trees, memoised per subtree."""
 
-    def __init__(self, ctx: TrigContext):
+    def __init__(self, ctx: TrigContext, basis: AngleBasis, tables: dict):
+        self.ctx, self.basis, self.t = ctx, basis, tables
         self.R = R = ctx.ring()
-        gen = dict(zip(ctx.gens, R.gens))
+        gen = dict(zip(ctx.gens, R.gens)) if ctx.gens else {}
         self.sym = {x: gen[x] for x in ctx.others}
-        self.sc = {a: (gen[s], gen[c]) for a, (s, c) in zip(ctx.angles, ctx.pairs)}
+        self.sc = [(gen[s], gen[c]) for s, c in ctx.pairs]
         self.root = {int(n): gen[r] for _, r, n in ctx.radicals}
-        self.memo, self.multiple = {}, {}
+        self.alg = {a: gen[b] for a, b, _ in ctx.algebraics}
+        self.u = gen.get(ctx.u) if ctx.u is not None else None
+        self.memo, self.multiple, self.cyc = {}, {}, {}
+
+    def _in_u(self, coeffs):
+        out = self.R.zero
+        for j, c in enumerate(coeffs):
+            if c:
+                out += self.R(sp.QQ(int(c.p), int(c.q))) * (self.u ** j if j else self.R.one)
+        return out
+
+    def _cyclotomic(self, k: int) -> tuple:
+        """(sin, cos) of 2πk/M as ring elements."""
+        M = self.t["M"]
+        k %= M
+        if k not in self.cyc:
+            table = self.t["cyc"].cos
+            self.cyc[k] = (self._in_u(table[(M // 4 - k) % M]), self._in_u(table[k]))
+        return self.cyc[k]
+
+    def _sqrt_prime(self, p: int):
+        if p in self.t["inside"]:
+            return self._in_u(gauss_sum(p, self.t["cyc"]))
+        return self.root[p]
 
     def sin_cos(self, arg) -> tuple:
-        """sin and cos of an integer combination of angles, by angle addition in the ring."""
+        """sin and cos of an argument, by angle addition in the ring over the basis angles and 2π/M."""
         R = self.R
+        mult, r_pi = self.basis.express(arg)
         S, C = R.zero, R.one
-        for x, k in _linear_form(arg).items():
-            key = (x, k)
+        for j, n in mult.items():
+            key = (j, n)
             if key not in self.multiple:
-                s1, c1 = self.sc[x]
+                s1, c1 = self.sc[j]
                 sk, ck = R.zero, R.one
-                for _ in range(abs(k)):
+                for _ in range(abs(n)):
                     sk, ck = sk * c1 + ck * s1, ck * c1 - sk * s1
-                self.multiple[key] = (sk if k > 0 else -sk, ck)
+                self.multiple[key] = (sk if n > 0 else -sk, ck)
             sk, ck = self.multiple[key]
             S, C = S * ck + C * sk, C * ck - S * sk
+        if r_pi:
+            sk, ck = self._cyclotomic(int(r_pi * self.t["M"] / 2))
+            S, C = S * ck + C * sk, C * ck - S * sk
         return S, C
+
+    def _atom(self, a):
+        if a in self.t["denested"]:
+            return self(self.t["denested"][a])
+        if a in self.t["cosines"]:
+            return self._cyclotomic(int(self.t["cosines"][a] * self.t["M"] / 2))[1]
+        if a in self.t["rational"]:
+            q = self.t["rational"][a]
+            return self.R(sp.QQ(int(q.p), int(q.q)))
+        return self.alg[a]
 
     def __call__(self, e):
         if e in self.memo:
             return self.memo[e]
         R = self.R
-        if e.is_Symbol:
+        if e.is_Symbol or e is sp.pi:
             out = self.sym[e]
         elif e.is_Rational:
-            out = R(sp.QQ(e.p, e.q))
+            out = R(sp.QQ(int(e.p), int(e.q)))
         elif e.is_Add:
             out = R.zero
             for a in e.args:
@@ -153,104 +292,91 @@ class _Builder:
             for a in e.args:
                 out *= self(a)
         elif e.is_Pow:
-            b, x = e.args
-            if x.is_Integer:
-                out = self(b) ** int(x)
-            else:                      # n**(k/2) = n**((k-1)/2) * sqrt(n), k odd
-                square, ps = sqrt_parts(int(b))
-                out = R(sp.QQ(int(b)) ** ((x.p - 1) // 2) * square)
-                for q in ps:
-                    out *= self.root[q]
+            out = self._power(e)
         elif isinstance(e, sp.sin):
             out = self.sin_cos(e.args[0])[0]
-        else:
+        elif isinstance(e, sp.cos):
             out = self.sin_cos(e.args[0])[1]
+        else:
+            out = self._atom(e)
         self.memo[e] = out
         return out
 
-
-def _direct(exprs) -> tuple:
-    """``(ctx, polys)`` straight from the expression trees (normal forms), or _NotDirect."""
-    ctx = _scan(exprs)
-    R = ctx.ring()
-    if not ctx.gens:
-        return ctx, [R.convert(e) for e in exprs]
-    build = _Builder(ctx)
-    return ctx, [ctx.reduce(build(e)) for e in exprs]
-
-
-# -- the general path ---------------------------------------------------------------------
-def _algebraic_constants(exprs) -> list:
-    """Irrational algebraic numbers such as ``sqrt(2)`` appearing in ``exprs``."""
-    found = set()
-    for e in exprs:
-        for p in sp.sympify(e).atoms(sp.Pow):
-            if p.base.is_Rational and p.exp.is_Rational and not p.exp.is_Integer:
-                found.add(sp.Pow(p.base, sp.Rational(1, p.exp.q)))
-    return sorted(found, key=sp.default_sort_key)
+    def _power(self, e):
+        b, x = e.args
+        if x.is_Integer:
+            return self(b) ** int(x)
+        if b.is_Integer and x.q == 2:            # n**(k/2) = n**((k-1)/2) * m * Π sqrt(p), n = m² Π p
+            square, ps = sqrt_parts(int(b))
+            out = self.R(sp.QQ(int(b)) ** ((int(x.p) - 1) // 2) * square)
+            for q in ps:
+                out *= self._sqrt_prime(q)
+            return out
+        return self._atom(sp.Pow(b, sp.Rational(1, x.q))) ** int(x.p)
 
 
-def _root_power(x, radicals):
-    # n**(k/2) = n**((k-1)/2) * m * prod(r_p), n = m**2 * prod(p)
-    square, ps = sqrt_parts(int(x.base))
-    out = sp.Integer(x.base) ** ((x.exp.p - 1) // 2) * square
-    for _, r, n in radicals:
-        if n in ps:
-            out *= r
-    return out
+def from_exprs(exprs) -> tuple:
+    """``(ctx, fractions)``: the context of ``exprs`` and each one as a ring fraction.
 
-
-def _substitute(ctx: TrigContext, expr) -> sp.Expr:
-    """``expr`` (trig-expanded) with ``sin(a), cos(a)`` replaced by ``s_a, c_a`` and ``sqrt(n)`` by ``r``'s."""
-    rep = {}
-    for a, (s, c) in zip(ctx.angles, ctx.pairs):
-        rep[sp.sin(a)] = s
-        rep[sp.cos(a)] = c
-    out = expr.xreplace(rep)
-    if ctx.radicals:
-        out = out.replace(lambda x: x.is_Pow and x.base.is_Integer and x.base > 0 and x.exp.is_Rational
-                          and x.exp.q == 2, lambda x: _root_power(x, ctx.radicals))
-    if out.atoms(sp.sin, sp.cos):
-        raise ValueError(f"trigonometric term left after substitution in {expr}; "
-                         "arguments must be sums of the configuration variables")
-    return out
-
-
-def _general(exprs) -> tuple:
-    """``(ctx, fractions)`` through ``expand_trig`` and substitution, for entries outside the direct grammar."""
-    exprs = [sp.expand_trig(e) for e in exprs]
-    angles = sorted({f.args[0] for e in exprs for f in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
-    pairs = [(sp.Dummy(f"s_{a}"), sp.Dummy(f"c_{a}")) for a in angles]
-    primes = set()
-    for a in _algebraic_constants(exprs):
-        if a.exp == sp.Rational(1, 2) and a.base.is_Integer and a.base > 0:
-            primes.update(sqrt_parts(int(a.base))[1])
-    ctx = TrigContext(angles, pairs, [], prime_radicals(primes))
-    converted = [_substitute(ctx, e) for e in exprs]
-    special = {s for pair in pairs for s in pair} | {r for _, r, _ in ctx.radicals}
-    ctx.others = sorted(set().union(*[e.free_symbols for e in converted]) - special, key=sp.default_sort_key)
-    R = ctx.ring()
-    fractions = []
-    for k, e in enumerate(converted):
-        if any(p.exp.is_negative for p in e.atoms(sp.Pow)):
-            num, den = sp.fraction(sp.together(e))
-        else:
-            num, den = e, sp.Integer(1)
+    Every fraction is a pair ``(num, den)`` of ring elements in normal form
+    (:meth:`TrigContext.reduce`); ``den`` is 1 for every polynomial entry.
+    Raises :class:`NotConvertible` (naming the entry) for an expression outside
+    the ring: floats, complex numbers, transcendental constants other than π,
+    roots of symbols, or constants whose relations cannot be proven complete.
+    """
+    exprs = [sp.sympify(e) for e in exprs]
+    split, scan = [], _Scan()
+    for k, e in enumerate(exprs):
         try:
-            num, den = R.from_sympy(sp.expand(num)), R.from_sympy(sp.expand(den))
-        except _RING_ERRORS as exc:
-            raise NotConvertible(k, exprs[k], exc) from exc
-        fractions.append((ctx.reduce(num) if den == R.one and ctx.gens else num, den))
-    return ctx, fractions
+            num, den = _split(e)
+            scan.walk(num)
+            scan.walk(den)
+        except _Refused as exc:
+            raise NotConvertible(k, e, exc.reason) from None
+        split.append((num, den))
+    try:
+        ctx, basis, tables = _context(scan)
+    except (_Refused, AngleError, ConstantError) as exc:
+        raise NotConvertible(_culprit(exprs, exc), _culprit_expr(exprs, exc), getattr(exc, "reason", str(exc))) from None
+    build = _Builder(ctx, basis, tables)
+    R = ctx.ring()
+    out = []
+    norm = ctx.reduce if ctx.gens else (lambda p: p)
+    for k, (num, den) in enumerate(split):
+        n = norm(build(num))
+        if den == 1:
+            out.append((n, R.one))
+            continue
+        d = norm(build(den))
+        if not d:
+            raise NotConvertible(k, exprs[k], f"its denominator {den} is identically zero")
+        out.append((n, d))
+    return ctx, out
+
+
+def _culprit(exprs, exc) -> int:
+    """Index of the first expression that mentions what the error names (0 if none does)."""
+    text = str(exc)
+    for k, e in enumerate(exprs):
+        for a in e.atoms(sp.sin, sp.cos, sp.Pow, sp.CRootOf):
+            if str(a.args[0] if isinstance(a, (sp.sin, sp.cos)) else a) in text:
+                return k
+    return 0
+
+
+def _culprit_expr(exprs, exc):
+    return exprs[_culprit(exprs, exc)] if exprs else None
 
 
 # -- exact tests --------------------------------------------------------------------------
 def is_zero(expr) -> bool:
     """Exact test: is ``expr`` identically zero as a function of its symbols?
 
-    Trigonometric terms are reduced modulo ``sin² + cos² = 1``, square roots
-    modulo their squares.  A non-zero expression is never reported as zero;
-    an expression outside the ring raises ``ValueError``.
+    Trigonometric terms are reduced modulo ``sin² + cos² = 1`` over one basis of
+    angles, algebraic constants modulo their minimal polynomials.  A non-zero
+    expression is never reported as zero; an expression outside the ring
+    raises ``ValueError`` (a number outside it is decided by its minimal
+    polynomial when that is small enough).
 
     Returns
     -------
@@ -260,17 +386,12 @@ def is_zero(expr) -> bool:
     try:
         ctx, [(num, _)] = from_exprs([expr])
     except NotConvertible as exc:
-        if expr.is_number and not expr.has(sp.sin, sp.cos):      # e.g. nested radicals: exact algebraic test
-            num = sp.fraction(sp.together(expr))[0]
+        if expr.is_number and not expr.has(sp.Float) and degree_bound(expr) <= 32:
             try:
-                K = sp.QQ.algebraic_field(*_algebraic_constants([num]))
-                return K.from_sympy(sp.expand(num)) == K.zero
-            except (CoercionFailed, NotImplementedError, ValueError):
+                return sp.minimal_polynomial(expr, sp.Dummy("x")).is_Symbol
+            except (NotImplementedError, ValueError, PolynomialError):
                 pass
-        raise ValueError(f"cannot decide exactly whether {expr} is zero: it is not a polynomial "
-                         "in sin/cos of its angles, its symbols and square roots") from exc
-    if ctx.gens:
-        num = ctx.reduce(num)
+        raise ValueError(f"cannot decide exactly whether {expr} is zero: {exc.reason}") from exc
     return not num
 
 
@@ -294,7 +415,7 @@ def reduce_trig(expr) -> sp.Expr:
         return expr
     try:
         ctx, [(num, den)] = from_exprs([expr])
-    except ValueError:                     # outside the ring (NotConvertible) or not substitutable
+    except ValueError:                     # outside the ring (NotConvertible)
         return expr
     if den != ctx.ring().one:
         return expr

@@ -216,8 +216,6 @@ def spot_check(pm: PolyMatrix, vectors, seed: int, points: int = 2) -> bool:
     done = 0
     for trial in range(4 * points):
         point = mod_point(pm.ctx, rng, seed + trial)
-        if point is None:
-            continue
         vals = _values_at(point, vectors, {}, {})
         if vals is None:
             continue
@@ -229,4 +227,4 @@ def spot_check(pm: PolyMatrix, vectors, seed: int, points: int = 2) -> bool:
         done += 1
         if done == points:
             return True
-    return verify(pm, vectors)          # no usable modular point (radicals): check exactly
+    return verify(pm, vectors)          # a denominator vanished at every point tried: check exactly

@@ -3,26 +3,24 @@
 A :class:`PolyMatrix` holds rows of ring elements (normal forms) sharing one
 :class:`~graspsym.algebra.trig.TrigContext`.  Rows with denominators are
 scaled by the lcm of their denominators, which leaves the nullspace
-unchanged.  Two evaluators put numbers in: :meth:`PolyMatrix.at` at an exact
-point (over QQ, or QQ(√p, …)), and :class:`ModPoint` at a random point of the
-circles over GF(P), P a prime of about 61 bits, where arithmetic stays on
-machine-size integers.
+unchanged.  Two evaluators put numbers in: :meth:`PolyMatrix.at` for a matrix
+of rationals, and :class:`ModPoint` at a random point of the circles over
+GF(P), P a prime of about 61 bits chosen so that every constant generator has
+an image there (:func:`~graspsym.algebra.constants.modular_primes`): the
+evaluation is a ring homomorphism, and arithmetic stays on machine-size
+integers.  No algebraic number field is ever built.
 """
 from __future__ import annotations
 
 import random
 
 import sympy as sp
-from sympy.ntheory import sqrt_mod
 from sympy.polys.matrices import DomainMatrix
 
 from .convert import NotConvertible, from_exprs
 from .trig import TrigContext
 
-__all__ = ["PolyMatrix", "ModPoint", "mod_point", "PRIMES"]
-
-#: primes tried in turn for modular ranks and spot checks
-PRIMES = (2**61 - 1, 2**59 - 55, 2**57 - 13, 2**55 - 55, 2**53 - 111, 2**51 - 129)
+__all__ = ["PolyMatrix", "ModPoint", "mod_point"]
 
 
 class PolyMatrix:
@@ -53,11 +51,8 @@ class PolyMatrix:
             ctx, fractions = from_exprs(list(M))
         except NotConvertible as exc:
             i, j = divmod(exc.index, M.cols)
-            raise ValueError(
-                f"M[{i}, {j}]: expected a polynomial (or ratio of polynomials) in sin/cos of the "
-                "symbols, the symbols and square roots of integers, which graspsym handles "
-                f"exactly; got {M[i, j]}. Nested radicals such as cos(2*pi/5) are not supported: "
-                "use geometry with rational sines and cosines (e.g. 3/5, 4/5) or a symbol") from exc
+            raise ValueError(f"M[{i}, {j}]: expected a polynomial (or ratio of polynomials) in sin/cos of the "
+                             f"symbols, the symbols and algebraic numbers; got {M[i, j]}: {exc.reason}") from exc
         R = ctx.ring()
         rows, dens = [], []
         for i in range(M.rows):
@@ -71,36 +66,11 @@ class PolyMatrix:
             dens.append(lcm)
         return cls(rows, ctx, dens, ncols=M.cols)
 
-    def at(self, point: dict) -> DomainMatrix:
-        """The matrix at an exact point, over QQ (or QQ<sqrt p, ...> when there are radicals)."""
-        gens = self.ctx.gens
-        if not gens:
-            return DomainMatrix([list(row) for row in self.rows], self.shape, sp.QQ)
-        # term by term with cached powers: much faster than PolyElement.__call__, which
-        # substitutes one generator at a time through intermediate polynomials
-        K = sp.QQ.algebraic_field(*self.ctx.algebraics) if self.ctx.radicals else sp.QQ
-        vals = [K.from_sympy(sp.sympify(point[g])) for g in gens]
-        cache = {}
-
-        def power(i, e):
-            if (i, e) not in cache:
-                cache[(i, e)] = vals[i] ** e
-            return cache[(i, e)]
-
-        data = []
-        for row in self.rows:
-            out = []
-            for p in row:
-                acc = K.zero
-                for monom, coeff in p.iterterms():
-                    term = K.convert_from(coeff, sp.QQ)
-                    for i, e in enumerate(monom):
-                        if e:
-                            term = term * power(i, e)
-                    acc += term
-                out.append(acc)
-            data.append(out)
-        return DomainMatrix(data, self.shape, K)
+    def at(self) -> DomainMatrix:
+        """The matrix over QQ, when it has no generators (entries rational)."""
+        if self.ctx.gens:
+            raise ValueError("at: the matrix has symbols or constants; evaluate it at a ModPoint")
+        return DomainMatrix([list(row) for row in self.rows], self.shape, sp.QQ)
 
     def at_mod(self, point: "ModPoint") -> list:
         """The entries at a modular point, as residues modulo ``point.P`` (rows of ints)."""
@@ -115,21 +85,6 @@ def _lcm(dens, R):
     return R.from_sympy(sp.expand(sp.lcm_list([R.to_sympy(d) for d in dens])))
 
 
-def _modular_roots(ctx: TrigContext, P: int):
-    """Square roots modulo P of the context's radicands (distinct primes), or None if one has none.
-
-    The square roots of distinct primes are independent over QQ, so any choice
-    of signs is an embedding of QQ(√p₁, …) and maps to GF(P) when each p is a
-    square there.
-    """
-    roots = []
-    for _, _, n in ctx.radicals:
-        if pow(int(n) % P, (P - 1) // 2, P) != 1:
-            return None
-        roots.append(int(sqrt_mod(int(n), P)))
-    return roots
-
-
 class ModPoint:
     """A random point of the circles over GF(P): ``s, c = 2t/(1+t²), (1−t²)/(1+t²)``, others random.
 
@@ -139,7 +94,8 @@ class ModPoint:
     coefficients), so it does not vanish identically.
     """
 
-    def __init__(self, ctx: TrigContext, rng: random.Random, P: int, roots=()):
+    def __init__(self, ctx: TrigContext, rng: random.Random, prime: tuple):
+        P, u, roots, others = prime
         self.P = P
         vals = []
         for _ in ctx.pairs:
@@ -151,7 +107,7 @@ class ModPoint:
             inv = pow(d, -1, P)
             vals.append((2 * t * inv % P, (1 - t * t) * inv % P))
         point = ([v[0] for v in vals] + [v[1] for v in vals] + [rng.randrange(1, P) for _ in ctx.others]
-                 + list(roots))
+                 + [roots[int(p)] for _, _, p in ctx.radicals] + ([u] if ctx.u is not None else []) + list(others))
         self.powers = [[1, v] for v in point]
         self.coeffs = {}
 
@@ -173,8 +129,7 @@ class ModPoint:
         return acc
 
 
-def mod_point(ctx: TrigContext, rng: random.Random, trial: int) -> ModPoint | None:
-    """A :class:`ModPoint` for trial number ``trial``, or None when radicals rule out GF(P)."""
-    P = PRIMES[trial % len(PRIMES)]
-    roots = _modular_roots(ctx, P)
-    return None if roots is None else ModPoint(ctx, rng, P, roots)
+def mod_point(ctx: TrigContext, rng: random.Random, trial: int) -> ModPoint:
+    """A :class:`ModPoint` for trial number ``trial`` (the context's primes in turn)."""
+    primes = ctx.primes
+    return ModPoint(ctx, rng, primes[trial % len(primes)])

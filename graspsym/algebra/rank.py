@@ -46,9 +46,9 @@ def independent(vectors, P: int) -> list:
     return chosen
 
 
-def _pivots_at(pm: PolyMatrix, point: dict) -> tuple:
-    """Pivot columns and rows at an exact point (rational arithmetic)."""
-    Mp = pm.at(point)
+def _pivots_exact(pm: PolyMatrix) -> tuple:
+    """Pivot columns and rows of a matrix of rationals."""
+    Mp = pm.at()
     _, col_piv = Mp.rref()
     _, row_piv = Mp.transpose().rref()
     return list(col_piv), list(row_piv)
@@ -66,16 +66,12 @@ def generic_rank(pm: PolyMatrix, trials: int, seed: int) -> Pivots:
     """The largest rank over ``trials`` random points (stops early at full rank)."""
     full = min(pm.shape)
     if not pm.ctx.gens:
-        cols, rows = _pivots_at(pm, {})
+        cols, rows = _pivots_exact(pm)
         return Pivots(len(cols), cols, rows)
     rng = random.Random(seed)
     best = Pivots(-1, [], [])
     for trial in range(max(1, trials)):
-        point = mod_point(pm.ctx, rng, seed + trial)
-        if point is not None:
-            cols, rows = _pivots_mod(pm, point)
-        else:
-            cols, rows = _pivots_at(pm, pm.ctx.random_point(rng))
+        cols, rows = _pivots_mod(pm, mod_point(pm.ctx, rng, seed + trial))
         if len(cols) > best.rank:
             best = Pivots(len(cols), cols, rows)
         if best.rank == full:
@@ -95,8 +91,8 @@ def rank(M, trials: int = 3, seed: int = 0) -> int:
     """Generic rank of an exact (symbolic or numeric) matrix.
 
     The maximum rank over ``trials`` random points of the trigonometric
-    circles over GF(P) (exact rational points when a square root has no image
-    mod P); it stops early at full rank.  A non-vanishing minor proves the
+    circles over GF(P), P a large prime at which every algebraic constant has
+    an image; it stops early at full rank.  A non-vanishing minor proves the
     generic rank from below; :func:`nullspace` proves it from above.
 
     Parameters

@@ -1,14 +1,17 @@
-"""The trigonometric ring: sin/cos of angles and square roots of primes as polynomial variables.
+"""The trigonometric ring: sin/cos of basis angles and algebraic constants as polynomial variables.
 
-Joint angles enter grasp matrices through ``sin q`` and ``cos q``.  The ring of
-a :class:`TrigContext` has a variable ``s_a`` for ``sin a`` and ``c_a`` for
-``cos a`` of every angle ``a``, a variable ``r_p`` for the square root of
-every prime ``p``, and the remaining symbols (lengths, positions) as they
-are, over QQ.  It works modulo the relations ``s² + c² − 1`` and ``r² − p``:
-their leading terms are pairwise coprime, so they form a Gröbner basis and
-:meth:`TrigContext.reduce` gives a unique normal form.  A polynomial vanishes
-identically exactly when its normal form is zero.  Nothing here calls
-``simplify``.
+The ring of a :class:`TrigContext` has a variable ``s`` for ``sin θ`` and ``c``
+for ``cos θ`` of every basis angle θ (:mod:`.angles`), the remaining symbols
+(lengths, positions) as they are, and generators for the algebraic constants
+(:mod:`.constants`): ``r_p`` for the square roots of primes, ``u =
+2cos(2π/M)`` for the cyclotomic numbers and one ``b`` per other algebraic
+number, over QQ.  It works modulo the relations ``s² + c² − 1``,
+``r_p² − p``, ``Ψ_M(u)`` and ``f(b)``: their leading terms are pairwise
+coprime, so they form a Gröbner basis and :meth:`TrigContext.reduce` gives a
+unique normal form.  The constants were chosen so that the relations
+generate every relation among them, and the angles so that their sines and
+cosines are independent; so a polynomial vanishes identically exactly when
+its normal form is zero.  Nothing here calls ``simplify``.
 
 >>> import sympy as sp
 >>> from graspsym.algebra.convert import from_exprs
@@ -19,7 +22,6 @@ identically exactly when its normal form is zero.  Nothing here calls
 """
 from __future__ import annotations
 
-import random
 from dataclasses import dataclass, field
 from functools import cached_property
 from math import comb
@@ -27,7 +29,9 @@ from math import comb
 import sympy as sp
 from sympy.polys.domains.domain import Domain
 
-__all__ = ["TrigContext", "sqrt_parts", "prime_radicals"]
+from .constants import Cyclotomic, modular_primes
+
+__all__ = ["TrigContext", "sqrt_parts"]
 
 
 def sqrt_parts(n: int) -> tuple:
@@ -40,40 +44,36 @@ def sqrt_parts(n: int) -> tuple:
     return m, ps
 
 
-def prime_radicals(primes) -> list:
-    """One ``(sqrt(p), r_p, p)`` generator per prime.
-
-    The square roots of distinct primes are independent over QQ, so ``r_p² − p``
-    generate every relation among them and normal forms are unique (``sqrt(6)``
-    is ``r_2 r_3``, never a generator of its own).
-    """
-    return [(sp.sqrt(p), sp.Dummy(f"r_{p}"), sp.Integer(p)) for p in sorted(primes)]
-
-
 @dataclass
 class TrigContext:
     """The generators of a trigonometric ring and its reduction.
 
-    ``angles`` lists the trigonometric arguments, ``pairs`` the matching
-    ``(s, c)`` symbols, ``others`` the remaining free symbols, ``radicals`` the
-    ``(sqrt(p), r, p)`` triples.  ``gens`` orders the generators with every
-    ``s`` first, then every ``c``, the other symbols and the radicals.
+    ``angles`` lists the basis angles, ``pairs`` the matching ``(s, c)``
+    symbols, ``others`` the symbols that enter polynomially (π too, when it
+    does), ``radicals`` the ``(sqrt(p), r, p)`` triples of square roots kept as
+    generators, ``cyclotomic`` the field of ``u = 2cos(2π/M)`` (or None) with its
+    generator ``u``, ``algebraics`` the ``(number, b, minimal polynomial)`` triples
+    of the other constants.  ``gens`` orders the generators: every ``s``, every
+    ``c``, the other symbols, the radicals, u, the other constants.
     """
 
     angles: list = field(default_factory=list)
     pairs: list = field(default_factory=list)
     others: list = field(default_factory=list)
     radicals: list = field(default_factory=list)
+    cyclotomic: Cyclotomic | None = None
+    u: sp.Dummy | None = None
+    algebraics: list = field(default_factory=list)
 
     @property
-    def algebraics(self) -> list:
-        """The square roots ``sqrt(p)`` the radicals stand for."""
-        return [a for a, _, _ in self.radicals]
+    def constants(self) -> list:
+        """The constant generators, in order."""
+        return [r for _, r, _ in self.radicals] + ([self.u] if self.u is not None else []) \
+            + [b for _, b, _ in self.algebraics]
 
     @property
     def gens(self) -> list:
-        return ([s for s, _ in self.pairs] + [c for _, c in self.pairs] + list(self.others)
-                + [r for _, r, _ in self.radicals])
+        return ([s for s, _ in self.pairs] + [c for _, c in self.pairs] + list(self.others) + self.constants)
 
     def ring(self) -> Domain:
         """Polynomial ring over QQ in ``gens`` (QQ itself when there are none)."""
@@ -82,11 +82,27 @@ class TrigContext:
     @cached_property
     def _atoms(self) -> list:
         """The expression each generator stands for, in the order of ``gens``."""
-        return ([sp.sin(a) for a in self.angles] + [sp.cos(a) for a in self.angles]
-                + list(self.others) + [a for a, _, _ in self.radicals])
+        cyc = [2 * sp.cos(2 * sp.pi / self.cyclotomic.M)] if self.u is not None else []
+        return ([sp.sin(a) for a in self.angles] + [sp.cos(a) for a in self.angles] + list(self.others)
+                + [a for a, _, _ in self.radicals] + cyc + [a for a, _, _ in self.algebraics])
+
+    @cached_property
+    def _relations(self) -> dict:
+        """For each constant generator's index: (degree d, rule giving x^e, e ≥ d, as {j: coeff}, j < d)."""
+        n = len(self.gens) - len(self.constants)
+        rules = {}
+        for k, (_, _, p) in enumerate(self.radicals):
+            rules[n + k] = (2, lambda e, p=int(p): {e % 2: sp.QQ(p) ** (e // 2)})
+        n += len(self.radicals)
+        if self.u is not None:
+            rules[n] = (self.cyclotomic.D, _PowerTable([sp.QQ(int(c)) for c in self.cyclotomic.psi]))
+            n += 1
+        for k, (_, _, f) in enumerate(self.algebraics):
+            rules[n + k] = (len(f) - 1, _PowerTable([sp.QQ(int(c.p), int(c.q)) for c in f]))
+        return rules
 
     def to_expr(self, p) -> sp.Expr:
-        """Ring element ``p`` as a SymPy expression in ``sin(a), cos(a)``, the symbols and ``sqrt(p)``.
+        """Ring element ``p`` as a SymPy expression in sin/cos of the basis angles, the symbols and the constants.
 
         Built term by term from the generators' atoms (no substitution pass).
         """
@@ -101,72 +117,93 @@ class TrigContext:
         return sp.Add(*terms)
 
     def reduce(self, p, fold_cos: bool = False):
-        """Normal form of ring element ``p``: ``s² → 1 − c²`` and ``r² → p`` until degrees are ≤ 1.
+        """Normal form of ring element ``p``: ``s² → 1 − c²``, constants below their degrees.
 
         One pass over the terms: ``s^e = s^(e mod 2)·(1 − c²)^(e div 2)`` is
         expanded binomially into a dictionary of monomials (folding an ``s``
-        never creates another), so no intermediate ring products are formed.
-        ``fold_cos=True`` gives the other representative, ``c² → 1 − s²``
-        (equal modulo the relations; it can factor differently, e.g. the
-        elbow finger's ``sin θ3 (cos θ2 + cos(θ2 + θ3))``, which in the
-        sine-reduced form reads ``(1 + cos θ3)(sin(θ2 + θ3) − sin θ2)``).
+        never creates another), then each constant's high powers are replaced
+        by their remainders modulo its minimal polynomial.  ``fold_cos=True``
+        gives the other representative, ``c² → 1 − s²`` (equal modulo the
+        relations; it can factor differently, e.g. the elbow finger's
+        ``sin θ3 (cos θ2 + cos(θ2 + θ3))``, which in the sine-reduced form reads
+        ``(1 + cos θ3)(sin(θ2 + θ3) − sin θ2)``).
         """
-        if not (self.pairs or self.radicals) or not p:
+        if not (self.pairs or self._relations) or not p:
             return p
         R = p.ring
-        k, nr = len(self.pairs), len(self.radicals)
-        folds = list(range(k, 2 * k) if fold_cos else range(k)) + list(range(R.ngens - nr, R.ngens))
-        if all(m[i] < 2 for m in p.itermonoms() for i in folds):
+        k = len(self.pairs)
+        circle = list(range(k, 2 * k) if fold_cos else range(k))
+        limits = [(i, 2) for i in circle] + [(i, d) for i, (d, _) in self._relations.items()]
+        if all(m[i] < d for m in p.itermonoms() for i, d in limits):
             return p
-        radicand = {R.ngens - nr + j: int(n) for j, (_, _, n) in enumerate(self.radicals)}
         out = {}
         for monom, coeff in p.iterterms():
-            for key, cf in self._fold_term(monom, coeff, folds, k, radicand):
-                out[key] = out.get(key, 0) + cf
+            for m1, c1 in _fold_circle(monom, coeff, circle, k):
+                for key, cf in self._fold_constants(m1, c1):
+                    out[key] = out.get(key, 0) + cf
         return R.dtype({m: c for m, c in out.items() if c})
 
-    @staticmethod
-    def _fold_term(monom, coeff, folds, k, radicand) -> list:
-        """The monomials of one term after folding every high power (see :meth:`reduce`)."""
-        high = [i for i in folds if monom[i] >= 2]
-        if not high:
-            return [(monom, coeff)]
-        partial = [(list(monom), coeff)]
-        for i in high:
-            e = monom[i]
-            h = e // 2
-            if i < 2 * k:                      # s^e -> s^(e%2) (1 - c^2)^h (or c <-> s)
-                j = k + i if i < k else i - k
-                nxt = []
-                for ml, cf in partial:
-                    for m in range(h + 1):
-                        ml2 = list(ml)
-                        ml2[i] = e % 2
-                        ml2[j] += 2 * m
-                        b = comb(h, m)
-                        nxt.append((ml2, cf * b if m % 2 == 0 else -cf * b))
-                partial = nxt
-            else:                              # r^e -> r^(e%2) n^h
-                f = radicand[i] ** h
-                for ml, _ in partial:
-                    ml[i] = e % 2
-                partial = [(ml, cf * f) for ml, cf in partial]
-        return [(tuple(ml), cf) for ml, cf in partial]
+    def _fold_constants(self, monom, coeff) -> list:
+        terms = [(monom, coeff)]
+        for i, (d, rule) in self._relations.items():
+            nxt = []
+            for m, c in terms:
+                if m[i] < d:
+                    nxt.append((m, c))
+                    continue
+                for j, cj in rule(m[i]).items():
+                    nxt.append((m[:i] + (j,) + m[i + 1:], c * cj))
+            terms = nxt
+        return terms
 
-    def random_point(self, rng: random.Random, bound: int = 7) -> dict:
-        """An exact point: every (s, c) rational on the unit circle, others rational, r = sqrt(p)."""
-        point = {}
-        for s, c in self.pairs:
-            while True:
-                t = sp.Rational(rng.randint(-bound, bound), rng.randint(1, bound))
-                if t != 0:
-                    break
-            point[s] = 2 * t / (1 + t**2)
-            point[c] = (1 - t**2) / (1 + t**2)
-        for x in self.others:
-            value = sp.Rational(rng.randint(1, 4 * bound), rng.randint(1, bound))
-            positive = x.is_positive or x.is_nonnegative
-            point[x] = value if positive else value * rng.choice((1, -1))
-        for a, r, _ in self.radicals:
-            point[r] = a
-        return point
+    @cached_property
+    def primes(self) -> list:
+        """Primes for modular evaluation with the constants' images (see :func:`.constants.modular_primes`)."""
+        return modular_primes(self.cyclotomic.M if self.u is not None else 0,
+                              tuple(int(p) for _, _, p in self.radicals),
+                              tuple(tuple(f) for _, _, f in self.algebraics))
+
+
+def _fold_circle(monom, coeff, circle, k) -> list:
+    """The monomials of one term after ``s^e → s^(e%2)(1 − c²)^(e//2)`` (or c ↔ s) for every high power."""
+    high = [i for i in circle if monom[i] >= 2]
+    if not high:
+        return [(monom, coeff)]
+    partial = [(list(monom), coeff)]
+    for i in high:
+        e = monom[i]
+        h = e // 2
+        j = k + i if i < k else i - k
+        nxt = []
+        for ml, cf in partial:
+            for m in range(h + 1):
+                ml2 = list(ml)
+                ml2[i] = e % 2
+                ml2[j] += 2 * m
+                b = comb(h, m)
+                nxt.append((ml2, cf * b if m % 2 == 0 else -cf * b))
+        partial = nxt
+    return [(tuple(ml), cf) for ml, cf in partial]
+
+
+class _PowerTable:
+    """x^e modulo a monic polynomial f (coefficients low to high), cached: ``table(e) -> {j: coeff}``."""
+
+    def __init__(self, f):
+        self.f, self.d = f, len(f) - 1
+        self.cache = {}
+
+    def __call__(self, e: int) -> dict:
+        if e < self.d:
+            return {e: sp.QQ(1)}
+        if e not in self.cache:
+            prev = self(e - 1)                        # x^e = x · x^(e−1)
+            out = {}
+            for j, c in prev.items():
+                if j + 1 < self.d:
+                    out[j + 1] = out.get(j + 1, 0) + c
+                else:                                 # x^d = −Σ f_j x^j
+                    for i in range(self.d):
+                        out[i] = out.get(i, 0) - c * self.f[i]
+            self.cache[e] = {j: c for j, c in out.items() if c}
+        return self.cache[e]

@@ -23,13 +23,14 @@ def test_direct_conversion_equals_the_function(expr):
     assert abs(complex(back.subs(pt)) - complex(expr.subs(pt))) < 1e-12
 
 
-def test_outside_the_grammar_takes_the_general_path():
-    ctx, [(p, den)] = from_exprs([sp.sin(q1 / 2) + 3])
+def test_half_angles_share_one_basis_angle():
+    ctx, [(p, den), (p2, _)] = from_exprs([sp.sin(q1 / 2) + 3, sp.sin(q1)])
     assert ctx.angles == [q1 / 2] and den == ctx.ring().one
     assert ctx.to_expr(p) == sp.sin(q1 / 2) + 3
+    assert ctx.to_expr(p2) == 2 * sp.sin(q1 / 2) * sp.cos(q1 / 2)
 
 
-def test_general_path_keeps_denominators_as_fractions():
+def test_denominators_are_kept_as_fractions():
     ctx, [(num, den)] = from_exprs([a / (b + 1) + sp.sin(q1 / 2)])
     assert den != ctx.ring().one
     value = ctx.to_expr(num) / ctx.to_expr(den)
@@ -37,10 +38,36 @@ def test_general_path_keeps_denominators_as_fractions():
     assert abs(float(value.subs(pt)) - float((a / (b + 1) + sp.sin(q1 / 2)).subs(pt))) < 1e-12
 
 
-def test_nested_radicals_are_not_convertible():
-    with pytest.raises(NotConvertible) as info:
-        from_exprs([a, sp.sin(2 * sp.pi / 5) * a])
+@pytest.mark.parametrize("expr, why", [
+    (sp.exp(q1), "outside what graspsym decides"), (sp.sin(sp.E * q1 + sp.E), "neither rational"),
+    (sp.sqrt(q1), "not a polynomial"), (sp.Float(0.5) * q1, "floating-point"), (sp.I * q1, "complex"),
+    (sp.sin(sp.sqrt(2) * sp.pi), "irrational multiple of π"), (sp.sin(sp.Rational(37, 100)) * sp.sin(sp.Rational(1, 3)),
+                                                               "more than 64 multiples"),
+    (sp.pi * sp.sin(sp.Rational(1, 3)), "π enters polynomially"),
+    (sp.sqrt(1 + sp.sqrt(2)) * sp.sqrt(3), "not coprime"),
+])
+def test_what_cannot_be_decided_is_refused_with_its_reason(expr, why):
+    with pytest.raises(NotConvertible, match=why) as info:
+        from_exprs([a, expr])
     assert info.value.index == 1
+
+
+def test_nested_radicals_of_cyclotomic_numbers_are_exact():
+    c5, s5 = sp.cos(2 * sp.pi / 5), sp.sin(2 * sp.pi / 5)        # (√5 − 1)/4 and sqrt(5/8 + √5/8)
+    assert is_zero(2 * s5 * c5 - sp.sin(4 * sp.pi / 5)) and is_zero(c5**2 + s5**2 - 1)
+    assert not is_zero(s5 - sp.sin(sp.pi / 5))
+    ctx, _ = from_exprs([s5 * a])
+    assert ctx.cyclotomic.M == 20 and not ctx.radicals        # √5 lives in Q(cos 2π/20) as a Gauss sum
+
+
+def test_relations_between_angles_are_found():
+    q = sp.Symbol("q")
+    assert is_zero(sp.sin(q) - 2 * sp.sin(q / 2) * sp.cos(q / 2))
+    assert is_zero(sp.sin(sp.Rational(2, 3)) - 2 * sp.sin(sp.Rational(1, 3)) * sp.cos(sp.Rational(1, 3)))
+    assert is_zero(sp.cos(2 * sp.pi / 7) - 2 * sp.cos(sp.pi / 7) ** 2 + 1)
+    assert is_zero(sp.cos(q + sp.pi / 3) - sp.cos(q) / 2 + sp.sqrt(3) * sp.sin(q) / 2)
+    assert not is_zero(sp.sin(sp.Rational(1, 3)) - sp.sin(sp.Rational(1, 2)))
+    assert not is_zero(sp.sin(sp.sqrt(2)) - sp.sin(1) * sp.sqrt(2))
 
 
 def test_is_zero_identities():

@@ -5,7 +5,7 @@ import pytest
 import sympy as sp
 
 from graspsym.algebra.convert import from_exprs
-from graspsym.algebra.polymatrix import PRIMES, PolyMatrix, _modular_roots, mod_point
+from graspsym.algebra.polymatrix import PolyMatrix, mod_point
 
 q, a, b = sp.symbols("q a b", real=True)
 
@@ -20,15 +20,11 @@ def test_rows_with_denominators_are_scaled_by_their_lcm():
     assert sp.expand(row0[0] - a * (b + 1)) == 0 and row0[1] == 1
 
 
-def test_exact_point_evaluation_matches_substitution():
-    M = sp.Matrix([[sp.sin(q) * a + sp.sqrt(2), a**2], [sp.cos(2 * q), 3]])
-    pm = PolyMatrix.from_matrix(M)
-    pt = pm.ctx.random_point(random.Random(1))
-    Mp = pm.at(pt).to_Matrix()
-    sub = {sp.sin(q): pt[pm.ctx.pairs[0][0]], sp.cos(q): pt[pm.ctx.pairs[0][1]], a: pt[a]}
-    expected = sp.Matrix([[sub[sp.sin(q)] * sub[a] + sp.sqrt(2), sub[a] ** 2],
-                          [sub[sp.cos(q)] ** 2 - sub[sp.sin(q)] ** 2, 3]])
-    assert (Mp - expected).applyfunc(sp.nsimplify).applyfunc(sp.expand) == sp.zeros(2, 2)
+def test_rational_matrices_evaluate_over_QQ():
+    pm = PolyMatrix.from_matrix(sp.Matrix([[1, sp.Rational(1, 2)], [3, 4]]))
+    assert pm.at().to_Matrix() == sp.Matrix([[1, sp.Rational(1, 2)], [3, 4]])
+    with pytest.raises(ValueError, match="at: the matrix has symbols"):
+        PolyMatrix.from_matrix(sp.Matrix([[q]])).at()
 
 
 def test_modular_point_evaluation_is_a_ring_homomorphism():
@@ -40,16 +36,18 @@ def test_modular_point_evaluation_is_a_ring_homomorphism():
     assert (s * s + c * c) % P == 1
 
 
-def test_radicals_map_to_square_roots_mod_P():
-    ctx, _ = from_exprs([sp.sqrt(2) * a + sp.sqrt(3) + sp.sqrt(6) + sp.sqrt(12)])
+def test_constants_map_to_their_images_mod_P():
+    ctx, _ = from_exprs([sp.sqrt(2) * a + sp.sqrt(3) + sp.sqrt(6) + sp.sqrt(12) + sp.cos(sp.pi / 7) + 2 ** sp.Rational(1, 3)])
     assert [n for _, _, n in ctx.radicals] == [2, 3]
-    for P in PRIMES[:3]:
-        r = _modular_roots(ctx, P)
-        if r is not None:
-            assert [x * x % P for x in r] == [2, 3]
+    for trial in range(3):
+        point = mod_point(ctx, random.Random(trial), trial)
+        P, base = point.P, 2 * len(ctx.pairs) + len(ctx.others)
+        r2, r3, u, b = (point.powers[base + k][1] for k in range(4))
+        assert (r2 * r2 - 2) % P == 0 and (r3 * r3 - 3) % P == 0 and (b ** 3 - 2) % P == 0
+        assert sum(c * pow(u, j, P) for j, c in enumerate(ctx.cyclotomic.psi)) % P == 0
 
 
 def test_entry_outside_the_ring_is_named():
-    M = sp.Matrix([[sp.cos(2 * sp.pi / 5) * a, sp.sin(2 * sp.pi / 5)], [1, a]])
-    with pytest.raises(ValueError, match=r"M\[0, 1\].*Nested radicals"):
+    M = sp.Matrix([[sp.cos(2 * sp.pi / 5) * a, sp.exp(a)], [1, a]])
+    with pytest.raises(ValueError, match=r"M\[0, 1\]: expected a polynomial .* got exp\(a\)"):
         PolyMatrix.from_matrix(M)

@@ -1,10 +1,8 @@
 """The trigonometric ring: normal forms, the cosine-reduced twin, exact points."""
-import random
-
 import sympy as sp
 
 from graspsym.algebra.convert import from_exprs
-from graspsym.algebra.trig import TrigContext, prime_radicals, sqrt_parts
+from graspsym.algebra.trig import TrigContext, sqrt_parts
 
 q1, q2, a = sp.symbols("q1 q2 a", real=True)
 
@@ -32,15 +30,19 @@ def test_sqrt_parts_split_square_factors_and_primes():
     assert sqrt_parts(12) == (2, [3])
     assert sqrt_parts(30) == (1, [2, 3, 5])
     assert sqrt_parts(49) == (7, [])
-    assert [n for _, _, n in prime_radicals([5, 2])] == [2, 5]
 
 
-def test_random_points_lie_on_the_circles():
-    ctx, _ = from_exprs([sp.sin(q1) + sp.cos(q2) * a])
-    pt = ctx.random_point(random.Random(3))
-    for s, c in ctx.pairs:
-        assert pt[s] ** 2 + pt[c] ** 2 == 1
-    assert pt[a].is_Rational
+def test_constants_reduce_modulo_their_minimal_polynomials():
+    ctx, [(p, _)] = from_exprs([sp.cos(sp.pi / 7) ** 5 + sp.sqrt(2) ** 3 * a + 2 ** sp.Rational(1, 3) * a ** 2])
+    degrees = {str(g): max(m[i] for m in p.itermonoms()) for i, g in enumerate(ctx.gens)}
+    assert ctx.cyclotomic.M == 28 and ctx.cyclotomic.D == 6
+    assert max(m[ctx.gens.index(ctx.u)] for m in p.itermonoms()) < 6
+    assert all(m[ctx.gens.index(r)] < 2 for m in p.itermonoms() for _, r, _ in ctx.radicals)
+    assert ctx.reduce(p) == p and degrees
+    value = ctx.to_expr(p)
+    pt = {a: 0.7}
+    expected = sp.cos(sp.pi / 7) ** 5 + sp.sqrt(2) ** 3 * a + 2 ** sp.Rational(1, 3) * a ** 2
+    assert abs(float(value.subs(pt)) - float(expected.subs(pt))) < 1e-12
 
 
 def test_ring_without_generators_is_QQ():

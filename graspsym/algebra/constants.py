@@ -1,0 +1,241 @@
+"""Algebraic constants as ring generators with their minimal polynomials, chosen so that normal forms are unique.
+
+Three kinds of constants, adjoined in this order:
+
+* **cyclotomic**: sines and cosines of rational multiples of π, written over
+  one generator ``u = 2cos(2π/M)`` modulo its minimal polynomial Ψ_M (degree
+  φ(M)/2); ``cos(2πk/M)`` is a Chebyshev polynomial in u and
+  ``sin(2πk/M) = cos(2π(M/4 − k)/M)`` (M is a multiple of 4).  Nested radicals
+  such as ``sin(2π/5) = sqrt(5/8 + sqrt(5)/8)`` are recognised as ``cos(rπ)``
+  (same minimal polynomial, same isolated real root) and join this field.
+* **square roots of primes** ``sqrt(p)``: those inside Q(ζ_M) (p | M, or p = 2
+  with 8 | M) are written as Gauss sums in u; the others are generators
+  ``r_p`` with ``r_p² = p``.  A square root of a product of such primes is
+  never in Q(ζ_M) (4 | M), so Q(u)(√p₁, …, √p_m) has degree φ(M)/2 · 2^m and
+  the relations generate every relation among the generators.
+* **other algebraic numbers** (nested radicals that are not cyclotomic, cube
+  roots, ``CRootOf``): a generator modulo the number's minimal polynomial f,
+  accepted only when deg f is coprime to the degree of the field built so far
+  — then f stays irreducible over it (a theorem), so normal forms stay unique.
+  Otherwise the constant is refused with an error that names it.
+
+Nothing here searches for primitive elements or field isomorphisms.  Modular
+evaluation uses primes P ≡ 1 (mod lcm(M, 8, 4p, …)): then every ``p`` is a
+square mod P (quadratic reciprocity) and Ψ_M splits, so every generator has an
+image in GF(P).
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from math import gcd
+
+import sympy as sp
+from sympy.ntheory import isprime, sqrt_mod
+
+__all__ = ["ConstantError", "real_cyclotomic", "cos_table", "gauss_sum", "recognize_cos", "minimal_poly",
+           "degree_bound", "modular_primes", "MAX_CYCLOTOMIC_DEGREE", "MAX_ALGEBRAIC_DEGREE"]
+
+#: largest degree φ(M)/2 of the cyclotomic field (cos(π/7): 3; cos 2π/5 with sin 2π/5: 4)
+MAX_CYCLOTOMIC_DEGREE = 48
+#: largest degree of another algebraic constant's minimal polynomial
+MAX_ALGEBRAIC_DEGREE = 32
+
+_x = sp.Dummy("x")
+
+
+class ConstantError(ValueError):
+    """An algebraic constant graspsym cannot adjoin with a proof that normal forms stay unique."""
+
+
+def real_cyclotomic(M: int) -> list:
+    """Integer coefficients (low to high, monic) of Ψ_M, the minimal polynomial of 2cos(2π/M).
+
+    From the cyclotomic polynomial: Φ_M(z) = z^D Ψ_M(z + 1/z) with D = φ(M)/2 (M ≥ 3).
+    """
+    phi = [int(c) for c in reversed(sp.Poly(sp.cyclotomic_poly(M, _x), _x).all_coeffs())]   # low to high
+    D = (len(phi) - 1) // 2
+    rest = {k - D: c for k, c in enumerate(phi)}             # Φ_M(z) / z^D as a Laurent polynomial
+    psi = [0] * (D + 1)
+    for k in range(D, -1, -1):
+        b = rest.get(k, 0)
+        psi[k] = b
+        if b:
+            for j in range(k + 1):                            # subtract b (z + 1/z)^k
+                e = k - 2 * j
+                rest[e] = rest.get(e, 0) - b * int(sp.binomial(k, j))
+    return psi
+
+
+@dataclass
+class Cyclotomic:
+    """The field Q(2cos(2π/M)): its minimal polynomial and cos(2πk/M) in it."""
+
+    M: int
+    psi: list
+    cos: list = field(default_factory=list)
+
+    @property
+    def D(self) -> int:
+        return len(self.psi) - 1
+
+
+def cos_table(M: int) -> Cyclotomic:
+    """``Cyclotomic(M, Ψ_M, cos)`` with ``cos[k]`` = cos(2πk/M) as coefficients (length D) in u."""
+    psi = real_cyclotomic(M) if M >= 3 else [-2, 1]
+    D = len(psi) - 1
+    if D > MAX_CYCLOTOMIC_DEGREE:
+        raise ConstantError(f"the angles are multiples of 2π/{M}, whose cosine has degree {D} over QQ "
+                            f"(more than {MAX_CYCLOTOMIC_DEGREE}); use fewer distinct fractions of π or symbols")
+
+    def reduce(p):                                            # p: coefficients in u, reduced mod Ψ_M
+        p = list(p) + [0] * max(0, D - len(p))
+        for e in range(len(p) - 1, D - 1, -1):
+            c = p[e]
+            if c:
+                for j in range(D):
+                    p[e - D + j] -= c * psi[j]
+                p[e] = 0
+        return p[:D]
+
+    one = [sp.Integer(1)] + [sp.Integer(0)] * (D - 1)
+    half_u = reduce([sp.Integer(0), sp.Rational(1, 2)])
+    cos = [one, half_u]
+    for k in range(2, M):                                     # c_{k+1} = u c_k − c_{k−1}
+        shifted = [sp.Integer(0)] + cos[-1]
+        cos.append([a - b for a, b in zip(reduce(shifted), cos[-2])])
+    return Cyclotomic(M, psi, cos[:M])
+
+
+def gauss_sum(p: int, cyc: Cyclotomic) -> list:
+    """sqrt(p) as coefficients in u, for an odd prime p | M or p = 2 with 8 | M (M a multiple of 4)."""
+    M = cyc.M
+    if p == 2:
+        return [2 * c for c in cyc.cos[M // 8]]
+    out = [sp.Integer(0)] * cyc.D
+    for a in range(1, p):
+        chi = sp.legendre_symbol(a, p)
+        k = a * M // p
+        k = k if p % 4 == 1 else (M // 4 - k) % M          # cos(2πa/p), or sin(2πa/p) for p ≡ 3 mod 4
+        out = [o + chi * c for o, c in zip(out, cyc.cos[k])]
+    return out
+
+
+def degree_bound(expr) -> int:
+    """An upper bound on the degree of an algebraic number: the product of its roots' indices."""
+    bound = 1
+    for p in sp.preorder_traversal(expr):
+        if isinstance(p, sp.Pow) and p.exp.is_Rational and not p.exp.is_Integer:
+            bound *= int(p.exp.q)
+        elif isinstance(p, sp.CRootOf):
+            bound *= sp.degree(p.expr, p.poly.gen)
+    return bound
+
+
+def minimal_poly(expr) -> list:
+    """Rational coefficients (low to high, monic) of the minimal polynomial of an algebraic number."""
+    bound = degree_bound(expr)
+    if bound > MAX_ALGEBRAIC_DEGREE:
+        raise ConstantError(f"the constant {expr} may have degree up to {bound} over QQ (more than "
+                            f"{MAX_ALGEBRAIC_DEGREE}); graspsym does not compute its minimal polynomial")
+    f = sp.Poly(sp.minimal_polynomial(expr, _x), _x)
+    lc = f.LC()
+    return [sp.Rational(c) / lc for c in reversed(f.all_coeffs())]
+
+
+def _same_root(f: list, a, b) -> bool:
+    """Are the real numbers a and b the same root of the irreducible polynomial f (exact root isolation)?"""
+    poly = sp.Poly(list(reversed(f)), _x)
+    va, vb = sp.N(a, 60), sp.N(b, 60)
+    for (lo, hi), _ in poly.intervals(eps=sp.Rational(1, 10**20)):
+        if lo <= va <= hi:
+            return bool(lo <= vb <= hi)
+    return False
+
+
+def recognize_cos(expr):
+    """The rational r with ``expr == cos(rπ)`` exactly, or None (denominator of r at most 360)."""
+    v = sp.N(expr, 60)
+    if not v.is_real or abs(v) > 1:
+        return None
+    t = sp.N(sp.acos(v) / sp.pi, 55)
+    r = sp.Rational(str(t)).limit_denominator(360)
+    if abs(sp.N(t - r, 55)) > sp.Float("1e-45", 60) or r.q <= 2:
+        return None
+    cand = sp.cos(r * sp.pi)
+    try:
+        if minimal_poly(expr) != minimal_poly(cand):
+            return None
+    except ConstantError:
+        return None
+    return r if _same_root(minimal_poly(expr), expr, cand) else None
+
+
+# -- primes for modular evaluation ------------------------------------------------------------
+_PRIME_CACHE: dict = {}
+
+
+def _polynomial_root_mod(coeffs: list, P: int):
+    """A root mod P of the polynomial with rational coefficients ``coeffs`` (low to high), or None."""
+    dens = 1
+    for c in coeffs:
+        dens = dens * int(sp.Rational(c).q) // gcd(dens, int(sp.Rational(c).q))
+    ints = [int(sp.Rational(c) * dens) % P for c in reversed(coeffs)]
+    if ints[0] == 0:
+        return None
+    poly = sp.Poly(ints, _x, modulus=P)
+    for fac, _ in poly.factor_list()[1]:
+        if fac.degree() == 1:
+            a, b = fac.all_coeffs()
+            return (-int(b) * pow(int(a), -1, P)) % P
+    return None
+
+
+def _root_of_unity(M: int, P: int) -> int:
+    """A primitive M-th root of unity modulo the prime P (P ≡ 1 mod M)."""
+    primes = list(sp.factorint(M))
+    for g in range(2, P):
+        w = pow(g, (P - 1) // M, P)
+        if all(pow(w, M // q, P) != 1 for q in primes):
+            return w
+    raise ArithmeticError(f"no primitive {M}-th root of unity mod {P}")   # pragma: no cover
+
+
+def modular_primes(M: int, radicals: tuple, others: tuple, count: int = 6) -> list:
+    """``count`` primes P with the images in GF(P) of u, the square roots and the other constants.
+
+    Returns a list of ``(P, u_value, {p: sqrt(p) mod P}, [root of f_j mod P])``.  P ≡ 1 mod
+    lcm(M, 8, 4p…), so every p is a square mod P and 2cos(2π/M) exists there; the other
+    constants' polynomials are tried prime by prime (each has a root for a positive density of
+    primes).  Raises ConstantError when 400 candidates give none.
+    """
+    key = (M, radicals, tuple(tuple(f) for f in others), count)
+    if key in _PRIME_CACHE:
+        return _PRIME_CACHE[key]
+    Q = 8
+    if M:
+        Q = Q * M // gcd(Q, M)
+    for p in radicals:
+        Q = Q * (4 * p) // gcd(Q, 4 * p)
+    rng = random.Random(M * 1009 + len(radicals) * 31 + len(others))
+    k = max(1, (2**61) // Q)
+    found, tried = [], 0
+    while len(found) < count:
+        k += rng.randrange(1, 64)
+        P = Q * k + 1
+        if not isprime(P):
+            continue
+        tried += 1
+        roots = [_polynomial_root_mod(f, P) for f in others]
+        if any(r is None for r in roots):
+            if tried > 400:
+                raise ConstantError("no prime found at which every algebraic constant has a root; "
+                                    f"the constants' minimal polynomials are {others}")
+            continue
+        u = None
+        if M:
+            w = _root_of_unity(M, P)
+            u = (w + pow(w, -1, P)) % P
+        found.append((P, u, {p: int(sqrt_mod(p, P)) for p in radicals}, roots))
+    _PRIME_CACHE[key] = found
+    return found
