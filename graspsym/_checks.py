@@ -10,8 +10,12 @@ import numbers
 import sympy as sp
 
 from .algebra import is_zero
+from .algebra.convert import matrix_of
 
-__all__ = ["as_vector", "as_expr", "as_nonneg_int", "describe", "vanishes", "ReadOnly", "FLOAT_TOL"]
+__all__ = ["as_vector", "as_expr", "as_matrix", "as_rotation", "as_rigid", "as_values", "as_nonneg_int", "describe",
+           "vanishes", "ReadOnly", "FLOAT_TOL"]
+
+_NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
 
 
 class ReadOnly:
@@ -60,6 +64,8 @@ def as_expr(value, name: str) -> sp.Expr:
         raise TypeError(f"{name}: expected a number or SymPy expression, got {describe(value)}") from exc
     if not isinstance(expr, sp.Expr):
         raise TypeError(f"{name}: expected a scalar expression, got {describe(value)}")
+    if expr.has(*_NON_FINITE):
+        raise ValueError(f"{name}: expected a finite number or expression, got {expr}")
     if expr.is_real is False:
         raise ValueError(f"{name}: expected a real quantity, got {expr}")
     return expr
@@ -86,6 +92,50 @@ def as_vector(value, name: str, dims=(2, 3)) -> sp.Matrix:
     return sp.Matrix([as_expr(v, f"{name}[{k}]") for k, v in enumerate(items)])
 
 
+def as_matrix(value, name: str, shape=None) -> sp.Matrix:
+    """A SymPy matrix (from a matrix, nested lists or an array) with finite, non-string entries and ``shape``."""
+    try:
+        M = matrix_of(value, name)
+    except TypeError as exc:
+        raise TypeError(str(exc)) from None
+    if shape is not None and M.shape != tuple(shape):
+        raise ValueError(f"{name}: expected a {shape[0]}x{shape[1]} matrix, got shape {M.shape}")
+    return M
+
+
+def as_rotation(value, name: str) -> sp.Matrix:
+    """A proper rotation R (3x3, RᵀR = I, det R = +1), checked exactly (within FLOAT_TOL for floats)."""
+    R = as_matrix(value, name, (3, 3))
+    bad = [(i, j) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
+           if not vanishes((R.T * R)[i, j] - (1 if i == j else 0), name)]
+    if bad:
+        raise ValueError(f"{name}: expected a rotation (RᵀR = I), got {R.tolist()} with (RᵀR){bad[0]} = "
+                         f"{sp.expand((R.T * R)[bad[0]])}")
+    if not vanishes(R.det() - 1, name):
+        raise ValueError(f"{name}: expected a proper rotation (det R = +1), got det R = {sp.expand(R.det())}: a "
+                         "reflection turns the frame inside out and flips the sign of the Jacobian's columns")
+    return R
+
+
+def as_rigid(value, name: str) -> sp.Matrix:
+    """A proper rigid transform [[R, p], [0 0 0 1]] (4x4), its rotation checked by :func:`as_rotation`."""
+    T = as_matrix(value, name, (4, 4))
+    if list(T[3, :]) != [0, 0, 0, 1] and not all(vanishes(x - y, name) for x, y in zip(T[3, :], (0, 0, 0, 1))):
+        raise ValueError(f"{name}: expected a homogeneous transform with bottom row (0, 0, 0, 1), got {list(T[3, :])}")
+    as_rotation(T[:3, :3], f"{name}[:3, :3]")
+    return T
+
+
+def as_values(values, name: str = "values") -> dict:
+    """A substitution ``{symbol: value}``: keys SymPy symbols, values checked by :func:`as_expr` (no strings)."""
+    if not isinstance(values, dict):
+        raise TypeError(f"{name}: expected a dict {{symbol: value}}, got {describe(values)}")
+    bad = [k for k in values if not isinstance(k, sp.Symbol)]
+    if bad:
+        raise TypeError(f"{name}: keys must be SymPy symbols, got {bad[0]!r} ({describe(bad[0])})")
+    return {k: as_expr(v, f"{name}[{k}]") for k, v in values.items()}
+
+
 def as_nonneg_int(value, name: str) -> int:
     """A non-negative Python int (bools refused)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
@@ -100,9 +150,13 @@ def as_nonneg_int(value, name: str) -> int:
 FLOAT_TOL = 1e-9
 
 
-def vanishes(expr) -> bool:
+def vanishes(expr, name: str = "value") -> bool:
     """Does ``expr`` vanish?  Exact for exact input; within FLOAT_TOL for floats."""
-    expr = sp.sympify(expr)
-    if expr.has(sp.Float) and not expr.free_symbols:
+    expr = sp.sympify(expr, strict=True)
+    if expr.has(sp.Float):
+        if expr.free_symbols:
+            raise ValueError(f"{name}: mixes floating-point numbers with symbols ({expr}), which can be decided "
+                             "neither exactly nor numerically: substitute numbers for the symbols first (e.g. "
+                             "Grasp.at), or make the numbers exact with sympy.nsimplify")
         return abs(complex(expr.evalf())) <= FLOAT_TOL
     return is_zero(expr)

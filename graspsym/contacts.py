@@ -20,11 +20,12 @@ Matrix([
 from __future__ import annotations
 
 import enum
+import numbers
 
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import ReadOnly, as_vector, describe, vanishes
+from ._checks import ReadOnly, as_rigid, as_values, as_vector, describe, vanishes
 from .spatial import P_matrix, R_bar, contact_frame, default_tangent, embed_point
 
 __all__ = ["ContactModel", "Contact", "PwoF", "HF", "SF", "COMPONENTS", "PLANAR_COMPONENTS"]
@@ -118,6 +119,10 @@ class Contact(ReadOnly, Printable):
     on : ``"palm"`` or ``(finger, link)``
         The hand body touching the object: the palm, or link ``link`` (1-based,
         moved by that finger's joints 1..link) of finger ``finger`` (index or name).
+        The contact point is a point *fixed to that body*: it moves with the link
+        wherever it is (on the drawn segment, at the tip, or on a thick link's
+        surface off its centre line); figures join an off-segment point to its
+        link with a dotted line.
     name : str, optional
 
     Attributes: ``c`` (3x1), ``n``, ``t``, ``o``, ``R`` = [n̂ t̂ ô] (3x3, right-handed,
@@ -193,12 +198,14 @@ class Contact(ReadOnly, Printable):
 
     def subs(self, values: dict) -> "Contact":
         """The same contact with symbols replaced (point, normal, tangent), checked again."""
+        values = as_values(values)
         d = 2 if self.planar else 3
         return Contact(self.c.subs(values)[:d, :], self.n.subs(values)[:d, :], self.model,
                        tangent=self.t.subs(values)[:d, :], on=self.on, name=self.name)
 
     def moved(self, T) -> "Contact":
         """The same contact after a rigid motion T (4x4) of the whole grasp (spatial result)."""
+        T = as_rigid(T, "T")
         Rm, pm = T[:3, :3], T[:3, 3]
         return Contact(Rm * self.c + pm, Rm * self.n, self.model, tangent=Rm * self.t, on=self.on, name=self.name)
 
@@ -245,12 +252,16 @@ def _tangent(tangent, n3, dims: int) -> sp.Matrix:
     return t3
 
 
+def _is_int(x) -> bool:
+    """An integer (Python or numpy), not a bool."""
+    return isinstance(x, numbers.Integral) and not isinstance(x, bool)
+
+
 def _parse_on(on):
     if on is None or (isinstance(on, str) and on.lower() == "palm"):
         return "palm"
-    if isinstance(on, tuple) and len(on) == 2 and isinstance(on[1], int) and not isinstance(on[1], bool) \
-            and isinstance(on[0], (int, str)) and not isinstance(on[0], bool):
+    if isinstance(on, tuple) and len(on) == 2 and _is_int(on[1]) and (_is_int(on[0]) or isinstance(on[0], str)):
         if on[1] < 1:
             raise ValueError(f"on: link numbers start at 1 (link k is moved by joints 1..k), got {on}")
-        return on
+        return (on[0] if isinstance(on[0], str) else int(on[0]), int(on[1]))
     raise TypeError(f"on: expected 'palm' or a (finger, link) pair such as (0, 2), got {describe(on)}")

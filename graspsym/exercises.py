@@ -1,18 +1,28 @@
 """Checking a student's answer against graspsym.
 
+Answers are SymPy objects, numbers, lists or matrices; a string is read by a
+small whitelist parser (:func:`parse_answer`: arithmetic of numbers, π, the
+expected answer's symbols and a few functions, with bounded size and
+exponents) and is never evaluated as Python.
+
 >>> check(None, 6)
 Answer: not given yet (replace None with your answer)
 >>> check(6, 6)
 Answer: correct
 >>> check(5, 6, "F for the Puma")
 F for the Puma: not correct: 5 was given
+>>> check("2*pi/4", sp.pi / 2)
+Answer: correct
 """
 from __future__ import annotations
+
+import ast
 
 import sympy as sp
 from sympy.printing.defaults import Printable
 
 from .algebra import is_zero, rank
+from .algebra.convert import matrix_of
 
 __all__ = ["check", "same_span", "Verdict"]
 
@@ -48,9 +58,95 @@ def _escape_text(s: str) -> str:
     return "".join(_TEXT_ESCAPES.get(ch, ch) for ch in s)
 
 
+#: what a typed answer may call, and the constants it may name
+_FUNCTIONS = {"sqrt": sp.sqrt, "sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "asin": sp.asin, "acos": sp.acos,
+              "atan": sp.atan}
+_CONSTANTS = {"pi": sp.pi}
+_BINARY = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b, ast.Mult: lambda a, b: a * b,
+           ast.Div: lambda a, b: a / b}
+MAX_NODES, MAX_EXPONENT, MAX_DIGITS = 300, 64, 200
+
+
+def parse_answer(text: str, symbols=()) -> object:
+    """A typed answer as SymPy objects, by a whitelist parser (nothing is evaluated as Python).
+
+    Allowed: integers and decimals (read exactly), ``+ - * / **``, parentheses,
+    ``pi``, the names of ``symbols``, ``sqrt sin cos tan asin acos atan`` of one
+    argument, and lists, tuples or sets of these.  Exponents are integers or
+    halves of at most 64 in size; numbers have at most 200 digits.
+
+    >>> q = sp.Symbol("q")
+    >>> parse_answer("[0, pi/2, sin(q)**2]", [q])
+    [0, pi/2, sin(q)**2]
+    """
+    if len(text) > 2000:
+        raise ValueError(f"answer: {len(text)} characters is longer than any answer here")
+    try:
+        tree = ast.parse(text.strip(), mode="eval")
+    except SyntaxError as exc:
+        raise ValueError(f"answer: could not read {text!r} as a formula ({exc.msg})") from None
+    names = {str(s): s for s in symbols}
+    budget = [MAX_NODES]
+    return _read(tree.body, names, budget)
+
+
+def _read(node, names, budget):
+    budget[0] -= 1
+    if budget[0] < 0:
+        raise ValueError(f"answer: more than {MAX_NODES} parts; write it with fewer terms")
+    if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(node.value, bool):
+        text = repr(node.value)
+        if len(text) > MAX_DIGITS:
+            raise ValueError(f"answer: a number with more than {MAX_DIGITS} digits")
+        return sp.Integer(node.value) if isinstance(node.value, int) else sp.Rational(text)
+    if isinstance(node, ast.Name):
+        if node.id in names:
+            return names[node.id]
+        if node.id in _CONSTANTS:
+            return _CONSTANTS[node.id]
+        raise ValueError(f"answer: unknown name {node.id!r} (known: {sorted(set(names) | set(_CONSTANTS))})")
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        v = _read(node.operand, names, budget)
+        return -v if isinstance(node.op, ast.USub) else v
+    if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
+        return _BINARY[type(node.op)](_read(node.left, names, budget), _read(node.right, names, budget))
+    if isinstance(node, ast.BinOp) and isinstance(node.op, ast.Pow):
+        e = _read(node.right, names, budget)
+        if not (e.is_Rational and e.q <= 2 and abs(e) <= MAX_EXPONENT):
+            raise ValueError(f"answer: the exponent {e} is not an integer or half of at most {MAX_EXPONENT}")
+        out = _read(node.left, names, budget) ** e
+        if out.is_Rational and max(len(str(out.p)), len(str(out.q))) > MAX_DIGITS:
+            raise ValueError(f"answer: a number with more than {MAX_DIGITS} digits")
+        return out
+    if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _FUNCTIONS \
+            and len(node.args) == 1 and not node.keywords:
+        return _FUNCTIONS[node.func.id](_read(node.args[0], names, budget))
+    if isinstance(node, (ast.List, ast.Tuple, ast.Set)):
+        items = [_read(e, names, budget) for e in node.elts]
+        return {"List": list, "Tuple": tuple, "Set": set}[type(node).__name__](items)
+    raise ValueError(f"answer: {ast.unparse(node)!r} is not a formula graspsym reads (numbers, + - * / **, "
+                     "pi, your symbols, sqrt/sin/cos/tan, lists)")
+
+
+def _answer(answer, expected):
+    """The answer as SymPy objects: strings parsed (never evaluated), containers checked entry by entry."""
+    if isinstance(answer, str):
+        free = sp.Matrix(expected).free_symbols if isinstance(expected, (list, tuple, sp.MatrixBase)) \
+            else sp.sympify(expected, strict=True).free_symbols
+        return parse_answer(answer, free)
+    if isinstance(answer, (list, tuple, set, frozenset)):
+        return type(answer)(_answer(a, expected) for a in answer) if not isinstance(answer, frozenset) \
+            else frozenset(_answer(a, expected) for a in answer)
+    if isinstance(answer, sp.MatrixBase) or hasattr(answer, "shape"):
+        return matrix_of(answer, "answer")
+    if isinstance(answer, bytes):
+        raise ValueError("answer: bytes are not an answer")
+    return answer
+
+
 def same_span(A, B) -> bool:
     """Do the columns of A and B span the same space (generically, exactly)?"""
-    A, B = sp.Matrix(A), sp.Matrix(B)
+    A, B = matrix_of(A, "A"), matrix_of(B, "B")
     if A.rows != B.rows:
         return False
     ra, rb = rank(A), rank(B)
@@ -68,13 +164,17 @@ def check(answer, expected, what: str = "Answer", span: bool = False) -> Verdict
     if answer is None:
         return Verdict(None, f"{what}: not given yet (replace None with your answer)")
     try:
+        answer = _answer(answer, expected)
+    except (TypeError, ValueError) as exc:
+        return Verdict(False, f"{what}: not read: {str(exc).removeprefix('answer: ')}")
+    try:
         if span:
             ok = same_span(answer, expected)
         elif isinstance(expected, (sp.MatrixBase, list, tuple)):
-            a, e = sp.Matrix(answer), sp.Matrix(expected)
+            a, e = matrix_of(answer, "answer"), matrix_of(expected, "expected")
             ok = a.shape == e.shape and all(is_zero(x - y) for x, y in zip(a, e))
         else:
-            ok = is_zero(sp.sympify(answer) - sp.sympify(expected))
+            ok = is_zero(sp.sympify(answer, strict=True) - sp.sympify(expected, strict=True))
     except (TypeError, ValueError, sp.SympifyError) as exc:
         return Verdict(False, f"{what}: could not compare ({exc})")
     if ok:

@@ -28,7 +28,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import ReadOnly, as_vector, describe
+from ._checks import ReadOnly, as_rigid, as_rotation, as_values, as_vector, describe
 from .contacts import Contact
 from .dof import GrublerCount
 from .hands import Hand
@@ -84,9 +84,7 @@ class Grasp(ReadOnly, Printable):
                              "planar=True); got a spatial hand")
         dims = 2 if self.planar else 3
         self.p = sp.ImmutableMatrix(embed_point(as_vector(p if p is not None else [0] * dims, "p", dims)))
-        R_obj = sp.eye(3) if R_obj is None else sp.Matrix(R_obj)
-        if R_obj.shape != (3, 3):
-            raise ValueError(f"R_obj: expected a 3x3 rotation, got shape {R_obj.shape}")
+        R_obj = sp.eye(3) if R_obj is None else as_rotation(R_obj, "R_obj")
         self.R_obj = sp.ImmutableMatrix(R_obj)
         _check_bodies(hand, contacts)
         self.hand, self.contacts, self.name = hand, tuple(contacts), name
@@ -189,12 +187,7 @@ class Grasp(ReadOnly, Printable):
         >>> g.J.cols - rank(g.J), stretched.J.cols - rank(stretched.J)
         (0, 1)
         """
-        if not isinstance(values, dict):
-            raise TypeError(f"values: expected a dict {{symbol: value}}, got {describe(values)}")
-        bad = [k for k in values if not isinstance(k, sp.Symbol)]
-        if bad:
-            raise TypeError(f"values: keys must be SymPy symbols, got {bad[0]!r} ({describe(bad[0])})")
-        vals = {k: sp.sympify(v) for k, v in values.items()}
+        vals = as_values(values)
         sub = lambda e: sp.sympify(e).subs(vals)
         shape = self.shape
         if shape is not None:
@@ -211,9 +204,7 @@ class Grasp(ReadOnly, Printable):
         G̃ becomes blkdiag(R_T, R_T) G̃ and J̃ is unchanged: contact-frame components
         do not depend on where the grasp stands.
         """
-        T = sp.Matrix(T)
-        if T.shape != (4, 4):
-            raise ValueError(f"T: expected a 4x4 homogeneous transform, got shape {T.shape}")
+        T = as_rigid(T, "T")
         return Grasp(Hand([f.moved(T) for f in self.hand.fingers], name=self.hand.name),
                      [c.moved(T) for c in self.contacts],
                      p=T[:3, :3] * self.p + T[:3, 3], R_obj=T[:3, :3] * self.R_obj, name=self.name)

@@ -19,7 +19,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import ReadOnly, as_expr, as_vector, describe
+from ._checks import ReadOnly, as_expr, as_rigid, as_values, as_vector, describe
 from .joints import JointKind
 from .spatial import apply_transform, rot_z, transform
 
@@ -55,7 +55,8 @@ class Finger(ReadOnly, Printable):
         (θ is the joint variable) or ``"P"`` (d is the joint variable), or a
         :class:`~graspsym.joints.JointKind`.
     base : 4x4 transform, optional
-        Pose of the finger's frame 0 in the palm frame {N}.
+        Pose of the finger's frame 0 in the palm frame {N}: a proper rigid
+        transform (rotation with det +1, checked exactly).
     name : str, optional
     planar : bool
         True for chains in the xy-plane (joint axes ẑ).
@@ -80,9 +81,7 @@ class Finger(ReadOnly, Printable):
             table.append((theta, d, a, alpha))
         self.kinds, self.q, self.dh = tuple(kinds), tuple(q), tuple(table)
         self.n = len(table)
-        base = transform() if base is None else sp.Matrix(base)
-        if base.shape != (4, 4):
-            raise ValueError(f"base: expected a 4x4 homogeneous transform, got shape {base.shape}")
+        base = transform() if base is None else as_rigid(base, "base")
         self.base = sp.ImmutableMatrix(base)
         self.name = name
         self.planar = bool(planar)
@@ -108,14 +107,13 @@ class Finger(ReadOnly, Printable):
 
     def subs(self, values: dict) -> "Finger":
         """The finger with symbols replaced in its DH table and base (a configuration, chosen lengths)."""
+        values = as_values(values)
         rows = [tuple(sp.sympify(x).subs(values) for x in row) + (kind,) for row, kind in zip(self.dh, self.kinds)]
         return Finger(rows, base=self.base.subs(values), name=self.name, planar=self.planar)
 
     def moved(self, T) -> "Finger":
-        """The finger with its base moved by the 4x4 transform T (``base → T·base``); a spatial finger."""
-        T = sp.Matrix(T)
-        if T.shape != (4, 4):
-            raise ValueError(f"T: expected a 4x4 homogeneous transform, got shape {T.shape}")
+        """The finger with its base moved by the rigid transform T (``base → T·base``); a spatial finger."""
+        T = as_rigid(T, "T")
         return Finger([(*row, kind) for row, kind in zip(self.dh, self.kinds)], base=T * self.base, name=self.name)
 
     # -- kinematics -------------------------------------------------------

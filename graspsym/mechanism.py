@@ -8,7 +8,7 @@ at the origin.  A joint between bodies a and b constrains the relative twist
 Grübler's count is ``m(N − 1) − Σ(m − f_j)``, the nullity when all rows are
 independent.
 
->>> m = Mechanism(planar=True)
+>>> m = Mechanism(planar=True, bodies=["link"])
 >>> m.add_joint("R", "ground", "link", point=(0, 0))
 >>> m.grubler().raw, m.mobility()
 (1, 1)
@@ -37,7 +37,7 @@ GROUND = "ground"
 class Mechanism(Printable):
     """Bodies (ground included) and joints with geometry at one configuration.
 
-    >>> m = Mechanism(planar=True)            # the aligned three-bar
+    >>> m = Mechanism(planar=True, bodies=["A", "B"])            # the aligned three-bar
     >>> m.add_joint("R", "ground", "A", point=(0, 0))
     >>> m.add_joint("R", "A", "B", point=(1, 0))
     >>> m.add_joint("R", "B", "ground", point=(2, 0))
@@ -62,11 +62,14 @@ class Mechanism(Printable):
         return name
 
     def add_joint(self, kind, a, b, **geometry) -> None:
-        """Add a joint of ``kind`` between bodies ``a`` and ``b`` (created if new)."""
+        """Add a joint of ``kind`` between bodies ``a`` and ``b`` (``"ground"`` or bodies added before)."""
+        for name, body in (("a", a), ("b", b)):
+            if body not in self.bodies:
+                hint = " (ground is spelled 'ground')" if isinstance(body, str) and body.lower() == GROUND else ""
+                raise ValueError(f"{name}: body {body!r} was never added{hint}; the mechanism has {self.bodies}: "
+                                 "add bodies with Mechanism(bodies=[...]) or add_body() first")
         if a == b:
             raise ValueError(f"b: a joint connects two different bodies, got a = b = {a!r}")
-        self.add_body(a)
-        self.add_body(b)
         self.joints.append(Joint(kind, a, b, self.planar, **geometry))
 
     @property

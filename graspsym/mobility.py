@@ -22,6 +22,7 @@ import sympy as sp
 from sympy.printing.defaults import Printable
 
 from .algebra import nullspace, rank
+from .algebra.convert import matrix_of
 from .joints import JointKind
 from .mechanism import Mechanism
 
@@ -108,7 +109,7 @@ def singular_set(M, trials: int = 3) -> tuple:
         ``conditions``: a :class:`SingularCondition` per factor of the pivot
         minor (and per branch of its zero set), with the nullity there.
     """
-    M = sp.Matrix(M)
+    M = matrix_of(M)
     ns = nullspace(M, trials)
     generic = ns.nullity
     conds = []

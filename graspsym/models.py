@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ._checks import as_expr
 from .contacts import Contact
 from .grasp import Grasp
 from .hands import Finger, Hand, dh_transform
@@ -42,7 +43,7 @@ def pinned_body(p=(0, 0)) -> Mechanism:
     The joint's two constraint equations are the rows of the constraint matrix:
     the velocity of the body point at ``p`` vanishes (the lecture's p_x = p_y = 0).
     """
-    m = Mechanism(planar=True, name="pinned body")
+    m = Mechanism(planar=True, bodies=["body"], name="pinned body")
     m.add_joint("R", GROUND, "body", point=p)
     return m
 
@@ -62,7 +63,7 @@ def four_bar(O=(0, 0), A=(1, 2), B=(4, 3), Q=(4, 0)) -> Mechanism:
     Counted body by body: 4 bodies × 3 = 12 dof, 4 pins × 2 + 3 (ground fixed) = 11
     constraints, 1 dof.  The default geometry is a generic (non-singular) one.
     """
-    m = Mechanism(planar=True, name="four-bar")
+    m = Mechanism(planar=True, bodies=["link 1", "link 2", "link 3"], name="four-bar")
     m.add_joint("R", GROUND, "link 1", point=O)
     m.add_joint("R", "link 1", "link 2", point=A)
     m.add_joint("R", "link 2", "link 3", point=B)
@@ -88,7 +89,7 @@ def three_bar(apex=(1, 1), base=2) -> Mechanism:
     the apex may move instantaneously normal to the line, mobility 1, though
     the links cannot actually move (finite mobility 0).
     """
-    m = Mechanism(planar=True, name="three-bar")
+    m = Mechanism(planar=True, bodies=["link A", "link B"], name="three-bar")
     m.add_joint("R", GROUND, "link A", point=(0, 0))
     m.add_joint("R", "link A", "link B", point=apex)
     m.add_joint("R", "link B", GROUND, point=(base, 0))
@@ -119,10 +120,10 @@ def puma560_chain(q=PUMA560_CONFIG) -> Finger:
 
 
 def _serial_mechanism(chain: Finger, name: str, fixed_end: bool) -> Mechanism:
-    m = Mechanism(name=name)
     names = [GROUND] + [f"link {k}" for k in range(1, chain.n + 1)]
     if fixed_end:
         names[-1] = GROUND
+    m = Mechanism(bodies=[b for b in names if b != GROUND], name=name)
     for k, (kind, z, zeta) in enumerate(chain.joint_axes()):
         m.add_joint(kind, names[k], names[k + 1], point=zeta, axis=z)
     return m
@@ -150,14 +151,14 @@ def bennett_linkage(theta1=pi / 2) -> Mechanism:
     gives θ2 = −2π/3.
     """
     a, al, b, be = 2, pi / 2, 1, pi / 6
-    t1 = sp.sympify(theta1)
+    t1 = as_expr(theta1, "theta1")
     t2 = 2 * sp.atan(-sp.sqrt(3) / sp.tan(t1 / 2))
     rows = [(t1, a, al), (t2, b, be), (-t1, a, al), (-t2, b, be)]
     frames = [sp.eye(4)]
     for t, length, twist in rows[:3]:
         frames.append(frames[-1] * dh_transform(t, 0, length, twist))
     names = [GROUND, "link 1", "link 2", "link 3", GROUND]
-    m = Mechanism(name="Bennett linkage")
+    m = Mechanism(bodies=names[1:4], name="Bennett linkage")
     for k in range(4):
         m.add_joint("R", names[k], names[k + 1], point=frames[k][:3, 3], axis=frames[k][:3, 2])
     return m
@@ -171,7 +172,7 @@ def concurrent_contacts(concurrent: bool = True) -> Mechanism:
     third contact off the common point makes it immobile (mobility 0).
     """
     r = sp.sqrt(2) / 2
-    m = Mechanism(planar=True, name="three frictionless contacts")
+    m = Mechanism(planar=True, bodies=["body"], name="three frictionless contacts")
     m.add_joint("PwoF", GROUND, "body", point=(2, 0), normal=(-1, 0))
     m.add_joint("PwoF", GROUND, "body", point=(0, 2), normal=(0, -1))
     m.add_joint("PwoF", GROUND, "body", point=(1, 1) if concurrent else (1, 2), normal=(-r, -r))

@@ -15,6 +15,8 @@ import random
 import numpy as np
 import sympy as sp
 
+from .algebra.convert import matrix_of
+
 __all__ = ["numeric_rank", "compile_matrix", "compile_batch", "random_configuration", "svd_crosscheck"]
 
 
@@ -39,7 +41,17 @@ def numeric_rank(M, rtol: float = 1e-9, atol: float = 0.0) -> tuple:
     >>> numeric_rank([[1.0, 2.0], [2.0, 4.0 + 1e-12]])[0]
     1
     """
-    A = np.array(sp.Matrix(M).evalf(), dtype=float) if isinstance(M, sp.MatrixBase) else np.asarray(M, dtype=float)
+    if isinstance(M, np.ndarray) and M.dtype.kind in "fiu":
+        A = M.astype(float)
+    else:
+        S = matrix_of(M)
+        if S.free_symbols:
+            raise TypeError(f"M: expected numbers, got the symbols {sorted(map(str, S.free_symbols))}: substitute "
+                            "values first, or use graspsym.rank for the generic rank")
+        A = np.array(S.evalf(), dtype=float) if S.rows and S.cols else np.zeros(S.shape)
+    if not np.isfinite(A).all():
+        bad = tuple(int(i) for i in np.argwhere(~np.isfinite(A))[0])
+        raise ValueError(f"M{list(bad)}: expected finite numbers, got {A[bad]}")
     if A.size == 0:
         return 0, np.zeros(0), 0.0
     sv = np.linalg.svd(A, compute_uv=False)
@@ -62,7 +74,7 @@ def compile_matrix(M, symbols=None, backend: str = "numpy") -> tuple:
     >>> f(0.0).tolist()
     [[1.0, 2.0]]
     """
-    M = sp.Matrix(M)
+    M = matrix_of(M)
     syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
     if backend == "numpy":
         return sp.lambdify(syms, M, modules="numpy", cse=True), syms
@@ -93,7 +105,7 @@ def compile_batch(M, symbols=None, chunk: int = 2048) -> tuple:
     >>> f([[0.0], [sp.pi.evalf() / 2]]).round(12).tolist()
     [[[1.0, 0.0], [0.0, 1.0]], [[0.0, 0.0], [1.0, 1.0]]]
     """
-    M = sp.Matrix(M)
+    M = matrix_of(M)
     syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
     where = [(i, j) for i in range(M.rows) for j in range(M.cols) if M[i, j] != 0]
     g = sp.lambdify(syms, [M[i, j] for i, j in where], modules="numpy", cse=True)
@@ -134,7 +146,7 @@ def svd_crosscheck(M, ns, samples: int = 5, seed: int = 0, rtol: float = 1e-9) -
     At ``samples`` random configurations: relative residual ‖M B‖ / (‖M‖ ‖B‖)
     of the evaluated basis B, and numeric nullity (SVD, ``rtol``) vs len(basis).
     """
-    M = sp.Matrix(M)
+    M = matrix_of(M)
     B = ns.matrix()
     syms = sorted(M.free_symbols | B.free_symbols, key=str)
     fM, _ = compile_matrix(M, syms)

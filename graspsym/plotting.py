@@ -114,6 +114,23 @@ def _finger_points(finger, q_values=None):
     return [np.array([_f(F[0, 3]), _f(F[1, 3]), _f(F[2, 3])]) for F in frames]
 
 
+def _off_link(grasp, c):
+    """(nearest point of the named link's drawn segment, contact point) when the contact is off it, else None.
+
+    A contact point is fixed to its link wherever it is (CONVENTIONS.md); the figure joins it
+    to the segment so that the reader sees which body carries it.
+    """
+    if c.on == "palm":
+        return None
+    f = grasp.hand.fingers[grasp.hand.finger_index(c.on[0])]
+    P = _finger_points(f)
+    a, b, x = P[c.on[1] - 1], P[c.on[1]], np.array([_f(v) for v in c.c])
+    d = b - a
+    s = 0.0 if not d.any() else min(1.0, max(0.0, float((x - a) @ d / (d @ d))))
+    near = a + s * d
+    return (near, x) if np.linalg.norm(x - near) > 1e-9 else None
+
+
 def _displaced_finger(finger, dq):
     """Frame origins after adding dq to the joint values (numeric joints)."""
     T = finger.base
@@ -162,9 +179,14 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
     ax.plot([lo - 0.5, hi + 0.5], [0, 0], color=COLORS["ground"], lw=3, zorder=1)
     for x0 in np.linspace(lo - 0.5, hi + 0.5, 14):
         ax.plot([x0, x0 - 0.15], [0, -0.15], color=COLORS["ground"], lw=0.8, zorder=1)
+    drawn["connectors"] = []
     for i, c in enumerate(grasp.contacts):
         cx, cy = _f(c.c[0]), _f(c.c[1])
         drawn["contacts"].append(ax.plot(cx, cy, "o", color="k", ms=5, zorder=6)[0])
+        off = _off_link(grasp, c)
+        if off is not None:
+            drawn["connectors"].append(ax.plot([off[0][0], off[1][0]], [off[0][1], off[1][1]], ":", color=COLORS["link"],
+                                               lw=1.5, zorder=3)[0])
         if frames:
             for vec, col in ((c.n, COLORS["normal"]), (c.t, COLORS["tangent"])):
                 drawn["frames"].append(ax.arrow(cx, cy, arrow * _f(vec[0]), arrow * _f(vec[1]), color=col, width=0.015,
@@ -246,6 +268,9 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60)
         n = [0.4 * _f(v) for v in c.n]
         allp.append(np.array([x, y, z]))
         drawn["contacts"].append(ax.quiver(x, y, z, *n, color=COLORS["normal"]))
+        off = _off_link(obj, c) if isinstance(obj, Grasp) else None
+        if off is not None:
+            ax.plot(*[[off[0][k], off[1][k]] for k in range(3)], ":", color=COLORS["link"], lw=1.5)
     if sphere is not None:
         (cx, cy, cz), r = [_f(v) for v in sphere[0]], _f(sphere[1])
         u, v = np.mgrid[0:2 * np.pi:24j, 0:np.pi:12j]

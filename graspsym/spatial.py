@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ._checks import as_expr, as_vector, vanishes
+from ._checks import as_expr, as_matrix, as_rotation, as_vector, vanishes
 from .algebra import reduce_trig
 
 __all__ = [
@@ -60,16 +60,16 @@ def rot_z(theta) -> sp.Matrix:
 def rot_axis(axis, theta) -> sp.Matrix:
     """Rotation by ``theta`` about the unit vector ``axis`` (Rodrigues' formula)."""
     u = as_vector(axis, "axis", 3)
+    if not vanishes(u.dot(u) - 1, "axis"):
+        raise ValueError(f"axis: expected a unit vector, got {list(u)} with |axis|² = {sp.expand(u.dot(u))}")
     t = as_expr(theta, "theta")
     K = skew(u)
     return E3 + sp.sin(t) * K + (1 - sp.cos(t)) * K * K
 
 
 def transform(R=None, p=(0, 0, 0)) -> sp.Matrix:
-    """Homogeneous transform [[R, p], [0, 1]] (4x4)."""
-    R = E3 if R is None else sp.Matrix(R)
-    if R.shape != (3, 3):
-        raise ValueError(f"R: expected a 3x3 rotation matrix, got shape {R.shape}")
+    """Homogeneous transform [[R, p], [0, 1]] (4x4) of a proper rotation R (checked exactly) and a translation p."""
+    R = E3 if R is None else as_rotation(R, "R")
     p = as_vector(p, "p", 3)
     T = sp.eye(4)
     T[:3, :3] = R
@@ -79,9 +79,7 @@ def transform(R=None, p=(0, 0, 0)) -> sp.Matrix:
 
 def transform_parts(T) -> tuple:
     """``(R, p)`` of a 4x4 homogeneous transform."""
-    T = sp.Matrix(T)
-    if T.shape != (4, 4):
-        raise ValueError(f"T: expected a 4x4 homogeneous transform, got shape {T.shape}")
+    T = as_matrix(T, "T", (4, 4))
     return T[:3, :3], T[:3, 3]
 
 
@@ -103,9 +101,7 @@ def P_matrix(c, p) -> sp.Matrix:
 
 def R_bar(R) -> sp.Matrix:
     """R̄_i = blkdiag(R_i, R_i) (6x6)."""
-    R = sp.Matrix(R)
-    if R.shape != (3, 3):
-        raise ValueError(f"R: expected a 3x3 rotation matrix, got shape {R.shape}")
+    R = as_matrix(R, "R", (3, 3))
     return sp.diag(R, R)
 
 
@@ -131,18 +127,34 @@ def _norm_exact(v: sp.Matrix) -> sp.Expr:
     return sp.sqrt(reduce_trig(sp.expand(v.dot(v))))
 
 
+def _irrationals(exprs) -> set:
+    """The irrational algebraic atoms (roots) of ``exprs``."""
+    return {a for e in exprs for a in sp.sympify(e).atoms(sp.Pow) if a.exp.is_Rational and not a.exp.is_Integer}
+
+
 def default_tangent(n) -> sp.Matrix:
-    """The default tangent t̂ for a unit normal n̂.
+    """The default tangent t̂ for a unit normal n̂, with no square root that n̂ does not have.
 
     t̂ = ẑ × n̂ / |ẑ × n̂|, which is the planar rule t̂ = ẑ × n̂ for normals in the
-    xy-plane; where n̂ is parallel to ẑ, t̂ = x̂.
+    xy-plane; where n̂ is parallel to ẑ, t̂ = x̂.  When that normalisation would
+    bring in a new square root (a rational normal such as (2/3, 1/3, 2/3) gives
+    |ẑ × n̂| = √5/3), t̂ is the second column of the Householder reflection through
+    n̂ − x̂, t̂ = ŷ − (n̂ − x̂) n_y / (1 − n_x): unit, orthogonal to n̂, and in the field
+    of n̂'s entries (rational for a rational normal).
+
+    >>> default_tangent((sp.Rational(2, 3), sp.Rational(1, 3), sp.Rational(2, 3))).T
+    Matrix([[1/3, 2/3, -2/3]])
     """
     n = as_vector(n, "normal", 3)
     if vanishes(n[0]) and vanishes(n[1]):
         return sp.Matrix([1, 0, 0])
     t = sp.Matrix([0, 0, 1]).cross(n)
     norm = _norm_exact(t)
-    return t if norm == 1 else t / norm
+    t = t if norm == 1 else t / norm
+    if n.free_symbols or _irrationals(t) <= _irrationals(n):
+        return t
+    v = n - sp.Matrix([1, 0, 0])
+    return (sp.Matrix([0, 1, 0]) - v * n[1] / (1 - n[0])).applyfunc(lambda e: sp.expand(sp.radsimp(e)))
 
 
 def perpendicular_pair(u) -> tuple:
@@ -162,4 +174,5 @@ def contact_frame(n, t) -> sp.Matrix:
     """R_i = [n̂ t̂ ô] with ô = n̂ × t̂ (columns in {N})."""
     n = as_vector(n, "normal", 3)
     t = as_vector(t, "tangent", 3)
-    return sp.Matrix.hstack(n, t, n.cross(t).applyfunc(reduce_trig))
+    o = n.cross(t).applyfunc(lambda e: reduce_trig(e) if e.free_symbols else sp.expand(e))
+    return sp.Matrix.hstack(n, t, o)

@@ -48,13 +48,20 @@ def _random_dh_finger(rng, n, symbolic_q=None):
         theta = symbolic_q[j] if (symbolic_q and kind == "R") else sp.Rational(rng.randint(-30, 30), 10)
         d = symbolic_q[j] if (symbolic_q and kind == "P") else sp.Rational(rng.randint(-10, 10), 10)
         rows.append((theta, d, sp.Rational(rng.randint(1, 10), 10), sp.Rational(rng.randint(-30, 30), 10), kind))
-    return Finger(rows, base=transform(sp.eye(3), (sp.Rational(1, 3), 0, 0)))
+    return Finger(rows, base=transform(_cayley(rng), (sp.Rational(1, 3), sp.Rational(-1, 2), 1)))
+
+
+def _cayley(rng):
+    """A random proper rotation with rational entries: (I − S)(I + S)⁻¹ for a rational skew S."""
+    a, b, c = (sp.Rational(rng.randint(-9, 9), rng.randint(1, 5)) for _ in range(3))
+    S = sp.Matrix([[0, -c, b], [c, 0, -a], [-b, a, 0]])
+    return (sp.eye(3) - S) * (sp.eye(3) + S).inv()
 
 
 def test_J_tilde_is_derivative_of_contact_forward_kinematics_numeric():
-    """Finite differences at random configurations: R_i J̃_i = [∂c/∂q; ω per joint rate]."""
+    """Finite differences at random configurations and random proper bases: R_i J̃_i = [∂c/∂q; ω per joint rate]."""
     rng = random.Random(7)
-    for trial in range(4):
+    for trial in range(6):
         n = rng.randint(2, 4)
         q = sp.symbols(f"q1:{n + 1}", real=True)
         finger = _random_dh_finger(rng, n, symbolic_q=q)
@@ -242,3 +249,34 @@ def test_grasp_shows_contacts_and_block_labelled_matrices():
     tex = sp.latex(g)
     assert r"\begin{array}{c|c|c|c}" in tex and r"G = " in tex and r"J = " in tex
     assert r"\hline" in tex
+
+
+def test_reflections_and_non_rotations_are_refused():
+    reflect = sp.diag(1, 1, -1)
+    with pytest.raises(ValueError, match="base\\[:3, :3\\]: expected a proper rotation \\(det R = \\+1\\)"):
+        Finger([(0, 0, 1, 0)], base=sp.diag(reflect, 1))
+    with pytest.raises(ValueError, match="R: expected a rotation"):
+        transform(sp.Matrix([[1, 1, 0], [0, 1, 0], [0, 0, 1]]))
+    with pytest.raises(ValueError, match="R_obj: expected a proper rotation"):
+        Grasp(Hand([]), [Contact((0, 0, 0), (1, 0, 0))], R_obj=reflect)
+    g = models.three_finger_sphere("HF")
+    with pytest.raises(ValueError, match="T\\[:3, :3\\]: expected a proper rotation"):
+        g.moved(sp.diag(reflect, 1))
+    with pytest.raises(ValueError, match="T: expected a homogeneous transform with bottom row"):
+        g.contacts[0].moved(sp.Matrix([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 1]]))
+    q = sp.Symbol("q", real=True)
+    assert Finger([(0, 0, 1, 0)], base=transform(rot_axis((0, 0, 1), q))).n == 1     # symbolic rotations pass exactly
+
+
+def test_moved_by_a_rotation_keeps_J_tilde_equal_to_the_derivative():
+    rng = random.Random(11)
+    q = sp.symbols("q1:3", real=True)
+    f = Finger([(q[0], 0, 1, sp.pi / 3), (q[1], sp.Rational(1, 2), 1, 0)])
+    T = transform(_cayley(rng), (1, 2, 3))
+    moved = f.moved(T)
+    c = moved.tip()
+    contact = Contact(c, (0, 0, 1), "HF", tangent=(1, 0, 0), on=(0, 2))
+    g = Grasp(Hand([moved]), [contact])
+    world = contact.R * g.J_tilde[:3, :]
+    dc = c.jacobian(q)
+    assert all(is_zero(world[i, j] - dc[i, j]) for i in range(3) for j in range(2))

@@ -37,7 +37,7 @@ def test_float_input_numeric_rank_with_tolerance():
 
 
 def test_spatial_mechanism_and_display():
-    m = Mechanism(name="crank")
+    m = Mechanism(bodies=["crank", "ball"], name="crank")
     m.add_joint("R", "ground", "crank", point=(0, 0, 0), axis=(0, 0, 1))
     m.add_joint("S", "crank", "ball", point=(1, 0, 0))
     assert m.grubler().raw == 6 * (3 - 2 - 1) + 1 + 3 and m.mobility() == 4
@@ -47,9 +47,13 @@ def test_spatial_mechanism_and_display():
     assert r"\text{Planar mechanism: } N = 4" in sp.latex(fb)
 
 
-def test_a_joint_connects_two_bodies():
-    m = Mechanism(planar=True)
+def test_a_joint_connects_two_bodies_that_exist():
+    m = Mechanism(planar=True, bodies=["a"])
     with pytest.raises(ValueError, match="b: a joint connects two different bodies"):
         m.add_joint("R", "a", "a", point=(0, 0))
+    with pytest.raises(ValueError, match="a: body 'Ground' was never added \\(ground is spelled 'ground'\\)"):
+        m.add_joint("R", "Ground", "a", point=(0, 0))
+    with pytest.raises(ValueError, match="b: body 'link' was never added; the mechanism has \\['ground', 'a'\\]"):
+        m.add_joint("R", "ground", "link", point=(0, 0))
     with pytest.raises(TypeError, match="name: expected a non-empty body name"):
         m.add_body("")

@@ -41,3 +41,12 @@ def test_drawing_the_wrong_kind_is_refused():
         draw_grasp(models.three_finger_sphere())
     with pytest.raises(TypeError, match="obj: expected a Grasp, Hand or Finger"):
         draw_spatial(models.four_bar())
+
+
+def test_a_contact_off_its_links_segment_is_joined_to_it():
+    import sympy as sp
+    from graspsym import Contact, Finger, Grasp, Hand
+    f = Finger.planar([2], [0])
+    on_segment = Grasp(Hand([f]), [Contact((1, 0), (0, 1), "HF", on=(0, 1))], p=(1, 1))
+    off = Grasp(Hand([f]), [Contact((1, sp.Rational(1, 4)), (0, 1), "HF", on=(0, 1))], p=(1, 1))
+    assert draw_grasp(on_segment)["connectors"] == [] and len(draw_grasp(off)["connectors"]) == 1

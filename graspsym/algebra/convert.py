@@ -33,7 +33,56 @@ from .angles import AngleBasis, AngleError
 from .constants import ConstantError, cos_table, degree_bound, gauss_sum, minimal_poly, recognize_cos
 from .trig import TrigContext, sqrt_parts
 
-__all__ = ["from_exprs", "is_zero", "reduce_trig", "has_floats", "NotConvertible"]
+__all__ = ["from_exprs", "is_zero", "reduce_trig", "has_floats", "matrix_of", "NotConvertible"]
+
+_NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
+
+
+def _entry(value, where: str) -> sp.Expr:
+    """One matrix entry: never a string (strings are not parsed), always finite."""
+    if isinstance(value, (str, bytes)):
+        raise TypeError(f"{where}: expected a number or SymPy expression, got the string {value!r}; strings are "
+                        "never parsed or evaluated: use sympy.Symbol, sympy.Rational or sympy.sqrt")
+    try:
+        e = sp.sympify(value, strict=True)
+    except (sp.SympifyError, TypeError) as exc:
+        raise TypeError(f"{where}: expected a number or SymPy expression, got {value!r} "
+                        f"({type(value).__name__})") from exc
+    if isinstance(e, sp.Basic) and e.has(*_NON_FINITE):
+        raise ValueError(f"{where}: expected a finite value, got {e}")
+    return e
+
+
+def _row(r) -> list:
+    """One row of nested input: a list, tuple, array or matrix; a lone entry is a row of one (a column)."""
+    if isinstance(r, sp.MatrixBase):
+        return list(r)
+    if hasattr(r, "tolist") and not isinstance(r, sp.Basic):
+        r = r.tolist()
+    return list(r) if isinstance(r, (list, tuple)) else [r]
+
+
+def matrix_of(M, name: str = "M") -> sp.Matrix:
+    """``M`` (a SymPy matrix, nested lists or a numpy array) as a SymPy matrix, checked entry by entry.
+
+    Strings are refused, never parsed (``sympy.Matrix(["..."])`` would evaluate them);
+    NaN and ±∞ are refused.
+    """
+    if isinstance(M, (str, bytes)):
+        _entry(M, name)
+    if isinstance(M, sp.MatrixBase):
+        rows = M.tolist()
+    elif hasattr(M, "tolist") and hasattr(M, "shape"):          # numpy arrays
+        rows = [_row(r) for r in M.tolist()]
+    elif isinstance(M, (list, tuple)):
+        rows = [_row(r) for r in M]
+    else:
+        raise TypeError(f"{name}: expected a matrix (sympy.Matrix, nested lists or a numpy array), got "
+                        f"{type(M).__name__}")
+    if len({len(r) for r in rows}) > 1:
+        raise ValueError(f"{name}: rows of different lengths {[len(r) for r in rows]}")
+    cols = len(rows[0]) if rows else 0
+    return sp.Matrix(len(rows), cols, [_entry(x, f"{name}[{i}, {j}]") for i, r in enumerate(rows) for j, x in enumerate(r)])
 
 
 class NotConvertible(ValueError):
@@ -324,7 +373,7 @@ def from_exprs(exprs) -> tuple:
     the ring: floats, complex numbers, transcendental constants other than π,
     roots of symbols, or constants whose relations cannot be proven complete.
     """
-    exprs = [sp.sympify(e) for e in exprs]
+    exprs = [_entry(e, f"exprs[{k}]") for k, e in enumerate(exprs)]
     split, scan = [], _Scan()
     for k, e in enumerate(exprs):
         try:
@@ -382,7 +431,7 @@ def is_zero(expr) -> bool:
     -------
     bool
     """
-    expr = sp.sympify(expr)
+    expr = _entry(expr, "expr")
     try:
         ctx, [(num, _)] = from_exprs([expr])
     except NotConvertible as exc:
@@ -410,7 +459,7 @@ def reduce_trig(expr) -> sp.Expr:
     sympy.Expr
         Equal to ``expr`` as a function; each ``sin`` to degree ≤ 1.
     """
-    expr = sp.sympify(expr)
+    expr = _entry(expr, "expr")
     if not expr.has(sp.sin, sp.cos):
         return expr
     try:

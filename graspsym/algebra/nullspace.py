@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from .blocks import block_kernel
+from .convert import matrix_of
 from .factor import trig_factors
 from .kernel import VERIFIED, Kernel, kernel
 from .minors import Unexpanded
@@ -106,7 +107,7 @@ def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=Non
     [1],
     [0]])]
     """
-    M = sp.Matrix(M)
+    M = matrix_of(M)
     refuse_floats(M)
     pm = PolyMatrix.from_matrix(M)
     k = block_kernel(pm, blocks, trials, seed) if blocks else kernel(pm, trials, seed)

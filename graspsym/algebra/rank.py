@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from .convert import has_floats
+from .convert import has_floats, matrix_of
 from .polymatrix import ModPoint, PolyMatrix, mod_point
 
 __all__ = ["rank", "generic_rank", "Pivots"]
@@ -113,6 +113,6 @@ def rank(M, trials: int = 3, seed: int = 0) -> int:
     >>> rank(sp.Matrix([[sp.sin(q)**2 + sp.cos(q)**2, 1], [1, 1]]))
     1
     """
-    M = sp.Matrix(M)
+    M = matrix_of(M)
     refuse_floats(M)
     return generic_rank(PolyMatrix.from_matrix(M), trials, seed).rank

@@ -5,8 +5,9 @@ sin(q + π/3), the nested radical sin 2π/5), algebraic angles (sin 1/3 and cos 
 square roots, and rows built as combinations of other rows, so that ranks drop for reasons a
 heuristic zero test misses.  The reference is the numeric rank of the matrix evaluated at a
 random point with 50 digits (mpmath), σ counted when σ > 1e-30 σ_max.  Any disagreement fails.
-Run more examples with ``pytest --fuzz`` (the "fuzz" hypothesis profile).
+Run more examples with ``pytest --fuzz N`` (N examples per fuzzer).
 """
+import os
 import random
 
 import mpmath
@@ -24,6 +25,7 @@ FAMILIES = [[sp.cos(pi / 7), sp.cos(2 * pi / 7), sp.sin(q + 3 * pi / 7)],
             [sp.sin(2 * pi / 5), sp.cos(2 * pi / 5), sp.sin(pi / 5), sp.cos(q + pi / 5)],
             [sp.sin(q + pi / 3), sp.cos(q + 2 * pi / 3), sp.sin(pi / 3)]]
 SPECIAL = [None, None, None, 0, pi, pi / 2, pi / 3]
+FUZZ = int(os.environ.get("GRASPSYM_FUZZ_EXAMPLES", "0"))
 #: equal forms over other angles: a dependent row written with these is the same function in other words
 REWRITE = {sp.sin(q): 2 * sp.sin(q / 2) * sp.cos(q / 2), sp.cos(q): 1 - 2 * sp.sin(q / 2) ** 2,
            sp.cos(sp.Rational(2, 3)): 2 * sp.cos(sp.Rational(1, 3)) ** 2 - 1,
@@ -85,7 +87,7 @@ def tricky_matrices(draw):
     return M.subs(q, special) if special is not None and not numeric_angles else M
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=FUZZ or 200, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(tricky_matrices(), st.integers(0, 10**6))
 def test_exact_rank_and_nullspace_agree_with_a_50_digit_svd(M, seed):
     expected, point = _reference(M, seed)
@@ -117,7 +119,7 @@ def tricky_grasps(draw):
     return Grasp(hand, contacts, p=(draw(st.integers(-1, 1)), 2))
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=FUZZ or 40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(tricky_grasps(), st.integers(0, 10**6))
 def test_grasp_ranks_agree_with_a_50_digit_svd(g, seed):
     a = analyze(g)
