@@ -45,9 +45,22 @@ def build(name):
                 contacts.append(Contact(c, (sp.cos(phi[j]), sp.sin(phi[j])), "HF", on=(k, link)))
         return Grasp(Hand(fingers), contacts, p=sp.symbols("p_x p_y", real=True))
 
-    # base directions with rational cosines and sines for five fingers (3-4-5 triangles): exact
-    # without the nested radicals of cos(2π/5)
+    # base directions with rational cosines and sines for five fingers (3-4-5 triangles), beside the
+    # evenly spaced hand whose cos(2π/5) and sin(2π/5) = sqrt(5/8 + √5/8) are cyclotomic numbers
     five = [(1, 0), (sp.Rational(3, 5), sp.Rational(4, 5)), (-sp.Rational(3, 5), sp.Rational(4, 5)), (-1, 0), (0, -1)]
+    R = sp.Rational
+    normals = [(R(2, 3), R(1, 3), R(2, 3)), (R(2, 7), R(3, 7), R(6, 7)), (R(1, 9), R(4, 9), R(8, 9)),
+               (R(4, 9), R(4, 9), R(7, 9)), (R(-25, 27), R(-10, 27), R(-2, 27))]
+    palm_points = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0), (-1, 0, 1)]
+
+    def palm_rational():          # five palm HF contacts with rational normals: rational frames, no radical
+        return Grasp(Hand([]), [Contact(c, n, "HF") for c, n in zip(palm_points, normals)])
+
+    def eight_rational():         # three symbolic 3R fingers with rational tip normals, and the five palm contacts
+        g = models.fingers_on_sphere(3, "HF", symbolic=True)
+        tips = [(R(-3, 5), 0, R(4, 5)), (0, R(-3, 5), R(4, 5)), (R(3, 5), R(4, 5), 0)]
+        return Grasp(g.hand, [Contact(c.c, n, "HF", on=c.on) for c, n in zip(g.contacts, tips)]
+                     + [Contact(c, n, "HF") for c, n in zip(palm_points, normals)], p=(0, 0, 1))
 
     cases = {
         "planar 2x2R": lambda: planar_fingers(2, 2, 1, False),
@@ -60,13 +73,18 @@ def build(name):
         "spatial 3x3R HF, lengths symbolic": lambda: models.fingers_on_sphere(3, "HF", True, symbolic_lengths=True),
         "spatial 3x3R SF, lengths symbolic": lambda: models.fingers_on_sphere(3, "SF", True, symbolic_lengths=True),
         "spatial 5x4R SF": lambda: models.fingers_on_sphere(5, "SF", True, joints=4, directions=five),
+        "palm, 5 HF, rational normals": palm_rational,
+        "3x3R + palm, 8 HF, rational normals": eight_rational,
+        "spatial 5x3R HF, cos 2pi/5": lambda: models.fingers_on_sphere(5, "HF", True),
+        "spatial 5x4R SF, cos 2pi/5": lambda: models.fingers_on_sphere(5, "SF", True, joints=4),
     }
     return cases[name]()
 
 
 CASES = ["planar 2x2R", "planar 2x2R, lengths symbolic", "planar 3x3R", "planar 3x3R, 6 contacts",
          "spatial 3x3R HF", "spatial 3x3R SF", "spatial 3x3R mixed", "spatial 3x3R HF, lengths symbolic",
-         "spatial 3x3R SF, lengths symbolic", "spatial 5x4R SF"]
+         "spatial 3x3R SF, lengths symbolic", "spatial 5x4R SF", "palm, 5 HF, rational normals",
+         "3x3R + palm, 8 HF, rational normals", "spatial 5x3R HF, cos 2pi/5", "spatial 5x4R SF, cos 2pi/5"]
 
 
 def _naive(name, q):
@@ -130,7 +148,7 @@ def _ours(name, q):
     _, sb, vtb = np.linalg.svd(Ab)
     batch_svd_us = (time.perf_counter() - t) / N * 1e6
     batch_resid = float(np.max(np.linalg.norm(Ab @ Bb, axis=(1, 2))
-                               / (np.linalg.norm(Ab, axis=(1, 2)) * np.linalg.norm(Bb, axis=(1, 2)))))
+                               / (np.linalg.norm(Ab, axis=(1, 2)) * np.linalg.norm(Bb, axis=(1, 2))))) if B.cols else 0.0
     reduced, exprs = sp.cse(list(B))
     cse_ops = sum(sp.count_ops(e) for _, e in reduced) + sum(sp.count_ops(e) for e in exprs)
     q.put({"seconds": seconds, "rank_seconds": rank_seconds, "rank": r, "nullity": ns.nullity,
@@ -161,7 +179,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     names = args.only or CASES
     rows = []
-    head = (f"{'case':<34} {'A':>6} {'naive s':>8} {'ours s':>7} {'ratio':>7} {'rank s':>6} {'ops ours/naive':>15} "
+    head = (f"{'case':<36} {'A':>6} {'naive s':>8} {'ours s':>7} {'ratio':>7} {'rank s':>6} {'ops ours/naive':>15} "
             f"{'cse':>5} {'resid':>7} {'1 eval':>7} {'1 svd':>6} {'N eval':>7} {'N svd':>6} {'MB':>4}")
     print(head)
     print("-" * len(head))
@@ -174,12 +192,12 @@ def main(argv=None):
         if ours and "seconds" in ours:
             ratio = f"{naive['seconds'] / ours['seconds']:.0f}x" if naive and "seconds" in naive else f"> {args.cap / ours['seconds']:.0f}x"
             ops = f"{ours['ops']}/{naive['ops'] if naive and 'ops' in naive else '-'}"
-            print(f"{name:<34} {'x'.join(map(str, ours['shape'])):>6} {n_s:>8} {ours['seconds']:>7.2f} {ratio:>7} "
+            print(f"{name:<36} {'x'.join(map(str, ours['shape'])):>6} {n_s:>8} {ours['seconds']:>7.2f} {ratio:>7} "
                   f"{ours['rank_seconds']:>6.2f} {ops:>15} {ours['cse_ops']:>5} {max(ours['residual'], ours['batch_residual']):>7.1e} "
                   f"{ours['eval_us']:>7.1f} {ours['svd_us']:>6.1f} {ours['batch_us']:>7.2f} {ours['batch_svd_us']:>6.2f} "
                   f"{ours['peak_mb']:>4.0f}", flush=True)
         else:
-            print(f"{name:<34} {'':>6} {n_s:>8} {'> ' + str(int(args.ours_cap)):>7}  (graspsym did not finish within its cap)", flush=True)
+            print(f"{name:<36} {'':>6} {n_s:>8} {'> ' + str(int(args.ours_cap)):>7}  (graspsym did not finish within its cap)", flush=True)
     out = Path(__file__).parent / "results"
     out.mkdir(exist_ok=True)
     (out / "latest.json").write_text(json.dumps(rows, indent=1, default=str))

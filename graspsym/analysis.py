@@ -28,9 +28,13 @@ import enum
 import sympy as sp
 from sympy.printing.defaults import Printable
 
+import numpy as np
+
 from .algebra import Nullspace, nullspace, rank
+from .algebra.convert import has_floats
 from .contacts import ContactModel
 from .grasp import Grasp
+from .numeric import DEFAULT_RTOL, numeric_nullspace, numeric_rank
 
 __all__ = ["world_constraints", "analyze", "GraspAnalysis", "MotionKind"]
 
@@ -50,12 +54,17 @@ class MotionKind(enum.Enum):
 
 
 def world_constraints(grasp: Grasp) -> tuple:
-    """(A_w, blocks): A with each contact's rows rotated back to {N}, and finger blocks.
+    """(A_w, blocks): A with each contact's rows rotated out of its contact frame, and finger blocks.
 
-    A_w = Q A with Q = blkdiag(Q_i) orthogonal, so N(A_w) = N(A).  For HF the
-    rows become [world translational velocity]; for SF the rotational row n̂^T ω
-    stays; PwoF rows are unchanged.  ``blocks`` pairs each finger's contact rows
-    with its joint columns (palm contacts have none).
+    A_w = Q A with Q = blkdiag(Q_i) orthogonal and constant, so N(A_w) = N(A).
+    Hard- and soft-finger rows are rotated from {C_i} into the frame of the
+    finger that touches (its base frame; {N} for the palm and in the plane):
+    Q_i = R_bᵀ R_i.  Then a finger's rows on its own joints are the finger's
+    local Jacobian, free of the base's position and orientation (and of the
+    constants in them, such as cos 2π/5 for an evenly spaced five-finger hand);
+    only the object-twist columns carry them.  The soft-finger row n̂ᵀω and
+    PwoF rows are unchanged.  ``blocks`` pairs each finger's contact rows with
+    its joint columns (palm contacts have none).
     """
     Qs = []
     for c in grasp.contacts:
@@ -64,9 +73,16 @@ def world_constraints(grasp: Grasp) -> tuple:
         elif c.model is ContactModel.PwoF:
             Qs.append(sp.eye(1))
         else:
-            Qs.append(sp.diag(c.R, *([1] if c.model is ContactModel.SF else [])))
+            R = c.R if c.on == "palm" else \
+                (grasp.hand.fingers[grasp.hand.finger_index(c.on[0])].base[:3, :3].T * c.R).applyfunc(_tidy)
+            Qs.append(sp.diag(R, *([1] if c.model is ContactModel.SF else [])))
     A_w = sp.diag(*Qs) * grasp.A
     return A_w, _finger_blocks(grasp)
+
+
+def _tidy(e):
+    """Constant entries expanded (products of algebraic numbers); symbolic ones as they are."""
+    return e if e.free_symbols else sp.expand(e)
 
 
 def _finger_blocks(grasp: Grasp):
@@ -93,20 +109,20 @@ class GraspAnalysis(Printable):
 
     Attributes: ``rank_G``, ``rank_J``, ``rank_A``; ``N_A``, ``N_J``, ``N_GT``,
     ``N_G``, ``N_JT`` (:class:`Nullspace`); ``dim`` (dict of their dimensions);
-    ``coupled`` (dim N(A) − dim N(J) − dim N(G^T)); ``classes``; ``reasons``.
+    ``coupled`` (dim N(A) − dim N(J) − dim N(G^T)); ``classes``; ``reasons``;
+    ``numeric``: True for a measured (floating-point) grasp, whose ranks are SVD
+    ranks with relative tolerance ``rtol`` (each Nullspace keeps the singular
+    values that decided it).
     """
 
-    def __init__(self, grasp: Grasp, trials: int = 3):
+    def __init__(self, grasp: Grasp, trials: int = 3, rtol: float = DEFAULT_RTOL):
         self.grasp = grasp
-        A_w, blocks = world_constraints(grasp)
-        self.N_A = nullspace(A_w, trials, blocks=blocks)
-        nq = grasp.nq
-        # J is block-diagonal by finger (rows: that finger's contacts, columns: its joints)
-        fingers = [(rows, cols) for rows, cols in blocks if cols]
-        self.N_J = _null_or_empty(grasp.J, nq, trials, fingers)
-        self.N_GT = nullspace(grasp.G.T, trials)
-        self.N_G = nullspace(grasp.G, trials)
-        self.N_JT = _null_or_empty(grasp.J.T, grasp.J.rows, trials, [(cols, rows) for rows, cols in fingers])
+        self.numeric = has_floats(grasp.A)
+        self.rtol = rtol if self.numeric else None
+        if self.numeric:
+            self._measured(grasp, rtol)
+        else:
+            self._exact(grasp, trials)
         self.rank_A = self.N_A.rank
         self.rank_G = self.N_G.rank
         self.rank_J = self.N_J.rank
@@ -116,11 +132,41 @@ class GraspAnalysis(Printable):
         self.hyperstatic = self._hyperstatic_dim(trials)
         self.classes, self.reasons = self._classify()
 
+    def _exact(self, grasp: Grasp, trials: int) -> None:
+        A_w, blocks = world_constraints(grasp)
+        self.N_A = nullspace(A_w, trials, blocks=blocks)
+        nq = grasp.nq
+        # J is block-diagonal by finger (rows: that finger's contacts, columns: its joints)
+        fingers = [(rows, cols) for rows, cols in blocks if cols]
+        self.N_J = _null_or_empty(grasp.J, nq, trials, fingers)
+        self.N_GT = nullspace(grasp.G.T, trials)
+        self.N_G = nullspace(grasp.G, trials)
+        self.N_JT = _null_or_empty(grasp.J.T, grasp.J.rows, trials, [(cols, rows) for rows, cols in fingers])
+
+    def _measured(self, grasp: Grasp, rtol: float) -> None:
+        """SVD nullspaces; N(A)'s basis is hand-only motions, object-only motions, then coupled ones."""
+        if grasp.A.free_symbols:
+            raise ValueError(f"grasp: mixes floating-point numbers with the symbols "
+                             f"{sorted(map(str, grasp.A.free_symbols))}: substitute numbers for the symbols "
+                             "(grasp.at({...})) for a numeric analysis, or make the numbers exact with "
+                             "sympy.nsimplify for a closed-form one")
+        numeric = lambda M, n: numeric_nullspace(M, rtol) if M.rows and M.cols else _null_or_empty(M, n, 1)
+        self.N_J, self.N_GT = numeric(grasp.J, grasp.nq), numeric(grasp.G.T, grasp.n_nu)
+        self.N_G, self.N_JT = numeric(grasp.G, grasp.G.cols), numeric(grasp.J.T, grasp.J.rows)
+        raw = numeric(grasp.A, grasp.A.cols)
+        hand = [v.col_join(sp.zeros(grasp.n_nu, 1)) for v in self.N_J.basis]
+        obj = [sp.zeros(grasp.nq, 1).col_join(v) for v in self.N_GT.basis]
+        coupled = _complement(raw.basis, hand + obj)
+        self.N_A = Nullspace(hand + obj + coupled, raw.rank, raw.ncols, [], [], sp.Integer(1), [], raw.verified,
+                             [], raw.singular_values, raw.threshold)
+
     def _hyperstatic_dim(self, trials) -> int:
         """dim N(G) ∩ N(J^T) = dim N([G; J^T])."""
         if not self.dim["N(G)"] or not self.dim["N(J^T)"]:
             return 0
         stacked = self.grasp.G.col_join(self.grasp.J.T) if self.grasp.J.cols else self.grasp.G
+        if self.numeric:
+            return stacked.cols - numeric_rank(stacked, self.rtol)[0]
         return stacked.cols - rank(stacked, trials)
 
     #: bases longer than this (characters of LaTeX) are summarised in the display, not printed
@@ -172,7 +218,18 @@ class GraspAnalysis(Printable):
                  f"internal forces dim N(G) = {self.dim['N(G)']}; structural loads dim N(J^T) = {self.dim['N(J^T)']}",
                  "classes: " + (", ".join(self.classes) if self.classes else "none (neither redundant, indeterminate, graspable nor defective)")]
         lines += [f"  {c}: {r}" for c, r in self.reasons.items()]
-        return "\n".join(lines)
+        return "\n".join(lines + self._evidence())
+
+    def _evidence(self) -> list:
+        """For a measured grasp: the tolerance, and the singular values that decided each rank."""
+        if not self.numeric:
+            return []
+        out = [f"numerical (measured data): SVD ranks, σ counted when σ > {self.rtol:g}·σ_max"]
+        for name, ns in (("G", self.N_G), ("J", self.N_J), ("[J −G^T]", self.N_A)):
+            if ns.singular_values:
+                out.append(f"  σ({name}) = " + ", ".join(f"{x:.3g}" for x in ns.singular_values)
+                           + f"  (cut-off {ns.threshold:.3g})")
+        return out
 
     def _sympystr(self, printer) -> str:
         return self.summary()
@@ -191,7 +248,24 @@ class GraspAnalysis(Printable):
                             % (len(ns.basis), len(vecs), {"N(G)": r"N\_G", "N(G^T)": r"N\_GT", "N(J)": r"N\_J"}[sym]))
                 parts.append(r"%s\ (\text{%s}) = \operatorname{span}\left\{%s\right\}" % (sym, name, vecs))
         parts.append(r"\text{classes: %s}" % (", ".join(self.classes) or "none"))
+        parts += [r"\text{%s}" % line.strip().replace("−", "-") for line in self._evidence()]
         return r"\begin{array}{l}" + r" \\[4pt] ".join(parts) + r"\end{array}"
+
+
+def _complement(basis, sub) -> list:
+    """An orthonormal basis of span(basis) ⊖ span(sub) (floats; sub ⊂ span(basis))."""
+    if not basis:
+        return []
+    Z = np.array(sp.Matrix.hstack(*basis).evalf(), dtype=float)
+    if sub:
+        S = np.array(sp.Matrix.hstack(*sub).evalf(), dtype=float)
+        Q, _ = np.linalg.qr(S)
+        Z = Z - Q @ (Q.T @ Z)
+    k = len(basis) - len(sub)
+    if k <= 0:
+        return []
+    U, _, _ = np.linalg.svd(Z, full_matrices=False)
+    return [sp.Matrix([sp.Float(x, 15) for x in U[:, j]]) for j in range(k)]
 
 
 def _null_or_empty(M, ncols, trials, blocks=None) -> Nullspace:
@@ -201,7 +275,7 @@ def _null_or_empty(M, ncols, trials, blocks=None) -> Nullspace:
     return nullspace(M, trials, blocks=blocks or None)
 
 
-def analyze(grasp: Grasp, trials: int = 3) -> GraspAnalysis:
+def analyze(grasp: Grasp, trials: int = 3, rtol: float = DEFAULT_RTOL) -> GraspAnalysis:
     """Closed-form analysis of ``grasp``: ranks, nullspaces, motions and grasp classes.
 
     Parameters
@@ -210,6 +284,9 @@ def analyze(grasp: Grasp, trials: int = 3) -> GraspAnalysis:
         Exact (symbolic or numeric) geometry.
     trials : int
         Random points for each generic rank.
+    rtol : float
+        For a measured (floating-point) grasp only: the relative tolerance of
+        its SVD ranks (σ counts when σ > rtol·σ_max).
 
     Returns
     -------
@@ -218,8 +295,10 @@ def analyze(grasp: Grasp, trials: int = 3) -> GraspAnalysis:
         A = [J −G^T], vectors (q̇; ν) of length n_q + 6, planar n_q + 3), ``N_J``
         (length n_q), ``N_GT`` (length 6, planar 3), ``N_G`` and ``N_JT``
         (length Σl_i); ``dim`` (their dimensions), ``coupled``, ``hyperstatic``,
-        ``classes`` and ``reasons``; ``motions()`` splits N(A).
+        ``classes`` and ``reasons``; ``motions()`` splits N(A).  For a measured
+        grasp the same attributes, from SVDs (``numeric``, ``rtol``, and each
+        Nullspace's ``singular_values`` and ``threshold``).
     """
     if not isinstance(grasp, Grasp):
         raise TypeError(f"grasp: expected a Grasp, got {type(grasp).__name__}")
-    return GraspAnalysis(grasp, trials)
+    return GraspAnalysis(grasp, trials, rtol)

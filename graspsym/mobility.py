@@ -22,9 +22,10 @@ import sympy as sp
 from sympy.printing.defaults import Printable
 
 from .algebra import nullspace, rank
-from .algebra.convert import matrix_of
+from .algebra.convert import has_floats, matrix_of
 from .joints import JointKind
 from .mechanism import Mechanism
+from .numeric import DEFAULT_RTOL, numeric_rank
 
 __all__ = ["singular_set", "SingularCondition", "mobility_analysis", "MobilityAnalysis", "SecondOrder"]
 
@@ -136,18 +137,31 @@ class MobilityAnalysis(Printable):
     (:class:`SecondOrder`: ``EXTENDS``, or ``DOES_NOT_EXTEND``: instantaneous
     mobility 1, finite mobility 0), else ``NOT_DECIDED``.  ``finite`` is 0 when
     the test proves the mechanism rigid, else None; ``exceeds_count`` says
-    whether the instantaneous mobility exceeds the count.
+    whether the instantaneous mobility exceeds the count.  For measured
+    (floating-point) geometry: ``numeric`` is True, the mobility is an SVD
+    nullity with relative tolerance ``rtol`` and ``singular_values`` /
+    ``threshold`` say what decided it; the second-order test is not decided.
     """
 
-    def __init__(self, mechanism, trials=3):
+    def __init__(self, mechanism, trials=3, rtol: float = DEFAULT_RTOL):
         self.mechanism = mechanism
         self.count = mechanism.grubler()
         A = mechanism.constraint_matrix()
-        if A.free_symbols:
+        self.numeric, self.rtol, self.singular_values, self.threshold = has_floats(A), None, (), None
+        if self.numeric:
+            if A.free_symbols:
+                raise ValueError(f"mechanism: mixes floating-point numbers with the symbols "
+                                 f"{sorted(map(str, A.free_symbols))}: substitute numbers for the symbols, or make "
+                                 "the numbers exact with sympy.nsimplify")
+            r, sv, self.threshold = numeric_rank(A, rtol)
+            self.rtol, self.singular_values = rtol, tuple(float(x) for x in sv)
+            self.generic, self.conditions = A.cols - r, []
+        elif A.free_symbols:
             self.generic, self.conditions = singular_set(A, trials)
         else:
             self.generic, self.conditions = mechanism.mobility(), []
-        self.second_order = _second_order(mechanism) if not A.free_symbols else SecondOrder.NOT_DECIDED
+        exact = not (A.free_symbols or self.numeric)
+        self.second_order = _second_order(mechanism) if exact else SecondOrder.NOT_DECIDED
         self.finite = 0 if self.second_order is SecondOrder.DOES_NOT_EXTEND else None
         self.exceeds_count = self.generic > self.count.F
 
@@ -160,6 +174,9 @@ class MobilityAnalysis(Printable):
         elif self.second_order is SecondOrder.EXTENDS:
             lines.append("  the instantaneous motion extends to second order")
         lines += ["  singular where " + printer.doprint(c) for c in self.conditions]
+        if self.numeric:
+            lines.append(f"  numerical (measured data): SVD, σ counted when σ > {self.rtol:g}·σ_max; smallest σ = "
+                         + ", ".join(f"{x:.3g}" for x in self.singular_values[-3:]) + f" (cut-off {self.threshold:.3g})")
         return "\n".join(lines)
 
     def _latex(self, printer):
@@ -170,7 +187,7 @@ class MobilityAnalysis(Printable):
         return r"\begin{array}{l}" + r"\\ ".join(parts) + r"\end{array}"
 
 
-def mobility_analysis(mechanism: Mechanism, trials: int = 3) -> MobilityAnalysis:
+def mobility_analysis(mechanism: Mechanism, trials: int = 3, rtol: float = DEFAULT_RTOL) -> MobilityAnalysis:
     """Count vs. true mobility of a :class:`~graspsym.mechanism.Mechanism`.
 
     Returns
@@ -187,7 +204,7 @@ def mobility_analysis(mechanism: Mechanism, trials: int = 3) -> MobilityAnalysis
     """
     if not isinstance(mechanism, Mechanism):
         raise TypeError(f"mechanism: expected a Mechanism, got {type(mechanism).__name__}")
-    return MobilityAnalysis(mechanism, trials)
+    return MobilityAnalysis(mechanism, trials, rtol)
 
 
 def _second_order(mech) -> SecondOrder:

@@ -15,12 +15,17 @@ import random
 import numpy as np
 import sympy as sp
 
+from .algebra import Nullspace
 from .algebra.convert import matrix_of
 
-__all__ = ["numeric_rank", "compile_matrix", "compile_batch", "random_configuration", "svd_crosscheck"]
+__all__ = ["numeric_rank", "numeric_nullspace", "compile_matrix", "compile_batch", "random_configuration",
+           "svd_crosscheck", "DEFAULT_RTOL"]
+
+#: relative tolerance of numeric ranks: data accurate to about 10 digits
+DEFAULT_RTOL = 1e-9
 
 
-def numeric_rank(M, rtol: float = 1e-9, atol: float = 0.0) -> tuple:
+def numeric_rank(M, rtol: float = DEFAULT_RTOL, atol: float = 0.0) -> tuple:
     """Rank of a numeric matrix by SVD, with a stated tolerance.
 
     A singular value σ counts when σ > max(atol, rtol · σ_max).  The default
@@ -57,6 +62,37 @@ def numeric_rank(M, rtol: float = 1e-9, atol: float = 0.0) -> tuple:
     sv = np.linalg.svd(A, compute_uv=False)
     threshold = max(atol, rtol * (sv[0] if sv.size else 0.0))
     return int((sv > threshold).sum()), sv, threshold
+
+
+def _as_floats(M) -> np.ndarray:
+    if isinstance(M, np.ndarray) and M.dtype.kind in "fiu":
+        return M.astype(float)
+    return np.array(matrix_of(M).evalf(), dtype=float)
+
+
+def numeric_nullspace(M, rtol: float = DEFAULT_RTOL, atol: float = 0.0) -> Nullspace:
+    """Nullspace of a numeric matrix by SVD, as a :class:`~graspsym.algebra.Nullspace` with its evidence.
+
+    The rank counts the singular values σ > max(atol, rtol·σ_max); the basis is the
+    right singular vectors of the others (orthonormal, floats).  ``singular_values``
+    and ``threshold`` say what decided the rank; ``verified`` says how.
+
+    >>> ns = numeric_nullspace([[1.0, 1.0], [2.0, 2.0 + 1e-13]])
+    >>> ns.rank, len(ns.basis), ns.threshold > ns.singular_values[1]
+    (1, 1, True)
+    """
+    r, sv, thr = numeric_rank(M, rtol, atol)
+    A = _as_floats(M)
+    n = A.shape[1] if A.ndim == 2 else 0
+    if A.size:
+        _, _, vt = np.linalg.svd(A)
+        null = vt[r:].T
+    else:
+        null = np.eye(n)
+    basis = [sp.Matrix([sp.Float(x, 15) for x in null[:, k]]) for k in range(null.shape[1])]
+    how = (f"numerically: SVD, σ counted when σ > {thr:.3g} (rtol {rtol:g} × σ_max); singular values "
+           + ", ".join(f"{x:.3g}" for x in sv))
+    return Nullspace(basis, r, n, [], [], sp.Integer(1), [], how, [], tuple(float(x) for x in sv), float(thr))
 
 
 def compile_matrix(M, symbols=None, backend: str = "numpy") -> tuple:

@@ -136,3 +136,41 @@ def test_analyze_refuses_what_is_not_a_grasp():
     with pytest.raises(TypeError, match="grasp: expected a Grasp, got Mechanism"):
         analyze(models.four_bar())
 
+
+
+def _measured(g):
+    """The same grasp with every number a float (measured data)."""
+    import math
+    fl = lambda v: tuple(float(x) for x in v)
+    fingers = [Finger([tuple(float(x) for x in row) + (k,) for row, k in zip(f.dh, f.kinds)],
+                      base=f.base.evalf(), name=f.name, planar=f.planar) for f in g.hand.fingers]
+    contacts = [Contact(fl(c.point()), fl(c.normal()), c.model, tangent=fl(c.t[:2, :] if c.planar else c.t), on=c.on)
+                for c in g.contacts]
+    assert math.isfinite(float(g.p[0]))
+    return Grasp(Hand(fingers), contacts, p=fl(g.p[:2, :] if g.planar else g.p))
+
+
+@pytest.mark.parametrize("make", [lambda: models.palm_two_fingers(4, "PwoF"), lambda: models.palm_two_fingers(5, "HF"),
+                                  lambda: models.three_finger_sphere("SF"), lambda: models.fingers_on_sphere(2, "HF"),
+                                  lambda: models.basketball_palming(("HF", "PwoF"))])
+def test_measured_grasps_get_the_same_analysis_numerically(make):
+    g = make()
+    exact, measured = analyze(g), analyze(_measured(g))
+    assert measured.numeric and not exact.numeric
+    assert measured.dim == exact.dim and measured.classes == exact.classes and measured.hyperstatic == exact.hyperstatic
+    kinds = [k for k, _, _ in measured.motions()]
+    assert kinds.count(MotionKind.HAND_ONLY) == exact.dim["N(J)"] and kinds.count(MotionKind.OBJECT_ONLY) == exact.dim["N(G^T)"]
+    assert len(measured.N_G.singular_values) == min(g.G.shape) and "numerically: SVD" in measured.N_G.verified
+    assert "σ counted when σ > 1e-09·σ_max" in str(measured)
+    import numpy as np
+    A = np.array(measured.grasp.A.evalf(), dtype=float)
+    for v in measured.N_A.basis:
+        assert np.linalg.norm(A @ np.array(v.evalf(), dtype=float)) < 1e-9
+
+
+def test_mixed_floats_and_symbols_say_how_to_proceed():
+    q = sp.Symbol("q", real=True)
+    f = Finger.planar([1.5], [q])
+    g = Grasp(Hand([f]), [Contact(f.tip()[:2, :], (1.0, 0.0), "HF", on=(0, 1))])
+    with pytest.raises(ValueError, match=r"grasp: mixes floating-point numbers with the symbols \['q'\].*grasp.at"):
+        analyze(g)

@@ -53,3 +53,14 @@ def test_mobility_analysis_display_and_bad_input():
     assert "instantaneous mobility (rank-based): 1" in text and "finite mobility 0" in text
     with pytest.raises(TypeError, match="mechanism: expected a Mechanism"):
         mobility_analysis(models.fingers_on_sphere(2))
+
+
+def test_measured_mechanisms_get_a_numerical_mobility_analysis():
+    m = models.three_bar((sp.Float("1.00000000003"), sp.Float("0.00000000002")))
+    ma = mobility_analysis(m)
+    assert ma.numeric and ma.generic == 1 and ma.second_order is SecondOrder.NOT_DECIDED
+    assert ma.singular_values[-1] < ma.threshold < ma.singular_values[-2]
+    assert "numerical (measured data)" in str(ma)
+    assert mobility_analysis(models.three_bar((sp.Float("1.0"), sp.Float("0.5")))).generic == 0
+    with pytest.raises(ValueError, match="mechanism: mixes floating-point numbers with the symbols"):
+        mobility_analysis(models.three_bar((sp.Float("1.5"), sp.Symbol("y"))))

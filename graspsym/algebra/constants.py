@@ -3,15 +3,16 @@
 Three kinds of constants, adjoined in this order:
 
 * **cyclotomic**: sines and cosines of rational multiples of π, written over
-  one generator ``u = 2cos(2π/M)`` modulo its minimal polynomial Ψ_M (degree
-  φ(M)/2); ``cos(2πk/M)`` is a Chebyshev polynomial in u and
+  one generator ``w = cos(2π/M)`` modulo its minimal polynomial (Ψ_M(2x)/2^D,
+  Ψ_M that of 2cos(2π/M), degree D = φ(M)/2); ``cos(2πk/M)`` is a Chebyshev
+  polynomial in w and
   ``sin(2πk/M) = cos(2π(M/4 − k)/M)`` (M is a multiple of 4).  Nested radicals
   such as ``sin(2π/5) = sqrt(5/8 + sqrt(5)/8)`` are recognised as ``cos(rπ)``
   (same minimal polynomial, same isolated real root) and join this field.
 * **square roots of primes** ``sqrt(p)``: those inside Q(ζ_M) (p | M, or p = 2
-  with 8 | M) are written as Gauss sums in u; the others are generators
+  with 8 | M) are written as Gauss sums in w; the others are generators
   ``r_p`` with ``r_p² = p``.  A square root of a product of such primes is
-  never in Q(ζ_M) (4 | M), so Q(u)(√p₁, …, √p_m) has degree φ(M)/2 · 2^m and
+  never in Q(ζ_M) (4 | M), so Q(w)(√p₁, …, √p_m) has degree φ(M)/2 · 2^m and
   the relations generate every relation among the generators.
 * **other algebraic numbers** (nested radicals that are not cyclotomic, cube
   roots, ``CRootOf``): a generator modulo the number's minimal polynomial f,
@@ -69,7 +70,8 @@ def real_cyclotomic(M: int) -> list:
 
 @dataclass
 class Cyclotomic:
-    """The field Q(2cos(2π/M)): its minimal polynomial and cos(2πk/M) in it."""
+    """The field Q(cos(2π/M)): the monic minimal polynomial ``psi`` of w = cos(2π/M) (rational
+    coefficients, low to high) and ``cos[k]`` = cos(2πk/M) as coefficients in w."""
 
     M: int
     psi: list
@@ -81,9 +83,10 @@ class Cyclotomic:
 
 
 def cos_table(M: int) -> Cyclotomic:
-    """``Cyclotomic(M, Ψ_M, cos)`` with ``cos[k]`` = cos(2πk/M) as coefficients (length D) in u."""
-    psi = real_cyclotomic(M) if M >= 3 else [-2, 1]
-    D = len(psi) - 1
+    """``Cyclotomic(M, ψ, cos)`` with ``cos[k]`` = cos(2πk/M) as coefficients (length D) in w = cos(2π/M)."""
+    Psi = real_cyclotomic(M) if M >= 3 else [-2, 1]
+    D = len(Psi) - 1
+    psi = [sp.Rational(c, 2 ** (D - j)) for j, c in enumerate(Psi)]       # Ψ(2x)/2^D, monic
     if D > MAX_CYCLOTOMIC_DEGREE:
         raise ConstantError(f"the angles are multiples of 2π/{M}, whose cosine has degree {D} over QQ "
                             f"(more than {MAX_CYCLOTOMIC_DEGREE}); use fewer distinct fractions of π or symbols")
@@ -99,16 +102,16 @@ def cos_table(M: int) -> Cyclotomic:
         return p[:D]
 
     one = [sp.Integer(1)] + [sp.Integer(0)] * (D - 1)
-    half_u = reduce([sp.Integer(0), sp.Rational(1, 2)])
-    cos = [one, half_u]
-    for k in range(2, M):                                     # c_{k+1} = u c_k − c_{k−1}
-        shifted = [sp.Integer(0)] + cos[-1]
+    w = reduce([sp.Integer(0), sp.Integer(1)])
+    cos = [one, w]
+    for k in range(2, M):                                     # c_{k+1} = 2w c_k − c_{k−1}
+        shifted = [sp.Integer(0)] + [2 * c for c in cos[-1]]
         cos.append([a - b for a, b in zip(reduce(shifted), cos[-2])])
     return Cyclotomic(M, psi, cos[:M])
 
 
 def gauss_sum(p: int, cyc: Cyclotomic) -> list:
-    """sqrt(p) as coefficients in u, for an odd prime p | M or p = 2 with 8 | M (M a multiple of 4)."""
+    """sqrt(p) as coefficients in w, for an odd prime p | M or p = 2 with 8 | M (M a multiple of 4)."""
     M = cyc.M
     if p == 2:
         return [2 * c for c in cyc.cos[M // 8]]
@@ -202,10 +205,10 @@ def _root_of_unity(M: int, P: int) -> int:
 
 
 def modular_primes(M: int, radicals: tuple, others: tuple, count: int = 6) -> list:
-    """``count`` primes P with the images in GF(P) of u, the square roots and the other constants.
+    """``count`` primes P with the images in GF(P) of w, the square roots and the other constants.
 
-    Returns a list of ``(P, u_value, {p: sqrt(p) mod P}, [root of f_j mod P])``.  P ≡ 1 mod
-    lcm(M, 8, 4p…), so every p is a square mod P and 2cos(2π/M) exists there; the other
+    Returns a list of ``(P, w_value, {p: sqrt(p) mod P}, [root of f_j mod P])``.  P ≡ 1 mod
+    lcm(M, 8, 4p…), so every p is a square mod P and cos(2π/M) exists there; the other
     constants' polynomials are tried prime by prime (each has a root for a positive density of
     primes).  Raises ConstantError when 400 candidates give none.
     """
@@ -232,10 +235,10 @@ def modular_primes(M: int, radicals: tuple, others: tuple, count: int = 6) -> li
                 raise ConstantError("no prime found at which every algebraic constant has a root; "
                                     f"the constants' minimal polynomials are {others}")
             continue
-        u = None
+        value = None
         if M:
-            w = _root_of_unity(M, P)
-            u = (w + pow(w, -1, P)) % P
-        found.append((P, u, {p: int(sqrt_mod(p, P)) for p in radicals}, roots))
+            z = _root_of_unity(M, P)
+            value = (z + pow(z, -1, P)) * pow(2, -1, P) % P          # cos = (z + 1/z)/2
+        found.append((P, value, {p: int(sqrt_mod(p, P)) for p in radicals}, roots))
     _PRIME_CACHE[key] = found
     return found

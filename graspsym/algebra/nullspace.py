@@ -51,6 +51,9 @@ class Nullspace:
         How ``M * basis == 0`` was checked.
     minor_factors : list of (expression, multiplicity)
         The irreducible factors of ``pivot_minor`` (constants dropped).
+    singular_values, threshold
+        For a numeric (SVD) nullspace only: the singular values, largest first,
+        and the cut-off that decided the rank (σ counts when σ > threshold).
     """
 
     basis: list
@@ -62,6 +65,8 @@ class Nullspace:
     row_denominators: list = field(default_factory=list)
     verified: str = ""
     minor_factors: list = field(default_factory=list)
+    singular_values: tuple = ()
+    threshold: float | None = None
 
     @property
     def nullity(self) -> int:

@@ -30,18 +30,43 @@ def det(M, R, limit: int | None = None):
 
 
 def _cramer(A_rows, B_rows, R, limit=None):
-    """A X = den B: den = det A, X[:, k]_i = det(A with column i := B[:, k])."""
-    den = det(A_rows, R, limit)
+    """A X = den B by Cramer's rule in adjugate form: den = det A, X = adj(A) B.
+
+    ``det(A with column i := b) = Σ_j b_j C_ji`` with the cofactors C of A, so the r²
+    cofactors are computed once for every right-hand side (Laplace's expansion of each
+    replaced determinant would recompute them per column).
+    """
     r = len(A_rows)
+    cof = [[R.zero] * r for _ in range(r)]              # cof[j][i] = (−1)^(i+j) det(A without row j, column i)
+    for j in range(r):
+        rows = [row for a, row in enumerate(A_rows) if a != j]
+        for i in range(r):
+            c = det([list(row[:i]) + list(row[i + 1:]) for row in rows], R, limit) if r > 1 else R.one
+            cof[j][i] = c if (i + j) % 2 == 0 else -c
+    den = R.zero
+    for j in range(r):
+        if A_rows[j][0]:
+            den += A_rows[j][0] * cof[j][0]
+    _check(den, limit)
     X = [[R.zero] * len(B_rows[0]) for _ in range(r)]
     for k in range(len(B_rows[0])):
         b = [row[k] for row in B_rows]
         if all(x == R.zero for x in b):
             continue
         for i in range(r):
-            Mi = [list(row[:i]) + [b[a]] + list(row[i + 1:]) for a, row in enumerate(A_rows)]
-            X[i][k] = det(Mi, R, limit)
+            acc = R.zero
+            for j in range(r):
+                if b[j] and cof[j][i]:
+                    acc += b[j] * cof[j][i]
+            X[i][k] = _check(acc, limit)
     return X, den
+
+
+def _check(p, limit):
+    """``p``, or TooBig when it has more than ``limit`` terms."""
+    if limit is not None and len(p) > limit:
+        raise minors.TooBig
+    return p
 
 
 def solve(A_rows, B_rows, R, limit: int | None = None) -> tuple:

@@ -3,10 +3,10 @@
 The ring of a :class:`TrigContext` has a variable ``s`` for ``sin θ`` and ``c``
 for ``cos θ`` of every basis angle θ (:mod:`.angles`), the remaining symbols
 (lengths, positions) as they are, and generators for the algebraic constants
-(:mod:`.constants`): ``r_p`` for the square roots of primes, ``u =
-2cos(2π/M)`` for the cyclotomic numbers and one ``b`` per other algebraic
+(:mod:`.constants`): ``r_p`` for the square roots of primes, ``w =
+cos(2π/M)`` for the cyclotomic numbers and one ``b`` per other algebraic
 number, over QQ.  It works modulo the relations ``s² + c² − 1``,
-``r_p² − p``, ``Ψ_M(u)`` and ``f(b)``: their leading terms are pairwise
+``r_p² − p``, ``ψ(w)`` and ``f(b)``: their leading terms are pairwise
 coprime, so they form a Gröbner basis and :meth:`TrigContext.reduce` gives a
 unique normal form.  The constants were chosen so that the relations
 generate every relation among them, and the angles so that their sines and
@@ -51,7 +51,7 @@ class TrigContext:
     ``angles`` lists the basis angles, ``pairs`` the matching ``(s, c)``
     symbols, ``others`` the symbols that enter polynomially (π too, when it
     does), ``radicals`` the ``(sqrt(p), r, p)`` triples of square roots kept as
-    generators, ``cyclotomic`` the field of ``u = 2cos(2π/M)`` (or None) with its
+    generators, ``cyclotomic`` the field of ``w = cos(2π/M)`` (or None) with its
     generator ``u``, ``algebraics`` the ``(number, b, minimal polynomial)`` triples
     of the other constants.  ``gens`` orders the generators: every ``s``, every
     ``c``, the other symbols, the radicals, u, the other constants.
@@ -82,7 +82,8 @@ class TrigContext:
     @cached_property
     def _atoms(self) -> list:
         """The expression each generator stands for, in the order of ``gens``."""
-        cyc = [2 * sp.cos(2 * sp.pi / self.cyclotomic.M)] if self.u is not None else []
+        # kept as the cosine (SymPy would rewrite cos(π/10) as a nested radical, slow to multiply and to read)
+        cyc = [sp.cos(2 * sp.pi / self.cyclotomic.M, evaluate=False)] if self.u is not None else []
         return ([sp.sin(a) for a in self.angles] + [sp.cos(a) for a in self.angles] + list(self.others)
                 + [a for a, _, _ in self.radicals] + cyc + [a for a, _, _ in self.algebraics])
 
@@ -95,7 +96,7 @@ class TrigContext:
             rules[n + k] = (2, lambda e, p=int(p): {e % 2: sp.QQ(p) ** (e // 2)})
         n += len(self.radicals)
         if self.u is not None:
-            rules[n] = (self.cyclotomic.D, _PowerTable([sp.QQ(int(c)) for c in self.cyclotomic.psi]))
+            rules[n] = (self.cyclotomic.D, _PowerTable([sp.QQ(int(c.p), int(c.q)) for c in self.cyclotomic.psi]))
             n += 1
         for k, (_, _, f) in enumerate(self.algebraics):
             rules[n + k] = (len(f) - 1, _PowerTable([sp.QQ(int(c.p), int(c.q)) for c in f]))
@@ -108,13 +109,22 @@ class TrigContext:
         """
         if not self.gens:
             return p.ring.to_sympy(p) if hasattr(p, "ring") else sp.sympify(p)
-        atoms = self._atoms
+        atoms, powers = self._atoms, self._powers
         to_rational = p.ring.domain.to_sympy
         terms = []
         for monom, coeff in p.iterterms():
-            factors = [atoms[i] if e == 1 else sp.Pow(atoms[i], e) for i, e in enumerate(monom) if e]
+            factors = []
+            for i, e in enumerate(monom):
+                if e:
+                    if (i, e) not in powers:
+                        powers[(i, e)] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
+                    factors.append(powers[(i, e)])
             terms.append(sp.Mul(to_rational(coeff), *factors))
         return sp.Add(*terms)
+
+    @cached_property
+    def _powers(self) -> dict:
+        return {}
 
     def reduce(self, p, fold_cos: bool = False):
         """Normal form of ring element ``p``: ``s² → 1 − c²``, constants below their degrees.

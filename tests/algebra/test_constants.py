@@ -16,7 +16,7 @@ def test_real_cyclotomic_polynomial_vanishes_at_2cos(M):
 @pytest.mark.parametrize("M", [12, 20, 28])
 def test_cos_table_is_the_cosine(M):
     cyc = cos_table(M)
-    u = 2 * sp.cos(2 * sp.pi / M)
+    u = sp.cos(2 * sp.pi / M)                       # the generator w
     for k in (1, 3, M // 2 + 1, M - 1):
         value = sum(c * u**j for j, c in enumerate(cyc.cos[k]))
         assert abs(sp.N(value - sp.cos(2 * sp.pi * k / M), 40)) < 1e-35
@@ -25,7 +25,7 @@ def test_cos_table_is_the_cosine(M):
 @pytest.mark.parametrize("p, M", [(2, 8), (2, 24), (3, 12), (5, 20), (7, 28), (3, 60), (5, 60), (13, 52)])
 def test_gauss_sums_are_square_roots(p, M):
     cyc = cos_table(M)
-    u = 2 * sp.cos(2 * sp.pi / M)
+    u = sp.cos(2 * sp.pi / M)                       # the generator w
     value = sum(c * u**j for j, c in enumerate(gauss_sum(p, cyc)))
     assert abs(sp.N(value - sp.sqrt(p), 40)) < 1e-35
 
@@ -49,4 +49,4 @@ def test_primes_carry_every_constant():
     for P, u, roots, others in modular_primes(20, (2, 3), ([-2, 0, 0, 1],), 3):
         assert (P - 1) % 120 == 0                          # lcm(M = 20, 8, 4·3)
         assert all((v * v - p) % P == 0 for p, v in roots.items()) and (others[0] ** 3 - 2) % P == 0
-        assert sum(c * pow(u, j, P) for j, c in enumerate(real_cyclotomic(20))) % P == 0
+        assert sum(c * pow(2 * u, j, P) for j, c in enumerate(real_cyclotomic(20))) % P == 0      # Ψ(2w) = 0

@@ -44,7 +44,8 @@ def test_constants_map_to_their_images_mod_P():
         P, base = point.P, 2 * len(ctx.pairs) + len(ctx.others)
         r2, r3, u, b = (point.powers[base + k][1] for k in range(4))
         assert (r2 * r2 - 2) % P == 0 and (r3 * r3 - 3) % P == 0 and (b ** 3 - 2) % P == 0
-        assert sum(c * pow(u, j, P) for j, c in enumerate(ctx.cyclotomic.psi)) % P == 0
+        psi = [c.p * pow(c.q, -1, P) for c in ctx.cyclotomic.psi]
+        assert sum(c * pow(u, j, P) for j, c in enumerate(psi)) % P == 0
 
 
 def test_entry_outside_the_ring_is_named():

@@ -4,7 +4,7 @@ Entries mix related angles (q and q/2, q ± r and q, 2q), rational multiples of 
 sin(q + π/3), the nested radical sin 2π/5), algebraic angles (sin 1/3 and cos 2/3), several
 square roots, and rows built as combinations of other rows, so that ranks drop for reasons a
 heuristic zero test misses.  The reference is the numeric rank of the matrix evaluated at a
-random point with 50 digits (mpmath), σ counted when σ > 1e-30 σ_max.  Any disagreement fails.
+random point with 50 digits (mpmath), σ counted when σ > 1e-30·max(1, σ_max).  Any disagreement fails.
 Run more examples with ``pytest --fuzz N`` (N examples per fuzzer).
 """
 import os
@@ -51,8 +51,9 @@ def _reference(M, seed: int, digits: int = 50):
     point = {q: sp.Rational(rng.randint(-3000, 3000), 997), r: sp.Rational(rng.randint(-3000, 3000), 991)}
     with mpmath.workdps(digits):
         sv = mpmath.svd_r(_at(M, point, digits), compute_uv=False)
-        top = max(abs(x) for x in sv) if len(sv) else 0
-        return sum(1 for x in sv if abs(x) > mpmath.mpf(10) ** -30 * top) if top else 0, point
+        # relative to the data's scale, at least 1: an exact zero evaluates to ~1e-50, not to 0
+        scale = max([abs(x) for x in sv] + [mpmath.mpf(1)])
+        return sum(1 for x in sv if abs(x) > mpmath.mpf(10) ** -30 * scale), point
 
 
 def _residual(M, basis, point, digits: int = 50):
@@ -82,7 +83,7 @@ def tricky_matrices(draw):
         M.append([_rewritten(a * x + b * y) if draw(st.booleans()) else a * x + b * y for x, y in zip(M[i], M[j])])
     M = sp.Matrix(M)
     special = draw(st.sampled_from(SPECIAL))
-    numeric_angles = M.has(sp.sin(sp.Rational(1, 3)), sp.cos(sp.Rational(2, 3)))
+    numeric_angles = any(not f.args[0].free_symbols and not f.args[0].has(pi) for f in M.atoms(sp.sin, sp.cos))
     # q = π/2 makes π polynomial beside sin(1/3): undecidable, refused (tested in test_convert)
     return M.subs(q, special) if special is not None and not numeric_angles else M
 
