@@ -37,7 +37,9 @@ angles, lengths); the generic rank holds away from the singular set that
 [0]])]
 """
 from .convert import is_zero, reduce_trig
+from .fourier import readable, readable_matrix, sum_of_angles
 from .nullspace import Nullspace, nullspace
 from .rank import rank
 
-__all__ = ["is_zero", "reduce_trig", "rank", "nullspace", "Nullspace"]
+__all__ = ["is_zero", "reduce_trig", "rank", "nullspace", "Nullspace", "readable", "readable_matrix",
+           "sum_of_angles"]

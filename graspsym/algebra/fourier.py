@@ -1,0 +1,181 @@
+"""Readable closed forms: trigonometric polynomials in sums of angles, factored where that is shorter.
+
+A reduced ring element is a polynomial in the sines and cosines of the basis
+angles θ_k.  Writing ``cos θ = (z + 1/z)/2`` and ``sin θ = (z − 1/z)/2i`` with
+``z_k = e^{iθ_k}``, every product of them is a sum of exponentials
+``e^{i n·θ}``; a real function pairs ``n`` with ``−n``, so it is uniquely
+
+    Σ_n  A_n cos(n·θ) + B_n sin(n·θ),   n with more + than − entries (a tie: first one +),
+
+with A_n, B_n polynomials in the other variables (lengths, constants).  That is
+how a textbook writes a planar chain: ``l1 cos q1 + l2 cos(q1 + q2)``.  For a
+spatial chain the product form can be shorter (``cos θ1 (cos θ2 + cos(θ2 + θ3))``),
+so :func:`readable` takes the shortest of the plain polynomial, the sum of
+angles, and the factored form with each factor written in sums of angles.
+All are equal as functions (tested).
+
+>>> import sympy as sp
+>>> q1, q2, l1, l2 = sp.symbols("q1 q2 l1 l2")
+>>> readable(l1*sp.cos(q1) - l2*sp.sin(q1)*sp.sin(q2) + l2*sp.cos(q1)*sp.cos(q2))
+l1*cos(q1) + l2*cos(q1 + q2)
+"""
+from __future__ import annotations
+
+import sympy as sp
+
+from .convert import NotConvertible, from_exprs
+from .factor import trig_factors
+from .trig import TrigContext
+
+__all__ = ["readable", "sum_of_angles", "readable_matrix", "MAX_OPS"]
+
+#: expressions larger than this are shown as they are (rewriting them would cost more than it shows)
+MAX_OPS = 300
+
+_HALF = sp.QQ(1, 2)
+# one harmonic of a single angle: {n: (re, im)} for cos θ and sin θ (e^{inθ} coefficients)
+_COS = {1: (_HALF, sp.QQ(0)), -1: (_HALF, sp.QQ(0))}
+_SIN = {1: (sp.QQ(0), -_HALF), -1: (sp.QQ(0), _HALF)}
+
+
+def _cmul(a, b):
+    return (a[0] * b[0] - a[1] * b[1], a[0] * b[1] + a[1] * b[0])
+
+
+def _convolve(f, g) -> dict:
+    out = {}
+    for n, a in f.items():
+        for m, b in g.items():
+            re, im = _cmul(a, b)
+            k = n + m
+            o = out.get(k, (0, 0))
+            out[k] = (o[0] + re, o[1] + im)
+    return {k: v for k, v in out.items() if v[0] or v[1]}
+
+
+class _Harmonics:
+    """s^a c^b of one angle as exponentials, cached."""
+
+    def __init__(self):
+        self.cache = {(0, 0): {0: (sp.QQ(1), sp.QQ(0))}}
+
+    def __call__(self, a: int, b: int) -> dict:
+        if (a, b) not in self.cache:
+            prev = self(a - 1, b) if a else self(a, b - 1)
+            self.cache[(a, b)] = _convolve(prev, _SIN if a else _COS)
+        return self.cache[(a, b)]
+
+
+def _fourier(p, ctx: TrigContext) -> dict:
+    """``{(n, rest monomial): (re, im)}``: p as Σ c·e^{i n·θ}·(monomial in the other generators)."""
+    k = len(ctx.pairs)
+    harm = _Harmonics()
+    out = {}
+    for monom, coeff in p.iterterms():
+        spectrum = {(): (coeff, sp.QQ(0))}
+        for j in range(k):
+            h = harm(monom[j], monom[k + j])
+            spectrum = {n + (m,): _cmul(c, d) for n, c in spectrum.items() for m, d in h.items()}
+        rest = monom[2 * k:]
+        for n, c in spectrum.items():
+            key = (n, rest)
+            o = out.get(key, (0, 0))
+            out[key] = (o[0] + c[0], o[1] + c[1])
+    return {key: v for key, v in out.items() if v[0] or v[1]}
+
+
+def _positive(n) -> bool:
+    """Which of the angles n·θ and −n·θ is written: more + than − coefficients, else the first one +."""
+    plus, minus = sum(x > 0 for x in n), sum(x < 0 for x in n)
+    return plus > minus if plus != minus else next((x > 0 for x in n if x), True)
+
+
+def _to_sum_of_angles(p, ctx: TrigContext) -> sp.Expr:
+    """The unique Σ A_n cos(n·θ) + B_n sin(n·θ) form of a reduced ring element."""
+    k = len(ctx.pairs)
+    if not k:
+        return ctx.to_expr(p)
+    rest_atoms = ctx._atoms[2 * k:]
+    groups = {}
+    for (n, rest), (re, im) in _fourier(p, ctx).items():
+        if not _positive(n):
+            continue
+        factor = sp.Mul(*[a**e for a, e in zip(rest_atoms, rest) if e])
+        cos_c, sin_c = groups.get(n, (0, 0))
+        scale = 1 if not any(n) else 2
+        groups[n] = (cos_c + sp.QQ.to_sympy(scale * re) * factor, sin_c - sp.QQ.to_sympy(scale * im) * factor)
+    terms = []
+    for n in sorted(groups, key=lambda n: (sum(map(abs, n)), [-x for x in n])):
+        cos_c, sin_c = groups[n]
+        if not any(n):
+            terms.append(cos_c)
+            continue
+        angle = sp.Add(*[c * a for c, a in zip(n, ctx.angles)])
+        terms.append(_coefficient(cos_c) * sp.cos(angle) + _coefficient(sin_c) * sp.sin(angle))
+    return sp.Add(*terms)
+
+
+def _coefficient(c):
+    """A coefficient polynomial, factored when that is shorter."""
+    if not c.free_symbols or c.is_Mul or c.is_Symbol:
+        return c
+    f = sp.factor_terms(c)
+    return f if sp.count_ops(f) < sp.count_ops(c) else c
+
+
+def sum_of_angles(expr) -> sp.Expr:
+    """``expr`` (a trigonometric polynomial) written uniquely as Σ A_n cos(n·θ) + B_n sin(n·θ)."""
+    expr = sp.sympify(expr, strict=True)
+    if not expr.has(sp.sin, sp.cos):
+        return expr
+    ctx, [(num, den)] = from_exprs([expr])
+    if den != ctx.ring().one:
+        return expr
+    return _to_sum_of_angles(num, ctx)
+
+
+def _forms(p, ctx: TrigContext) -> list:
+    """Equal forms of a ring element: plain polynomial, sum of angles, factored (each factor as the shorter)."""
+    plain, angles = ctx.to_expr(p), _to_sum_of_angles(p, ctx)
+    coeff, factors = trig_factors(p, ctx)
+    if len(factors) > 1 or (factors and factors[0][1] > 1) or (factors and coeff != 1):
+        shown, sign = [], 1
+        for f, e in factors:
+            a, b = ctx.to_expr(f), _to_sum_of_angles(f, ctx)
+            g = a if sp.count_ops(a) <= sp.count_ops(b) else b
+            if g.could_extract_minus_sign():                 # −(−cos q2 − cos(q2 + q3)) reads as (cos q2 + …)
+                g, sign = -g, sign * (-1) ** e
+            shown.append(g ** e)
+        return [plain, angles, sp.Mul(sign * ctx.ring().domain.to_sympy(coeff), *shown)]
+    return [plain, angles]
+
+
+def readable(expr) -> sp.Expr:
+    """The shortest of ``expr``'s exact forms: as given, as a polynomial, in sums of angles, factored.
+
+    Expressions without sin/cos are expanded when that is shorter; expressions
+    outside the exact ring, or larger than ``MAX_OPS`` operations (a long basis
+    entry is named, not expanded) come back unchanged.
+    """
+    expr = sp.sympify(expr, strict=True)
+    if expr.is_Atom or sp.count_ops(expr) > MAX_OPS:
+        return expr
+    if not expr.has(sp.sin, sp.cos):           # lengths and constants: expanded when that is shorter
+        expanded = sp.expand(expr)              # (1/4 + √3(2 − √3/2)/2 is √3 − 1/2)
+        return expanded if sp.count_ops(expanded) < sp.count_ops(expr) else expr
+    try:
+        ctx, [(num, den)] = from_exprs([expr])
+    except (NotConvertible, ValueError):
+        return expr
+    if den != ctx.ring().one or not num:
+        return expr if den != ctx.ring().one else sp.Integer(0)
+    best = expr
+    for form in _forms(num, ctx):
+        if sp.count_ops(form) < sp.count_ops(best):
+            best = form
+    return best
+
+
+def readable_matrix(M) -> sp.Matrix:
+    """:func:`readable` entry by entry (entries without sin/cos untouched)."""
+    return sp.Matrix(M.rows, M.cols, [readable(e) for e in M]) if M.has(sp.sin, sp.cos) else sp.Matrix(M)
