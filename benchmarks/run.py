@@ -42,7 +42,7 @@ def build(name):
             links = [n_joints, n_joints - 1][:contacts_per_finger]
             for j, link in enumerate(links):
                 c = f.link_point(link, (0, 0))[:2, :]
-                contacts.append(Contact(c, (sp.cos(phi[j]), sp.sin(phi[j])), "HF", on=(k, link)))
+                contacts.append(Contact(c, (sp.cos(phi[j]), sp.sin(phi[j])), "HF", finger=k + 1, link=link))
         return Grasp(Hand(fingers), contacts, p=sp.symbols("p_x p_y", real=True))
 
     # base directions with rational cosines and sines for five fingers (3-4-5 triangles), beside the
@@ -59,7 +59,7 @@ def build(name):
     def eight_rational():         # three symbolic 3R fingers with rational tip normals, and the five palm contacts
         g = models.fingers_on_sphere(3, "HF", symbolic=True)
         tips = [(R(-3, 5), 0, R(4, 5)), (0, R(-3, 5), R(4, 5)), (R(3, 5), R(4, 5), 0)]
-        return Grasp(g.hand, [Contact(c.c, n, "HF", on=c.on) for c, n in zip(g.contacts, tips)]
+        return Grasp(g.hand, [Contact(c.c, n, "HF", finger=c.finger, link=c.link) for c, n in zip(g.contacts, tips)]
                      + [Contact(c, n, "HF") for c, n in zip(palm_points, normals)], p=(0, 0, 1))
 
     cases = {

@@ -12,16 +12,21 @@ The package, bottom up (one concept per module; conventions in ``CONVENTIONS.md`
 * :mod:`graspsym.grasp`     — G̃, J̃, H, G, J and [J −G^T]
 * :mod:`graspsym.analysis`  — a grasp's motions, internal forces and classes
 * :mod:`graspsym.mobility`  — a mechanism's count vs. true mobility, singular sets
-* :mod:`graspsym.numeric`, :mod:`graspsym.plotting`, :mod:`graspsym.models`,
-  :mod:`graspsym.exercises` — numbers, figures, the lecture's systems, exercise checks
+* :mod:`graspsym.typeset`, :mod:`graspsym.display` — how wide a formula prints; matrices shown readable
+  (sums of angles) and fitted to the page, tables
+* :mod:`graspsym.numeric`, :mod:`graspsym.plotting`, :mod:`graspsym.models` — numbers, figures, the
+  lecture's systems
+* :mod:`graspsym.exercise_book`, :mod:`graspsym.exercises` — the exercises with their answers, the checker
+* :mod:`graspsym.notebook`, :mod:`graspsym.interactive` — a lecture notebook's setup, sliders in class
 * :mod:`graspsym.lectures`  — notebooks to PDF handouts (``graspsym lectures``)
 """
 import importlib
 
-from . import algebra, models, numeric, spatial
-from .algebra import Nullspace, is_zero, nullspace, rank, reduce_trig
+from . import algebra, display, models, numeric, spatial
+from .algebra import Nullspace, is_zero, nullspace, rank, readable, reduce_trig
 from .analysis import GraspAnalysis, MotionKind, analyze
 from .contacts import HF, SF, Contact, ContactModel, PwoF
+from .display import show, table
 from .dof import GrublerCount, grubler
 from .grasp import Grasp
 from .hands import Finger, Hand, dh_transform
@@ -33,9 +38,9 @@ from .numeric import numeric_rank
 __all__ = [
     "Contact", "ContactModel", "PwoF", "HF", "SF", "grubler", "GrublerCount", "JointKind",
     "Mechanism", "Finger", "Hand", "dh_transform", "Grasp",
-    "rank", "nullspace", "Nullspace", "is_zero", "reduce_trig", "numeric_rank",
+    "rank", "nullspace", "Nullspace", "is_zero", "reduce_trig", "readable", "numeric_rank", "show", "table",
     "analyze", "GraspAnalysis", "MotionKind", "mobility_analysis", "MobilityAnalysis", "singular_set", "SecondOrder",
-    "algebra", "spatial", "models", "numeric",
+    "algebra", "display", "spatial", "models", "numeric",
 ]
 __version__ = "0.1.0"
 

@@ -24,6 +24,7 @@ from hard-finger rows), and A is eliminated finger by finger
 from __future__ import annotations
 
 import enum
+import re
 
 import sympy as sp
 from sympy.printing.defaults import Printable
@@ -33,6 +34,7 @@ import numpy as np
 from .algebra import Nullspace, nullspace, rank
 from .algebra.convert import has_floats
 from .contacts import ContactModel
+from .display import show, wrap
 from .grasp import Grasp
 from .numeric import DEFAULT_RTOL, numeric_nullspace, numeric_rank
 
@@ -169,9 +171,6 @@ class GraspAnalysis(Printable):
             return stacked.cols - numeric_rank(stacked, self.rtol)[0]
         return stacked.cols - rank(stacked, trials)
 
-    #: bases longer than this (characters of LaTeX) are summarised in the display, not printed
-    DISPLAY_CHARS = 4000
-
     #: (class, subspace dimension key, what a non-zero subspace means), in CONVENTIONS.md's order
     _CLASSES = (
         ("redundant", "N(J)", "joint motions that move no constrained contact component (the hand moves, the object stays)"),
@@ -234,22 +233,60 @@ class GraspAnalysis(Printable):
     def _sympystr(self, printer) -> str:
         return self.summary()
 
+    #: bases whose shown form (entries and shared sub-expressions) passes this many operations are summarised
+    DISPLAY_OPS = 400
+
+    def _basis_lines(self, printer) -> list:
+        """Each non-zero subspace: its meaning and its basis as matrix columns (fitted, long ones summarised)."""
+        out = []
+        for meaning, ns, sym, attr in (("internal forces", self.N_G, "N(G)", "N_G"),
+                                       ("object motions, hand locked", self.N_GT, "N(G^T)", "N_GT"),
+                                       ("hand motions, object still", self.N_J, "N(J)", "N_J")):
+            if not ns.basis:
+                continue
+            out.append(r"&\text{%s: a basis of } %s" % (meaning, sym))
+            tree_ops = sum(sp.count_ops(v) for v in ns.basis)
+            shown = show(ns.matrix(), sym, cse=True, common_factor=True) if tree_ops <= 20 * self.DISPLAY_OPS else None
+            if shown is None or shown.ops > self.DISPLAY_OPS:
+                size = (f"with shared sub-expressions, take {shown.ops}" if shown is not None
+                        else f"as trees of shared minors, take {tree_ops}")
+                out.append(r"&\quad\text{%d vectors whose entries, %s operations: see }\texttt{.%s.basis}"
+                           % (len(ns.basis), size, attr.replace("_", r"\_")))
+            else:
+                out += shown._latex_lines(printer)
+        return out
+
+    def _latex_lines(self, printer) -> list:
+        lines = [r"&\operatorname{rank} G = %d,\ \operatorname{rank} J = %d,\ \operatorname{rank}\,[J\ \ {-G^T}] = %d"
+                 % (self.rank_G, self.rank_J, self.rank_A),
+                 r"&\dim N([J\ \ {-G^T}]) = %d = \underbrace{%d}_{\text{hand only}} + \underbrace{%d}_{\text{object only}}"
+                 r" + \underbrace{%d}_{\text{coupled}}" % (self.dim["N(A)"], self.dim["N(J)"], self.dim["N(G^T)"], self.coupled),
+                 r"&\text{internal forces } \dim N(G) = %d;\ \text{structural loads } \dim N(J^T) = %d"
+                 % (self.dim["N(G)"], self.dim["N(J^T)"])]
+        lines += self._basis_lines(printer)
+        lines.append(r"&\text{classes: %s}" % (", ".join(self.classes) or "none"))
+        for c, r in self.reasons.items():
+            lines += [r"&\quad\text{%s}" % _text(part) for part in wrap(f"{c}: {r}", 70)]
+        for line in self._evidence():
+            lines += [r"&\text{%s}" % _text(part) for part in wrap(line.strip(), 70)]
+        return lines
+
     def _latex(self, printer) -> str:
-        parts = [r"\operatorname{rank} G = %d,\ \operatorname{rank} J = %d,\ \operatorname{rank}\,[J\ -G^T] = %d"
-                 % (self.rank_G, self.rank_J, self.rank_A)]
-        parts.append(r"\dim N([J\ -G^T]) = %d = \underbrace{%d}_{N(J)\times 0} + \underbrace{%d}_{0\times N(G^T)} + \underbrace{%d}_{\text{coupled}}"
-                     % (self.dim["N(A)"], self.dim["N(J)"], self.dim["N(G^T)"], self.coupled))
-        for name, ns, sym in (("internal forces", self.N_G, r"N(G)"), ("object motions, hand locked", self.N_GT, r"N(G^T)"),
-                              ("hand motions, object still", self.N_J, r"N(J)")):
-            if ns.basis:
-                vecs = r",\ ".join(printer.doprint(v) for v in ns.basis)
-                if len(vecs) > self.DISPLAY_CHARS:      # unreadable in a notebook or a handout
-                    vecs = (r"\text{%d vectors, %d characters of LaTeX: see }\texttt{.%s.basis}"
-                            % (len(ns.basis), len(vecs), {"N(G)": r"N\_G", "N(G^T)": r"N\_GT", "N(J)": r"N\_J"}[sym]))
-                parts.append(r"%s\ (\text{%s}) = \operatorname{span}\left\{%s\right\}" % (sym, name, vecs))
-        parts.append(r"\text{classes: %s}" % (", ".join(self.classes) or "none"))
-        parts += [r"\text{%s}" % line.strip().replace("−", "-") for line in self._evidence()]
-        return r"\begin{array}{l}" + r" \\[4pt] ".join(parts) + r"\end{array}"
+        return r"\begin{aligned}" + r" \\[3pt] ".join(self._latex_lines(printer)) + r"\end{aligned}"
+
+    def _repr_latex_(self) -> str:
+        from sympy.printing.latex import LatexPrinter
+        return r"\begin{align*}" + r" \\[3pt] ".join(self._latex_lines(LatexPrinter())) + r"\end{align*}"
+
+
+_MATH_IN_TEXT = {"N(G) ∩ N(J^T)": r"$N(G) \cap N(J^T)$", "N(G^T)": "$N(G^T)$", "N(J^T)": "$N(J^T)$", "N(G)": "$N(G)$",
+                 "N(J)": "$N(J)$", "[J −G^T]": r"$[J\ \ {-G^T}]$", "−": "-", "σ": r"$\sigma$", "·": r"$\cdot$"}
+_MATH_PATTERN = re.compile("|".join(re.escape(k) for k in sorted(_MATH_IN_TEXT, key=len, reverse=True)))
+
+
+def _text(s: str) -> str:
+    """Plain text for \\text{…}, the subspace names in it as mathematics (one pass: no nesting)."""
+    return _MATH_PATTERN.sub(lambda m: _MATH_IN_TEXT[m.group(0)], s)
 
 
 def _complement(basis, sub) -> list:

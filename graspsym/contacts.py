@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import enum
 import numbers
+import warnings
 
 import sympy as sp
 from sympy.printing.defaults import Printable
@@ -116,19 +117,22 @@ class Contact(ReadOnly, Printable):
     tangent : vector, optional
         Unit t̂_i orthogonal to n̂_i.  Default: ẑ × n̂ (normalised; x̂ when n̂ ∥ ẑ),
         which is the conventions' planar rule.
-    on : ``"palm"`` or ``(finger, link)``
-        The hand body touching the object: the palm, or link ``link`` (1-based,
-        moved by that finger's joints 1..link) of finger ``finger`` (index or name).
-        The contact point is a point *fixed to that body*: it moves with the link
+    finger, link : int or str, int
+        The hand body touching the object: link ``link`` (numbered from 1, moved
+        by that finger's joints 1..link) of finger ``finger`` (numbered from 1, or
+        its name).  Without them the contact is on the palm (``on="palm"``).
+        ``on=(index, link)`` with a finger index from 0 is the old form: it still
+        works, with a DeprecationWarning.  The contact point is a point *fixed to that body*: it moves with the link
         wherever it is (on the drawn segment, at the tip, or on a thick link's
         surface off its centre line); figures join an off-segment point to its
         link with a dotted line.
     name : str, optional
 
     Attributes: ``c`` (3x1), ``n``, ``t``, ``o``, ``R`` = [n̂ t̂ ô] (3x3, right-handed,
-    orthonormal; all ``ImmutableMatrix`` in {N}), ``model``, ``planar``, ``on``, ``name``.
+    orthonormal; all ``ImmutableMatrix`` in {N}), ``model``, ``planar``, ``name``, and the
+    body: ``on`` (``"palm"`` or ``(finger, link)``, both numbered from 1), ``finger``, ``link``.
 
-    >>> c = Contact([1, 0], [-1, 0], "HF", on=(0, 2))
+    >>> c = Contact([1, 0], [-1, 0], "HF", finger=1, link=2)
     >>> c.R
     Matrix([
     [-1,  0, 0],
@@ -140,7 +144,7 @@ class Contact(ReadOnly, Printable):
     [0, 1, 0]])
     """
 
-    def __init__(self, point, normal, model="HF", tangent=None, on="palm", name=None):
+    def __init__(self, point, normal, model="HF", tangent=None, on="palm", name=None, finger=None, link=None):
         p = as_vector(point, "point", (2, 3))
         n = as_vector(normal, "normal", (2, 3))
         if len(n) != len(p):
@@ -156,9 +160,19 @@ class Contact(ReadOnly, Printable):
         self.n, self.t = sp.ImmutableMatrix(n3), sp.ImmutableMatrix(t3)
         self.R = sp.ImmutableMatrix(contact_frame(n3, t3))
         self.o = self.R[:, 2]
-        self.on = _parse_on(on)
+        self.on = _body(on, finger, link)
         self.name = name
         self._freeze()
+
+    @property
+    def finger(self):
+        """The touching finger, numbered from 1 (or its name); None on the palm."""
+        return None if self.on == "palm" else self.on[0]
+
+    @property
+    def link(self):
+        """The touching link of that finger, numbered from 1; None on the palm."""
+        return None if self.on == "palm" else self.on[1]
 
     @property
     def H(self) -> sp.Matrix:
@@ -201,13 +215,17 @@ class Contact(ReadOnly, Printable):
         values = as_values(values)
         d = 2 if self.planar else 3
         return Contact(self.c.subs(values)[:d, :], self.n.subs(values)[:d, :], self.model,
-                       tangent=self.t.subs(values)[:d, :], on=self.on, name=self.name)
+                       tangent=self.t.subs(values)[:d, :], name=self.name, **self._body_args())
 
     def moved(self, T) -> "Contact":
         """The same contact after a rigid motion T (4x4) of the whole grasp (spatial result)."""
         T = as_rigid(T, "T")
         Rm, pm = T[:3, :3], T[:3, 3]
-        return Contact(Rm * self.c + pm, Rm * self.n, self.model, tangent=Rm * self.t, on=self.on, name=self.name)
+        return Contact(Rm * self.c + pm, Rm * self.n, self.model, tangent=Rm * self.t, name=self.name,
+                       **self._body_args())
+
+    def _body_args(self) -> dict:
+        return {} if self.on == "palm" else {"finger": self.on[0], "link": self.on[1]}
 
     def _where(self) -> str:
         if self.on == "palm":
@@ -257,11 +275,25 @@ def _is_int(x) -> bool:
     return isinstance(x, numbers.Integral) and not isinstance(x, bool)
 
 
-def _parse_on(on):
+def _body(on, finger, link):
+    """``"palm"`` or ``(finger, link)``, the finger numbered from 1 (or named), the link from 1."""
+    if finger is not None or link is not None:
+        if not (on is None or on == "palm"):
+            raise ValueError(f"on: give either finger= and link= or on=, not both (got on={on!r})")
+        if finger is None or link is None:
+            raise ValueError(f"finger, link: a contact on a finger needs both, got finger={finger!r}, link={link!r}")
+        if not (isinstance(finger, str) or (_is_int(finger) and finger >= 1)):
+            raise ValueError(f"finger: fingers are numbered from 1 (or named), got {describe(finger)}")
+        if not (_is_int(link) and link >= 1):
+            raise ValueError(f"link: link numbers start at 1 (link k is moved by joints 1..k), got {describe(link)}")
+        return (finger if isinstance(finger, str) else int(finger), int(link))
     if on is None or (isinstance(on, str) and on.lower() == "palm"):
         return "palm"
     if isinstance(on, tuple) and len(on) == 2 and _is_int(on[1]) and (_is_int(on[0]) or isinstance(on[0], str)):
         if on[1] < 1:
             raise ValueError(f"on: link numbers start at 1 (link k is moved by joints 1..k), got {on}")
-        return (on[0] if isinstance(on[0], str) else int(on[0]), int(on[1]))
-    raise TypeError(f"on: expected 'palm' or a (finger, link) pair such as (0, 2), got {describe(on)}")
+        number = on[0] if isinstance(on[0], str) else int(on[0]) + 1
+        warnings.warn(f"graspsym: on=({on[0]!r}, {on[1]}) with a finger index from 0 is deprecated; fingers are "
+                      f"numbered from 1: write finger={number!r}, link={int(on[1])}", DeprecationWarning, stacklevel=3)
+        return (number, int(on[1]))
+    raise TypeError(f"on: expected 'palm' (or finger= and link=), got {describe(on)}")

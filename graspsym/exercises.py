@@ -6,13 +6,15 @@ expected answer's symbols and a few functions, with bounded size and
 exponents) and is never evaluated as Python.
 
 >>> check(None, 6)
-Answer: not given yet (replace None with your answer)
+Answer: not given yet
 >>> check(6, 6)
 Answer: correct
 >>> check(5, 6, "F for the Puma")
 F for the Puma: not correct: 5 was given
 >>> check("2*pi/4", sp.pi / 2)
 Answer: correct
+>>> check([sp.pi, 0], "02-singular-angles")
+The set of q in [0, 2π) where the three-bar is singular: correct
 """
 from __future__ import annotations
 
@@ -23,6 +25,7 @@ from sympy.printing.defaults import Printable
 
 from .algebra import is_zero, rank
 from .algebra.convert import matrix_of
+from .exercise_book import EXERCISES
 
 __all__ = ["check", "same_span", "Verdict"]
 
@@ -153,31 +156,64 @@ def same_span(A, B) -> bool:
     return ra == rb == rank(A.row_join(B))
 
 
-def check(answer, expected, what: str = "Answer", span: bool = False) -> Verdict:
-    """Compare ``answer`` with ``expected`` (computed by graspsym), exactly.
+def check(answer, expected, what: str | None = None, span: bool = False) -> Verdict:
+    """Compare ``answer`` with an exercise's answer (``expected`` its key) or with a value, exactly.
 
-    Numbers and matrices are compared exactly (trigonometric identities
-    included); with ``span=True`` two matrices match when their columns span the
-    same space (a nullspace basis is not unique).  The message never reveals the
-    expected value.
+    With a key of :data:`graspsym.exercise_book.EXERCISES` the expected answer
+    is computed there, out of sight, and compared by the exercise's kind: sets
+    as sets (any order), ordered answers element by element, matrices entry by
+    entry, and property exercises by their test.  With a value: numbers and
+    matrices exactly (trigonometric identities and π included); ``span=True``
+    compares column spaces.  "could not compare" means only that exactness is
+    undecidable for these expressions; the message never reveals the answer.
     """
+    kind, test = ("span" if span else None), None
+    if isinstance(expected, str):
+        if expected not in EXERCISES:
+            raise KeyError(f"expected: no exercise {expected!r}; known: {sorted(EXERCISES)}")
+        ex = EXERCISES[expected]
+        what = what or ex.question[0].upper() + ex.question[1:]
+        kind, test, expected = ex.kind, ex.test, ex.expected()
+    what = what or "Answer"
     if answer is None:
-        return Verdict(None, f"{what}: not given yet (replace None with your answer)")
+        return Verdict(None, f"{what}: not given yet")
     try:
         answer = _answer(answer, expected)
     except (TypeError, ValueError) as exc:
         return Verdict(False, f"{what}: not read: {str(exc).removeprefix('answer: ')}")
     try:
-        if span:
-            ok = same_span(answer, expected)
-        elif isinstance(expected, (sp.MatrixBase, list, tuple)):
-            a, e = matrix_of(answer, "answer"), matrix_of(expected, "expected")
-            ok = a.shape == e.shape and all(is_zero(x - y) for x, y in zip(a, e))
-        else:
-            ok = is_zero(sp.sympify(answer, strict=True) - sp.sympify(expected, strict=True))
+        ok = _compare(answer, expected, kind, test)
     except (TypeError, ValueError, sp.SympifyError) as exc:
         return Verdict(False, f"{what}: could not compare ({exc})")
     if ok:
         return Verdict(True, f"{what}: correct")
     shown = sp.sstr(answer)
     return Verdict(False, f"{what}: not correct: {shown if len(shown) < 60 else 'your value'} was given")
+
+
+def _same(a, b) -> bool:
+    return is_zero(sp.sympify(a, strict=True) - sp.sympify(b, strict=True))
+
+
+def _compare(answer, expected, kind, test) -> bool:
+    if kind == "property":
+        return bool(test(answer))
+    if kind == "span":
+        return same_span(answer, expected)
+    if kind == "set" or isinstance(expected, (set, frozenset, sp.FiniteSet)):
+        if isinstance(answer, sp.MatrixBase) or not hasattr(answer, "__iter__"):
+            return False
+        a, e = list(answer), list(expected)
+        return len(set(map(sp.sympify, a))) == len(a) == len(e) and all(any(_same(x, y) for y in e) for x in a)
+    if kind == "ordered" or (isinstance(expected, (list, tuple)) and not isinstance(answer, sp.MatrixBase)
+                             and not kind == "matrix"):
+        if not isinstance(answer, (list, tuple)) or len(answer) != len(expected):
+            return False
+        return all(_compare(x, y, None, None) for x, y in zip(answer, expected))
+    if kind == "matrix" or isinstance(expected, sp.MatrixBase) or isinstance(answer, sp.MatrixBase):
+        # a matrix answer to a list of numbers is that list as a column (a vector)
+        a, e = matrix_of(answer, "answer"), matrix_of(expected, "expected")
+        return a.shape == e.shape and all(is_zero(x - y) for x, y in zip(a, e))
+    if isinstance(answer, (list, tuple, set, sp.MatrixBase)):
+        return False
+    return _same(answer, expected)

@@ -18,8 +18,8 @@ the spatial construction (a tested identity).
 >>> from graspsym import Contact, Finger, Hand, Grasp
 >>> q1, q2 = sp.symbols('q1 q2')
 >>> hand = Hand([Finger.planar([1], [q1], base=(-2, 0)), Finger.planar([1], [q2], base=(2, 0), base_angle=sp.pi)])
->>> g = Grasp(hand, [Contact(hand.fingers[0].tip()[:2, 0], (1, 0), "HF", on=(0, 1)),
-...                  Contact(hand.fingers[1].tip()[:2, 0], (-1, 0), "HF", on=(1, 1))])
+>>> g = Grasp(hand, [Contact(hand.fingers[0].tip()[:2, 0], (1, 0), "HF", finger=1, link=1),
+...                  Contact(hand.fingers[1].tip()[:2, 0], (-1, 0), "HF", finger=2, link=1)])
 >>> g.G.shape, g.J.shape, g.A.shape
 ((3, 4), (4, 2), (4, 5))
 """
@@ -30,6 +30,7 @@ from sympy.printing.defaults import Printable
 
 from ._checks import ReadOnly, as_rigid, as_rotation, as_values, as_vector, describe
 from .contacts import Contact
+from .display import Shown, show
 from .dof import GrublerCount
 from .hands import Hand
 from .spatial import R_bar, embed_point
@@ -52,6 +53,9 @@ class Grasp(ReadOnly, Printable):
     shape : tuple, optional
         Outline for figures only: ``("circle", centre, r)``, ``("polygon", points)``
         or ``("sphere", centre, r)``.
+    palm : optional
+        The palm's outline for figures only: planar, a list of polygons (e.g. a
+        ledge the object rests against); spatial, ``("plane", point, normal, size)``.
 
     Attributes (all ``sympy.ImmutableMatrix``, exact, never simplified)
     -------------------------------------------------------------------
@@ -63,7 +67,7 @@ class Grasp(ReadOnly, Printable):
     A : constraint matrix [J, −G^T], Σl_i x (n_q + 6) (planar n_q + 3)
     """
 
-    def __init__(self, hand, contacts, p=None, R_obj=None, name=None, shape=None):
+    def __init__(self, hand, contacts, p=None, R_obj=None, name=None, shape=None, palm=None):
         if hand is None:
             hand = Hand([])
         if not isinstance(hand, Hand):
@@ -90,6 +94,7 @@ class Grasp(ReadOnly, Printable):
         self.hand, self.contacts, self.name = hand, tuple(contacts), name
         #: optional outline for drawing: ("circle", centre, r), ("polygon", points), ("sphere", centre, r)
         self.shape = shape
+        self.palm = palm
         self._build()
         self._freeze()
 
@@ -196,7 +201,7 @@ class Grasp(ReadOnly, Printable):
         d = 2 if self.planar else 3
         return Grasp(Hand([f.subs(vals) for f in self.hand.fingers], name=self.hand.name),
                      [c.subs(vals) for c in self.contacts], p=self.p.subs(vals)[:d, :],
-                     R_obj=self.R_obj.subs(vals), name=self.name, shape=shape)
+                     R_obj=self.R_obj.subs(vals), name=self.name, shape=shape, palm=self.palm)
 
     def moved(self, T) -> "Grasp":
         """The grasp after moving everything by the rigid transform T (4x4); spatial result.
@@ -210,43 +215,75 @@ class Grasp(ReadOnly, Printable):
                      p=T[:3, :3] * self.p + T[:3, 3], R_obj=T[:3, :3] * self.R_obj, name=self.name)
 
     # -- display --------------------------------------------------------------
-    def _blocks(self, M, by_rows: bool, printer) -> str:
-        """LaTeX array of M with bars between contact blocks (columns or rows)."""
-        sizes = self.l
-        if by_rows:
-            cols = "c" * M.cols
-            lines = []
-            r = 0
-            for k, s in enumerate(sizes):
-                for _ in range(s):
-                    lines.append(" & ".join(printer.doprint(M[r, j]) for j in range(M.cols)))
-                    r += 1
-                if k < len(sizes) - 1:
-                    lines[-1] += r" \\ \hline"
-            body = r" \\ ".join(lines).replace(r"\\ \hline \\", r"\\ \hline")
-            return r"\left[\begin{array}{%s}%s\end{array}\right]" % (cols, body)
-        spec = "|".join("c" * s for s in sizes)
-        body = r" \\ ".join(" & ".join(printer.doprint(M[i, j]) for j in range(M.cols)) for i in range(M.rows))
-        return r"\left[\begin{array}{%s}%s\end{array}\right]" % (spec, body)
+    def show(self, which: str = "A", contact: int | None = None) -> Shown:
+        """A matrix of this grasp ready to print, split by contact and finger, with labels.
+
+        ``which``: ``"G"``, ``"J"``, ``"A"``, ``"H"``, ``"G_tilde"``, ``"J_tilde"``, ``"GT"`` (G^T);
+        ``contact`` (numbered from 1) picks one contact's block of ``G_tilde``,
+        ``J_tilde``, ``G``, ``J``, ``GT`` or ``A``.  Entries are shown readable
+        (sums of angles) and every line fits a handout page.
+        """
+        names = {"G": "G", "J": "J", "A": r"[J\ \ {-G^T}]", "H": "H", "G_tilde": r"\tilde G", "J_tilde": r"\tilde J",
+                 "GT": "G^T"}
+        texts = {"G": "G", "J": "J", "A": "[J −G^T]", "H": "H", "G_tilde": "G̃", "J_tilde": "J̃", "GT": "G^T"}
+        if which not in names:
+            raise ValueError(f"which: expected one of {sorted(names)}, got {which!r}")
+        if contact is not None:
+            if isinstance(contact, bool) or not isinstance(contact, int) or not 1 <= contact <= self.nc:
+                raise ValueError(f"contact: contacts are numbered 1..{self.nc}, got {contact!r}")
+            i = contact - 1
+            block = {"G_tilde": self.G_tilde_i(i), "J_tilde": self.J_tilde_i(i), "G": self.G_i(i), "J": self.J_i(i),
+                     "GT": self.G_i(i).T, "A": self.J_i(i).row_join(-self.G_i(i).T), "H": self.contacts[i].H}[which]
+            sub = names[which].replace("G", "G_%d" % contact, 1) if which in ("G", "GT") else \
+                names[which] + "_%d" % contact if which != "A" else r"[J_%d\ \ {-G_%d^T}]" % (contact, contact)
+            text = f"{texts[which]} of contact {contact}"
+            return show(block, sub, text_name=text, **self._layout(which, rows_only=True))
+        M = {"G": self.G, "J": self.J, "A": self.A, "H": self.H, "G_tilde": self.G_tilde, "J_tilde": self.J_tilde,
+             "GT": self.G.T}[which]
+        return show(M, names[which], text_name=texts[which], **self._layout(which))
+
+    def _layout(self, which: str, rows_only: bool = False) -> dict:
+        """Column groups and labels (by contact for G, by finger and ν for J and A), row groups by contact."""
+        per = [c.l for c in self.contacts] if which in ("G", "J", "A", "H", "GT") else [self.n_nu if self.planar else 6] * self.nc
+        rows_by_contact = [list(range(sum(per[:k]), sum(per[:k + 1]))) for k in range(self.nc)]
+        fingers = [list(range(self.hand.offset(k), self.hand.offset(k) + f.n)) for k, f in enumerate(self.hand.fingers)]
+        labels = [f"finger {k + 1}" for k in range(len(fingers))]
+        if rows_only:
+            return {}
+        if which in ("G", "G_tilde"):
+            return {"col_groups": rows_by_contact, "col_labels": [f"contact {k + 1}" for k in range(self.nc)]}
+        if which in ("J", "J_tilde"):
+            return {"col_groups": [g for g in fingers if g] or None, "col_labels": labels, "row_groups": rows_by_contact}
+        if which == "A":
+            nu = [list(range(self.nq, self.nq + self.n_nu))]
+            return {"col_groups": [g for g in fingers if g] + nu, "col_labels": labels + ["ν"],
+                    "row_groups": rows_by_contact}
+        if which == "GT":
+            return {"row_groups": rows_by_contact}
+        return {"row_groups": rows_by_contact}
+
+    def _latex_lines(self, printer) -> list:
+        kind = "Planar" if self.planar else "Spatial"
+        lines = [r"&\text{%s grasp: } n_c = %d,\ n_q = %d,\ p = %s^T" % (
+            kind, self.nc, self.nq, printer.doprint(self.p[: (2 if self.planar else 3), :].T))]
+        lines += [r"&%d:\ " % (i + 1) + printer.doprint(c) for i, c in enumerate(self.contacts)]
+        return lines + self.show("G")._latex_lines(printer) + self.show("J")._latex_lines(printer)
 
     def _latex(self, printer) -> str:
-        kind = "Planar" if self.planar else "Spatial"
-        lines = [r"\text{%s grasp: } n_c = %d,\ n_q = %d,\ p = %s^T" % (kind, self.nc, self.nq,
-                                                                         printer.doprint(self.p[: (2 if self.planar else 3), :].T))]
-        for i, c in enumerate(self.contacts):
-            lines.append(r"%d:\ " % (i + 1) + printer.doprint(c))
-        lines.append(r"G = " + self._blocks(self.G, False, printer))
-        lines.append(r"J = " + self._blocks(self.J, True, printer))
-        return r"\begin{array}{l}" + r" \\[4pt] ".join(lines) + r"\end{array}"
+        return r"\begin{aligned}" + r" \\[2pt] ".join(self._latex_lines(printer)) + r"\end{aligned}"
+
+    def _repr_latex_(self) -> str:
+        from sympy.printing.latex import LatexPrinter
+        return r"\begin{align*}" + r" \\[2pt] ".join(self._latex_lines(LatexPrinter())) + r"\end{align*}"
 
     def _sympystr(self, printer) -> str:
         kind = "Planar" if self.planar else "Spatial"
         out = [f"{kind} grasp: {self.nc} contacts, n_q = {self.nq}, p = {list(self.p[: (2 if self.planar else 3), 0])}"]
         out += [f"  {i + 1}. {printer.doprint(c)}" for i, c in enumerate(self.contacts)]
         out.append("G (columns by contact: " + " | ".join(f"{c.model.name}×{c.l}" for c in self.contacts) + ")")
-        out.append(sp.pretty(self.G, use_unicode=True))
+        out.append(printer.doprint(self.show("G")))
         out.append("J (rows " + ", ".join(self.constraint_labels()) + ")")
-        out.append(sp.pretty(self.J, use_unicode=True))
+        out.append(printer.doprint(self.show("J")))
         return "\n".join(out)
 
 
@@ -260,5 +297,5 @@ def _check_bodies(hand: Hand, contacts) -> None:
         except ValueError as exc:
             raise ValueError(f"contacts[{k}].{exc}") from None
         if c.on[1] > hand.fingers[fi].n:
-            raise ValueError(f"contacts[{k}].on: finger {c.on[0]!r} has links 1..{hand.fingers[fi].n}, "
+            raise ValueError(f"contacts[{k}].link: finger {c.on[0]!r} has links 1..{hand.fingers[fi].n}, "
                              f"got link {c.on[1]}")

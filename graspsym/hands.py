@@ -147,8 +147,9 @@ class Finger(ReadOnly, Printable):
         return "\n".join([head] + rows)
 
     def _latex(self, printer) -> str:
-        body = r"\\ ".join(r"%d & \mathrm{%s} & %s & %s & %s & %s" % (j + 1, kind.name, *(printer.doprint(x) for x in r))
-                           for j, (kind, r) in enumerate(zip(self.kinds, self.dh)))
+        from .display import latex              # lengths as decimals (0.4318), sums positive-first
+        body = r"\\[3pt] ".join(r"%d & \mathrm{%s} & %s & %s & %s & %s" % (j + 1, kind.name, *(latex(x) for x in r))
+                                for j, (kind, r) in enumerate(zip(self.kinds, self.dh)))
         return (r"\begin{array}{cccccc} j & & \theta_j & d_j & a_j & \alpha_j \\ \hline %s \end{array}" % body)
 
 
@@ -195,15 +196,19 @@ class Hand(ReadOnly, Printable):
         return sum(f.n for f in self.fingers)
 
     def finger_index(self, key) -> int:
-        """Index of a finger given by index or name."""
-        if isinstance(key, int) and not isinstance(key, bool) and 0 <= key < len(self.fingers):
-            return key
+        """Position in ``fingers`` of the finger numbered ``key`` (from 1) or named ``key``."""
+        if isinstance(key, int) and not isinstance(key, bool) and 1 <= key <= len(self.fingers):
+            return key - 1
         for k, f in enumerate(self.fingers):
             if f.name is not None and f.name == key:
                 return k
-        raise ValueError(f"on: the hand has fingers {list(range(len(self.fingers)))}"
+        raise ValueError(f"finger: the hand has fingers 1..{len(self.fingers)}"
                          f"{' named ' + str([f.name for f in self.fingers]) if any(f.name for f in self.fingers) else ''}, "
                          f"got finger {key!r}")
+
+    def finger(self, key) -> Finger:
+        """The finger numbered ``key`` (from 1) or named ``key``."""
+        return self.fingers[self.finger_index(key)]
 
     def offset(self, finger: int) -> int:
         """Column of the finger's first joint in q."""

@@ -56,18 +56,26 @@ class SingularCondition(Printable):
     def singular(self) -> bool | None:
         return None if self.mobility is None else self.mobility > self.generic
 
+    def _same_as_condition(self) -> bool:
+        """Is the branch just "the factor = 0" (y = 0 for the factor y)?"""
+        return len(self.substitution) == 1 and all(sp.sympify(k - v) == self.condition or sp.sympify(v - k) == self.condition
+                                                    for k, v in self.substitution.items())
+
     def _sympystr(self, printer):
         where = ", ".join(f"{printer.doprint(k)} = {printer.doprint(v)}" for k, v in self.substitution.items())
         if self.mobility is None:
             return f"{printer.doprint(self.condition)} = 0: candidate (not solved for one variable)"
         verdict = "singular" if self.singular else "not singular (a pivot artefact)"
-        return f"{printer.doprint(self.condition)} = 0 (at {where}): mobility {self.mobility}, {verdict}"
+        at = "" if self._same_as_condition() else f" (at {where})"
+        return f"{printer.doprint(self.condition)} = 0{at}: mobility {self.mobility}, {verdict}"
 
     def _latex(self, printer):
         if self.mobility is None:
-            return r"%s = 0:\ \text{candidate}" % printer.doprint(self.condition)
+            return r"%s = 0:\ \text{candidate (not solved for one variable)}" % printer.doprint(self.condition)
         where = r",\ ".join(r"%s = %s" % (printer.doprint(k), printer.doprint(v)) for k, v in self.substitution.items())
-        return r"%s = 0\ (%s):\ \text{mobility } %d" % (printer.doprint(self.condition), where, self.mobility)
+        at = "" if self._same_as_condition() else r"\ (\text{at } %s)" % where
+        verdict = r"\text{singular}" if self.singular else r"\text{not singular (a pivot artefact)}"
+        return r"%s = 0%s:\ \text{mobility } %d,\ %s" % (printer.doprint(self.condition), at, self.mobility, verdict)
 
 
 def _branches(factor):
@@ -173,7 +181,7 @@ class MobilityAnalysis(Printable):
             lines.append("  the instantaneous motion does not extend to second order: finite mobility 0")
         elif self.second_order is SecondOrder.EXTENDS:
             lines.append("  the instantaneous motion extends to second order")
-        lines += ["  singular where " + printer.doprint(c) for c in self.conditions]
+        lines += ["  where " + printer.doprint(c) for c in self.conditions]
         if self.numeric:
             lines.append(f"  numerical (measured data): SVD, σ counted when σ > {self.rtol:g}·σ_max; smallest σ = "
                          + ", ".join(f"{x:.3g}" for x in self.singular_values[-3:]) + f" (cut-off {self.threshold:.3g})")

@@ -196,9 +196,9 @@ def basketball_palming(models=("HF", "HF")) -> Grasp:
     finger = Finger([(pi / 2, 0, half, 0), (pi / 2, 0, 2 - s3 / 2, 0)], base=base, name="finger")
     c2 = sp.Matrix([s3 / 2, 0, half])
     contacts = [Contact((0, 0, 1), (0, 0, -1), models[0], on="palm", name="palm"),
-                Contact(c2, -c2, models[1], on=("finger", 2), name="finger")]
+                Contact(c2, -c2, models[1], finger="finger", link=2, name="finger")]
     return Grasp(Hand([finger], name="palm + finger"), contacts, p=(0, 0, 0), name="palming a basketball",
-                 shape=("sphere", (0, 0, 0), 1))
+                 shape=("sphere", (0, 0, 0), 1), palm=("plane", (1, 0, 1), (0, 0, 1), 1.6))
 
 
 def palm_two_fingers(n_contacts: int = 4, model="PwoF") -> Grasp:
@@ -225,14 +225,16 @@ def palm_two_fingers(n_contacts: int = 4, model="PwoF") -> Grasp:
     s2 = sp.sqrt(2)
     f1 = Finger.planar([s2], [pi / 4], base=(-2, 0), name="finger 1")
     f2 = Finger.planar([s2], [3 * pi / 4], base=(2, 0), name="finger 2")
-    contacts = [Contact((-1, 1), (1, 0), model, on=("finger 1", 1), name="tip 1"),
-                Contact((1, 1), (-1, 0), model, on=("finger 2", 1), name="tip 2"),
+    contacts = [Contact((-1, 1), (1, 0), model, finger="finger 1", link=1, name="tip 1"),
+                Contact((1, 1), (-1, 0), model, finger="finger 2", link=1, name="tip 2"),
                 Contact((-1, 0), (0, 1), model, on="palm", name="palm L"),
                 Contact((1, 0), (0, 1), model, on="palm", name="palm R")]
+    ledge = []
     if n_contacts == 5:
         contacts.append(Contact((-1, half), (1, 0), model, on="palm", name="ledge"))
+        ledge = [[(-sp.Rational(7, 5), 0), (-1, 0), (-1, half), (-sp.Rational(7, 5), half)]]
     return Grasp(Hand([f1, f2], name="palm + two fingers"), contacts, p=(0, 1), name="palm and two fingers",
-                 shape=("polygon", [(-1, 0), (1, 0), (1, 2), (-1, 2)]))
+                 shape=("polygon", [(-1, 0), (1, 0), (1, 2), (-1, 2)]), palm=ledge or None)
 
 
 def two_finger_disk(model="HF", symbolic: bool = False) -> Grasp:
@@ -256,7 +258,7 @@ def two_finger_disk(model="HF", symbolic: bool = False) -> Grasp:
         f2 = Finger.planar([2, 1], [pi / 2, pi / 2], base=(2, 0), name="finger 2")
         normals = [(1, 0), (-1, 0)]
         p = (0, 2)
-    contacts = [Contact(f.tip()[:2, 0], n, model, on=(k, 2), name=f"tip {k + 1}")
+    contacts = [Contact(f.tip()[:2, 0], n, model, finger=k + 1, link=2, name=f"tip {k + 1}")
                 for k, (f, n) in enumerate(zip((f1, f2), normals))]
     return Grasp(Hand([f1, f2], name="two 2R fingers"), contacts, p=p, name="two fingers on a disk",
                  shape=None if symbolic else ("circle", (0, 2), 1))
@@ -308,10 +310,11 @@ def fingers_on_sphere(n_fingers: int = 3, model="HF", symbolic: bool = False, jo
         dh = [(th[0], 0, 0, pi / 2)] + [(th[j], 0, ls[j - 1], 0) for j in range(1, joints)]
         f = Finger(dh, base=base, name=f"finger {k + 1}")
         fingers.append(f)
-        contacts.append(Contact(f.tip(), (-cb, -sb, 0), models[k], on=(k, joints), name=f"tip {k + 1}"))
+        contacts.append(Contact(f.tip(), (-cb, -sb, 0), models[k], finger=k + 1, link=joints, name=f"tip {k + 1}"))
     p = sp.symbols("p_x p_y p_z", real=True) if symbolic_lengths else (0, 0, 1)
     return Grasp(Hand(fingers, name=f"{n_fingers} fingers"), contacts, p=p, name="fingers on a sphere",
-                 shape=None if symbolic_lengths else ("sphere", (0, 0, 1), 1))
+                 shape=None if symbolic_lengths else ("sphere", (0, 0, 1), 1),
+                 palm=None if symbolic_lengths else ("plane", (0, 0, 0), (0, 0, 1), 2.4))
 
 
 def _sphere_request(n_fingers, model, symbolic, joints, symbolic_lengths, directions) -> tuple:

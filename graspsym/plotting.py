@@ -70,8 +70,7 @@ def draw_mechanism(mech: Mechanism, ax=None, motion=None, scale: float = 0.5, la
             line, = ax.plot([x for x, _ in ring], [y for _, y in ring], "-", color=COLORS["link"], lw=3, zorder=2)
             drawn["bodies"].append(line)
             if labels:
-                cx, cy = np.mean(P, axis=0)
-                ax.annotate(b, (cx, cy), textcoords="offset points", xytext=(4, 6), fontsize=8, color=COLORS["link"])
+                _label_beside(ax, P, b)
         elif len(P) == 1:
             drawn["bodies"].append(ax.plot(*P[0], "s", color=COLORS["link"], ms=14, zorder=2)[0])
     for j in mech.joints:
@@ -103,6 +102,18 @@ def draw_mechanism(mech: Mechanism, ax=None, motion=None, scale: float = 0.5, la
     ax.set_aspect("equal")
     ax.axis("off")
     return drawn
+
+
+def _label_beside(ax, P, text):
+    """A body's name beside it: offset from its middle, normal to its first segment, away from the joints."""
+    a, b = np.array(P[0], float), np.array(P[1], float)
+    mid = np.mean(np.array(P, float), axis=0) if len(P) > 2 else (a + b) / 2
+    d = b - a
+    normal = np.array([-d[1], d[0]]) / max(1e-12, np.hypot(*d))
+    if normal[1] < 0 or (normal[1] == 0 and normal[0] < 0):
+        normal = -normal
+    ax.annotate(text, mid, textcoords="offset points", xytext=tuple(10 * normal), fontsize=8, color=COLORS["link"],
+                ha="center", va="center")
 
 
 def _finger_points(finger, q_values=None):
@@ -162,9 +173,11 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
         m = np.array([_f(v) for v in motion])
         m = m / max(1e-12, np.abs(m).max())
     _draw_object(ax, grasp, shape, drawn, None)
-    xs = []
+    drawn["palm"] = _draw_palm(ax, grasp.palm or [])
+    xs, fingers_drawn = [], []
     for k, f in enumerate(grasp.hand.fingers):
         P = _finger_points(f)
+        fingers_drawn.append([(p[0], p[1]) for p in P])
         xs += [p[0] for p in P]
         line, = ax.plot([p[0] for p in P], [p[1] for p in P], "-", color=COLORS["link"], lw=4, solid_capstyle="round", zorder=3)
         drawn["links"].append(line)
@@ -192,7 +205,15 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
                 drawn["frames"].append(ax.arrow(cx, cy, arrow * _f(vec[0]), arrow * _f(vec[1]), color=col, width=0.015,
                                                 head_width=0.07, length_includes_head=True, zorder=7))
         if labels:
-            ax.annotate(f"$c_{{{i + 1}}}$", (cx, cy), textcoords="offset points", xytext=(-14, 6), fontsize=10)
+            n, t = np.array([_f(c.n[0]), _f(c.n[1])]), np.array([_f(c.t[0]), _f(c.t[1])])
+            avoid = [seg for P in fingers_drawn for seg in zip(P[:-1], P[1:])]
+            avoid += [((cx, cy), (cx + arrow * n[0], cy + arrow * n[1])), ((cx, cy), (cx + arrow * t[0], cy + arrow * t[1]))]
+            avoid += [((lo - 0.5, 0.0), (hi + 0.5, 0.0))]
+            for poly in grasp.palm or []:
+                pts = [(_f(x), _f(y)) for x, y in poly]
+                avoid += list(zip(pts, pts[1:] + pts[:1]))
+            spot = _free_spot(np.array([cx, cy]), avoid, 0.65 * arrow, [shape] + [("polygon", P) for P in grasp.palm or []])
+            ax.annotate(f"$c_{{{i + 1}}}$", tuple(spot), fontsize=10, ha="center", va="center", zorder=8)
     if m is not None:
         nu = m[grasp.nq:]
         _draw_object(ax, grasp, shape, drawn, eps * nu)
@@ -207,6 +228,44 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
     ax.margins(0.15)
     ax.axis("off")
     return drawn
+
+
+def _segment_distance(x, a, b) -> float:
+    a, b = np.array(a, float), np.array(b, float)
+    d = b - a
+    s = 0.0 if not d.any() else float(np.clip(np.dot(x - a, d) / np.dot(d, d), 0.0, 1.0))
+    return float(np.hypot(*(x - a - s * d)))
+
+
+def _inside(x, shape) -> bool:
+    if shape is None:
+        return False
+    if shape[0] == "circle":   # ("circle", centre, r) or ("polygon", points)
+        return float(np.hypot(x[0] - _f(shape[1][0]), x[1] - _f(shape[1][1]))) < _f(shape[2])
+    from matplotlib.path import Path
+    return bool(Path([(_f(a), _f(b)) for a, b in shape[1]]).contains_point(tuple(x)))
+
+
+def _free_spot(c, segments, r, shapes):
+    """Where a contact's label goes: of 16 spots at distance r (or 1.5 r) around it, the one farthest
+    from every drawn segment (links, its arrows, the ground), outside the object and the palm."""
+    best, score = None, -np.inf
+    for radius, penalty in ((r, 0.0), (1.5 * r, 0.3 * r)):
+        for k in range(16):
+            a = 2 * np.pi * k / 16
+            x = c + radius * np.array([np.cos(a), np.sin(a)])
+            d = min([_segment_distance(x, *seg) for seg in segments] + [np.inf]) - penalty
+            d -= r if any(_inside(x, sh) for sh in shapes) else 0.0
+            if d > score + 1e-9:
+                best, score = x, d
+    return best
+
+
+def _draw_palm(ax, polygons) -> list:
+    """Parts of the palm the object touches (a ledge), hatched like ground."""
+    import matplotlib.patches as mp
+    return [ax.add_patch(mp.Polygon([(_f(x), _f(y)) for x, y in poly], closed=True, fc="#cccccc", ec=COLORS["ground"],
+                                    hatch="////", lw=1, zorder=1)) for poly in polygons]
 
 
 def _draw_object(ax, grasp, shape, drawn, disp):
@@ -240,12 +299,14 @@ def _draw_object(ax, grasp, shape, drawn, disp):
 def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60) -> dict:
     """3-D view of a spatial grasp, hand or serial chain (e.g. the Puma 560).
 
-    Links as lines between frame origins, joints as dots, contacts with their
-    normals, and an optional sphere ``(centre, radius)`` (taken from the grasp's
-    shape when it has one).
+    Links as lines between frame origins with each joint's axis drawn short,
+    joints as dots and each finger's base as a square, contacts with their
+    normals and names, the palm as a surface (a grasp's ``palm``), and an optional
+    sphere ``(centre, radius)`` (taken from the grasp's shape when it has one).
+    Three ticks per axis, equal aspect.
     """
     ax = _ax(ax, three_d=True)
-    drawn = {"links": [], "contacts": [], "sphere": None}
+    drawn = {"links": [], "contacts": [], "sphere": None, "palm": None, "axes": []}
     if isinstance(obj, Grasp):
         fingers, contacts = obj.hand.fingers, obj.contacts
         shape = getattr(obj, "shape", None)
@@ -259,31 +320,69 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60)
         raise TypeError(f"obj: expected a Grasp, Hand or Finger, got {type(obj).__name__}")
     allp = []
     for f in fingers:
-        P = _finger_points(f)
-        allp += P
-        drawn["links"].append(ax.plot([p[0] for p in P], [p[1] for p in P], [p[2] for p in P], "-o",
-                                      color=COLORS["link"], lw=3, ms=4)[0])
-    for c in contacts:
+        allp += _draw_chain(ax, f, drawn)
+    for i, c in enumerate(contacts):
         x, y, z = (_f(v) for v in c.c)
         n = [0.4 * _f(v) for v in c.n]
         allp.append(np.array([x, y, z]))
         drawn["contacts"].append(ax.quiver(x, y, z, *n, color=COLORS["normal"]))
+        ax.text(x - 0.35 * n[0], y - 0.35 * n[1], z - 0.35 * n[2] + 0.08, f"$c_{{{i + 1}}}$", fontsize=9)
         off = _off_link(obj, c) if isinstance(obj, Grasp) else None
         if off is not None:
             ax.plot(*[[off[0][k], off[1][k]] for k in range(3)], ":", color=COLORS["link"], lw=1.5)
+    if isinstance(obj, Grasp) and obj.palm and obj.palm[0] == "plane":
+        drawn["palm"], corners = _plane(ax, *obj.palm[1:])
+        allp += corners
     if sphere is not None:
         (cx, cy, cz), r = [_f(v) for v in sphere[0]], _f(sphere[1])
         u, v = np.mgrid[0:2 * np.pi:24j, 0:np.pi:12j]
         drawn["sphere"] = ax.plot_wireframe(cx + r * np.cos(u) * np.sin(v), cy + r * np.sin(u) * np.sin(v),
                                             cz + r * np.cos(v), color=COLORS["object"], lw=0.6)
         allp += [np.array([cx - r, cy - r, cz - r]), np.array([cx + r, cy + r, cz + r])]
-    A = np.array(allp) if allp else np.zeros((1, 3))
-    mid, span = A.mean(axis=0), max(1e-9, (A.max(axis=0) - A.min(axis=0)).max()) / 2
-    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
-        setter(c - span, c + span)
-    ax.set_box_aspect((1, 1, 1))
-    ax.view_init(elev=elev, azim=azim)
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.set_zlabel("z")
+    _frame_3d(ax, allp, elev, azim)
     return drawn
+
+
+def _draw_chain(ax, f, drawn) -> list:
+    """One finger: links, joints, a short segment along each joint axis, the base as a square."""
+    P = _finger_points(f)
+    drawn["links"].append(ax.plot([p[0] for p in P], [p[1] for p in P], [p[2] for p in P], "-o",
+                                  color=COLORS["link"], lw=3, ms=4)[0])
+    ax.plot(*P[0], "s", color=COLORS["ground"], ms=7)
+    span = max(1e-9, max(np.linalg.norm(b - a) for a, b in zip(P, P[1:])) if len(P) > 1 else 1.0)
+    for k, (_, z, zeta) in enumerate(f.joint_axes()):
+        zv, p = np.array([_f(x) for x in z]), np.array([_f(x) for x in zeta])
+        a, b = p - 0.12 * span * zv, p + 0.12 * span * zv
+        drawn["axes"].append(ax.plot(*[[a[i], b[i]] for i in range(3)], "-", color=COLORS["ghost"], lw=2)[0])
+    return P
+
+
+def _plane(ax, point, normal, size) -> tuple:
+    """A square patch of the plane through ``point`` normal to ``normal``, half-side ``size``."""
+    p, n = np.array([_f(x) for x in point]), np.array([_f(x) for x in normal])
+    n = n / np.linalg.norm(n)
+    u = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
+    u /= np.linalg.norm(u)
+    w = np.cross(n, u)
+    s = _f(size)
+    corners = [p + s * (a * u + b * w) for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    X = np.array([[corners[0], corners[1]], [corners[3], corners[2]]])
+    surf = ax.plot_surface(X[..., 0], X[..., 1], X[..., 2], color="#cccccc", alpha=0.45, linewidth=0)
+    return surf, corners
+
+
+def _frame_3d(ax, points, elev, azim) -> None:
+    """Equal aspect around the points, three ticks per axis (no overprinted labels)."""
+    from matplotlib.ticker import MaxNLocator
+    A = np.array(points) if points else np.zeros((1, 3))
+    mid = (A.max(axis=0) + A.min(axis=0)) / 2
+    extent = A.max(axis=0) - A.min(axis=0)
+    half = np.maximum(extent, 0.4 * max(1e-9, extent.max())) / 2 * 1.08     # a flat scene keeps some depth
+    for setter, c, h in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid, half):
+        setter(c - h, c + h)
+    ax.set_box_aspect(tuple(half), zoom=1.15)          # equal scale on the three axes, the box fitted to the scene
+    ax.view_init(elev=elev, azim=azim)
+    for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
+        axis.set_major_locator(MaxNLocator(3))
+        axis.set_tick_params(labelsize=6, pad=0)
+        axis.set_label_text(name, fontsize=8)

@@ -45,7 +45,7 @@ def test_four_frictionless_contacts_on_a_box():
 def test_redundant_and_defective_planar_hands():
     f = Finger.planar([1, 1, 1], [sp.pi / 2, -sp.pi / 2, sp.pi / 2])
     tip = f.tip()[:2, :]
-    red = analyze(Grasp(Hand([f]), [Contact(tip, (0, 1), "PwoF", on=(0, 3))], p=(1, 3)))
+    red = analyze(Grasp(Hand([f]), [Contact(tip, (0, 1), "PwoF", finger=1, link=3)], p=(1, 3)))
     assert "redundant" in red.classes and red.dim["N(J)"] == 2
     assert all(kind is MotionKind.HAND_ONLY for kind, _, _ in red.motions()[:2])
     dfc = analyze(models.palm_two_fingers(4, "PwoF"))
@@ -88,9 +88,9 @@ def test_property_rank_plus_nullity_and_classes(spec):
     contacts = []
     for model, k in spec:
         fi, link = places[k]
-        on = "palm" if fi == "palm" else (fi, link)
-        c = (sp.Rational(k, 3), 0) if on == "palm" else hand.fingers[fi].link_point(link, (0, 0))[:2, :]
-        contacts.append(Contact(c, normals[k], model, on=on))
+        body = {} if fi == "palm" else {"finger": fi + 1, "link": link}
+        c = (sp.Rational(k, 3), 0) if fi == "palm" else hand.fingers[fi].link_point(link, (0, 0))[:2, :]
+        contacts.append(Contact(c, normals[k], model, **body))
     g = Grasp(hand, contacts, p=(0, 1))
     a = analyze(g)
     assert a.rank_A + a.dim["N(A)"] == g.A.cols
@@ -144,7 +144,7 @@ def _measured(g):
     fl = lambda v: tuple(float(x) for x in v)
     fingers = [Finger([tuple(float(x) for x in row) + (k,) for row, k in zip(f.dh, f.kinds)],
                       base=f.base.evalf(), name=f.name, planar=f.planar) for f in g.hand.fingers]
-    contacts = [Contact(fl(c.point()), fl(c.normal()), c.model, tangent=fl(c.t[:2, :] if c.planar else c.t), on=c.on)
+    contacts = [Contact(fl(c.point()), fl(c.normal()), c.model, tangent=fl(c.t[:2, :] if c.planar else c.t), finger=c.finger, link=c.link)
                 for c in g.contacts]
     assert math.isfinite(float(g.p[0]))
     return Grasp(Hand(fingers), contacts, p=fl(g.p[:2, :] if g.planar else g.p))
@@ -171,6 +171,6 @@ def test_measured_grasps_get_the_same_analysis_numerically(make):
 def test_mixed_floats_and_symbols_say_how_to_proceed():
     q = sp.Symbol("q", real=True)
     f = Finger.planar([1.5], [q])
-    g = Grasp(Hand([f]), [Contact(f.tip()[:2, :], (1.0, 0.0), "HF", on=(0, 1))])
+    g = Grasp(Hand([f]), [Contact(f.tip()[:2, :], (1.0, 0.0), "HF", finger=1, link=1)])
     with pytest.raises(ValueError, match=r"grasp: mixes floating-point numbers with the symbols \['q'\].*grasp.at"):
         analyze(g)

@@ -83,7 +83,7 @@ def test_floats_within_tolerance_and_mixed_input_explained():
 
 
 def test_on_accepts_numpy_integers():
-    assert Contact((1, 0), (1, 0), on=(np.int64(0), np.int32(2))).on == (0, 2)
+    assert Contact((1, 0), (1, 0), finger=np.int64(1), link=np.int32(2)).on == (1, 2)
 
 
 def test_read_only_values_refuse_assignment_and_deletion():

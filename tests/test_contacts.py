@@ -52,10 +52,21 @@ def test_mismatched_dimensions_and_bad_on():
         Contact((0, 0, 0), (1, 0), "HF")
     with pytest.raises(ValueError, match="point: expected a vector of length 2 or 3"):
         Contact((1, 0, 0, 0), (1, 0, 0, 0))
-    with pytest.raises(ValueError, match="on: link numbers start at 1"):
-        Contact((1, 0), (1, 0), on=(0, 0))
-    with pytest.raises(TypeError, match="on: expected 'palm' or a \\(finger, link\\) pair"):
+    with pytest.raises(ValueError, match="link: link numbers start at 1"):
+        Contact((1, 0), (1, 0), finger=1, link=0)
+    with pytest.raises(ValueError, match="finger: fingers are numbered from 1"):
+        Contact((1, 0), (1, 0), finger=0, link=1)
+    with pytest.raises(ValueError, match="finger, link: a contact on a finger needs both"):
+        Contact((1, 0), (1, 0), finger=1)
+    with pytest.raises(TypeError, match="on: expected 'palm'"):
         Contact((1, 0), (1, 0), on=[0, 1])
+
+
+def test_the_old_zero_based_on_still_works_with_a_deprecation_warning():
+    with pytest.warns(DeprecationWarning, match="write finger=1, link=2"):
+        c = Contact((1, 0), (-1, 0), "HF", on=(0, 2))
+    assert c.on == (1, 2) and c.finger == 1 and c.link == 2
+    assert Contact((1, 0), (-1, 0), "HF").finger is None
 
 
 def test_strings_refused_where_exact_numbers_are_needed():
@@ -70,7 +81,7 @@ def test_float_normals_are_accepted_within_tolerance():
 
 
 def test_contact_is_read_only():
-    c = Contact((1, 0), (-1, 0), "HF", on=(0, 2))
+    c = Contact((1, 0), (-1, 0), "HF", finger=1, link=2)
     with pytest.raises(AttributeError, match="Contact is read-only"):
         c.n = sp.Matrix([1, 0, 0])
     with pytest.raises(TypeError):
@@ -88,7 +99,7 @@ def test_planar_G_tilde_is_the_selection_of_the_spatial_one():
 
 def test_subs_and_moved_rebuild_with_checks():
     a = sp.Symbol("a", real=True)
-    c = Contact((a, 0), (sp.cos(a), sp.sin(a)), "HF", on=(0, 1), name="tip")
+    c = Contact((a, 0), (sp.cos(a), sp.sin(a)), "HF", finger=1, link=1, name="tip")
     c0 = c.subs({a: 0})
     assert c0.c == sp.Matrix([0, 0, 0]) and c0.n == sp.Matrix([1, 0, 0]) and c0.name == "tip" and c0.planar
     T = sp.Matrix([[0, -1, 0, 1], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
@@ -97,6 +108,6 @@ def test_subs_and_moved_rebuild_with_checks():
 
 
 def test_contact_display():
-    c = Contact((1, 0), (-1, 0), "HF", on=(0, 2), name="tip")
-    assert str(c) == "tip: HF contact at [1, 0], n = [-1, 0], on finger 0, link 2"
-    assert "HF on finger 0, link 2" in sp.latex(c)
+    c = Contact((1, 0), (-1, 0), "HF", finger=1, link=2, name="tip")
+    assert str(c) == "tip: HF contact at [1, 0], n = [-1, 0], on finger 1, link 2"
+    assert "HF on finger 1, link 2" in sp.latex(c)

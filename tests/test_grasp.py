@@ -11,7 +11,10 @@ from graspsym.spatial import L_select, rot_axis, transform
 
 
 def _num(M):
-    return np.array(sp.Matrix(M).evalf(30), dtype=float)
+    """An exact constant matrix in floats: each sin/cos atom once to 30 digits, then float arithmetic."""
+    M = sp.Matrix(M)
+    atoms = {a: sp.Float(a.evalf(30), 30) for a in M.atoms(sp.sin, sp.cos)}
+    return np.array(M.xreplace(atoms).evalf(20).tolist(), dtype=float)
 
 
 def test_G_tilde_T_is_object_velocity_at_contact_in_contact_frame():
@@ -70,7 +73,7 @@ def test_J_tilde_is_derivative_of_contact_forward_kinematics_numeric():
         Rn_q = finger.link_frame(n)[:3, :3]
         q0 = {qj: sp.Rational(rng.randint(-30, 30), 10) for qj in q}
         c0 = c_q.subs(q0)
-        contact = Contact(c0, (0, 0, 1), "SF", tangent=(1, 0, 0), on=(0, n))
+        contact = Contact(c0, (0, 0, 1), "SF", tangent=(1, 0, 0), finger=1, link=n)
         g = Grasp(Hand([finger.subs(q0)]), [contact])
         Jt = _num(g.J_tilde)
         R = _num(contact.R)
@@ -92,7 +95,7 @@ def test_J_tilde_is_derivative_of_contact_forward_kinematics_symbolic():
     q = sp.symbols("q1:4", real=True)
     finger = Finger([(q[0], 0, 0, sp.pi / 2), (q[1], 0, 1, 0), (q[2], 0, sp.Rational(1, 2), 0)])
     c = finger.link_point(3, (0, 0, 0))
-    contact = Contact(c, (0, 0, 1), "SF", tangent=(1, 0, 0), on=(0, 3))
+    contact = Contact(c, (0, 0, 1), "SF", tangent=(1, 0, 0), finger=1, link=3)
     g = Grasp(Hand([finger]), [contact])
     dc = c.jacobian(q)
     world = contact.R * g.J_tilde[:3, :]            # R_i J̃_i (translational rows) = ∂c/∂q
@@ -156,7 +159,7 @@ def planar_grasps(draw):
         fk = draw(st.integers(0, nf - 1))
         link = draw(st.integers(1, fingers[fk].n))
         c = fingers[fk].link_point(link, (0, 0))[:2, :]
-        contacts.append(Contact(c, draw(st.sampled_from(UNIT2)), draw(st.sampled_from(["PwoF", "HF"])), on=(fk, link)))
+        contacts.append(Contact(c, draw(st.sampled_from(UNIT2)), draw(st.sampled_from(["PwoF", "HF"])), finger=fk + 1, link=link))
     return Grasp(hand, contacts, p=(draw(st.integers(-2, 2)), draw(st.integers(0, 3))))
 
 
@@ -223,7 +226,7 @@ def test_moved_keeps_names_and_moves_every_part():
 def test_mismatched_dimensions():
     f = Finger([(0, 0, 1, 0)])                    # a spatial finger
     with pytest.raises(ValueError, match="hand: a planar grasp needs a planar hand"):
-        Grasp(Hand([f]), [Contact((1, 0), (1, 0), on=(0, 1))])
+        Grasp(Hand([f]), [Contact((1, 0), (1, 0), finger=1, link=1)])
     with pytest.raises(ValueError, match="contacts: planar .* cannot be mixed"):
         Grasp(Hand([]), [Contact((1, 0), (1, 0)), Contact((1, 0, 0), (1, 0, 0))])
     with pytest.raises(ValueError, match="contacts: expected at least one Contact"):
@@ -234,10 +237,10 @@ def test_mismatched_dimensions():
 
 def test_contact_on_missing_link_or_finger():
     f = Finger.planar([1, 1], [0, 0])
-    with pytest.raises(ValueError, match=r"contacts\[0\].on: finger 0 has links 1..2, got link 3"):
-        Grasp(Hand([f]), [Contact((1, 0), (1, 0), on=(0, 3))])
-    with pytest.raises(ValueError, match=r"contacts\[0\].on: the hand has fingers \[0\]"):
-        Grasp(Hand([f]), [Contact((1, 0), (1, 0), on=(4, 1))])
+    with pytest.raises(ValueError, match=r"contacts\[0\].link: finger 1 has links 1..2, got link 3"):
+        Grasp(Hand([f]), [Contact((1, 0), (1, 0), finger=1, link=3)])
+    with pytest.raises(ValueError, match=r"contacts\[0\].finger: the hand has fingers 1..1, got finger 5"):
+        Grasp(Hand([f]), [Contact((1, 0), (1, 0), finger=5, link=1)])
 
 
 def test_grasp_shows_contacts_and_block_labelled_matrices():
@@ -247,8 +250,19 @@ def test_grasp_shows_contacts_and_block_labelled_matrices():
     assert "G (columns by contact: PwoF×1 | PwoF×1 | PwoF×1 | PwoF×1)" in text
     assert "J (rows v_n,1, v_n,2, v_n,3, v_n,4)" in text
     tex = sp.latex(g)
-    assert r"\begin{array}{c|c|c|c}" in tex and r"G = " in tex and r"J = " in tex
-    assert r"\hline" in tex
+    assert r"G &= \left[\begin{array}{c|c|c|c}" in tex and r"J &= \left[\begin{array}{c|c}" in tex
+    assert r"\hline" in tex and r"\text{tip 1, PwoF on finger 1, link 1: }" in tex
+
+
+def test_wide_symbolic_matrices_are_split_to_fit_and_stay_equal():
+    from graspsym.display import WIDTH, width
+    g = models.two_finger_disk("HF", symbolic=True)
+    shown = g.show("A")
+    assert len(shown.lines) > 1                                   # split by finger and object twist
+    for line in shown._repr_latex_().split(r"\\")[:-1]:
+        assert width(line) <= WIDTH + 10
+    rebuilt = sp.Matrix.hstack(*[M for _, M, _ in shown.lines]).xreplace(dict(shown.where))
+    assert all(is_zero(a - b) for a, b in zip(rebuilt, g.A))
 
 
 def test_reflections_and_non_rotations_are_refused():
@@ -275,7 +289,7 @@ def test_moved_by_a_rotation_keeps_J_tilde_equal_to_the_derivative():
     T = transform(_cayley(rng), (1, 2, 3))
     moved = f.moved(T)
     c = moved.tip()
-    contact = Contact(c, (0, 0, 1), "HF", tangent=(1, 0, 0), on=(0, 2))
+    contact = Contact(c, (0, 0, 1), "HF", tangent=(1, 0, 0), finger=1, link=2)
     g = Grasp(Hand([moved]), [contact])
     world = contact.R * g.J_tilde[:3, :]
     dc = c.jacobian(q)

@@ -19,7 +19,7 @@ def test_planar_chain_forward_kinematics():
 def test_prismatic_joint_in_Z():
     f = Finger([(0, d, 0, 0, "P"), (q1, 0, 1, 0, JointKind.R)])
     h = Hand([f])
-    Z = h.Z((0, 2), f.tip())
+    Z = h.Z((1, 2), f.tip())
     assert Z[:3, 0] == sp.Matrix([0, 0, 1]) and Z[3:, 0] == sp.zeros(3, 1)      # slides along z_0
     assert Z[3:, 1] == sp.Matrix([0, 0, 1])
     assert f.q == (d, q1)
@@ -28,7 +28,7 @@ def test_prismatic_joint_in_Z():
 def test_Z_is_zero_off_the_chain():
     f1, f2 = Finger.planar([1], [q1]), Finger.planar([1], [q2], base=(3, 0))
     h = Hand([f1, f2])
-    Z = h.Z((1, 1), f2.tip())
+    Z = h.Z((2, 1), f2.tip())
     assert Z[:, 0] == sp.zeros(6, 1) and Z[:, 1] != sp.zeros(6, 1) and h.Z("palm", f2.tip()) == sp.zeros(6, 2)
 
 

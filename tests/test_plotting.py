@@ -47,6 +47,6 @@ def test_a_contact_off_its_links_segment_is_joined_to_it():
     import sympy as sp
     from graspsym import Contact, Finger, Grasp, Hand
     f = Finger.planar([2], [0])
-    on_segment = Grasp(Hand([f]), [Contact((1, 0), (0, 1), "HF", on=(0, 1))], p=(1, 1))
-    off = Grasp(Hand([f]), [Contact((1, sp.Rational(1, 4)), (0, 1), "HF", on=(0, 1))], p=(1, 1))
+    on_segment = Grasp(Hand([f]), [Contact((1, 0), (0, 1), "HF", finger=1, link=1)], p=(1, 1))
+    off = Grasp(Hand([f]), [Contact((1, sp.Rational(1, 4)), (0, 1), "HF", finger=1, link=1)], p=(1, 1))
     assert draw_grasp(on_segment)["connectors"] == [] and len(draw_grasp(off)["connectors"]) == 1

@@ -33,15 +33,21 @@ def test_verification_rejects_a_wrong_vector():
 
 
 def test_unexpanded_and_expanded_kernels_span_the_same_space(monkeypatch):
-    g = models.fingers_on_sphere(3, "HF", symbolic=True)
-    trees = nullspace(g.G)                       # 6x9 with symbolic fingertips: minors pass the limit
-    monkeypatch.setattr(minors, "EXPAND_LIMIT", 10**9)
-    expanded = nullspace(g.G)
-    assert trees.nullity == expanded.nullity == 3
-    syms = sorted(g.G.free_symbols, key=str)
-    fT = sp.lambdify(syms, trees.matrix())
-    fX = sp.lambdify(syms, expanded.matrix())
-    for seed in range(3):
-        vals = list(random_configuration(syms, seed).values())
-        T, X = np.array(fT(*vals), dtype=float), np.array(fX(*vals), dtype=float)
-        assert np.linalg.matrix_rank(np.hstack([T, X]), tol=1e-9) == 3
+    """The same kernels with every minor expanded (default) and kept unexpanded (a limit of 20 terms)."""
+    for M, nullity in ((models.fingers_on_sphere(2, "SF", symbolic=True).G, 2),
+                       (models.two_finger_disk("HF", symbolic=True).A, 3)):
+        expanded = nullspace(M)
+        monkeypatch.setattr(minors, "EXPAND_LIMIT", 20)
+        trees = nullspace(M)
+        monkeypatch.setattr(minors, "EXPAND_LIMIT", 400)
+        assert trees.nullity == expanded.nullity == nullity
+        assert trees.matrix() != expanded.matrix()                 # the limit really took the other route
+        syms = sorted(M.free_symbols, key=str)
+        fT = sp.lambdify(syms, trees.matrix())
+        fX = sp.lambdify(syms, expanded.matrix())
+        fM = sp.lambdify(syms, M)
+        for seed in range(3):
+            vals = list(random_configuration(syms, seed).values())
+            T, X = np.array(fT(*vals), dtype=float), np.array(fX(*vals), dtype=float)
+            assert np.allclose(np.array(fM(*vals), dtype=float) @ T, 0, atol=1e-9)
+            assert np.linalg.matrix_rank(np.hstack([T, X]), tol=1e-9) == nullity

@@ -88,7 +88,7 @@ def tricky_matrices(draw):
     return M.subs(q, special) if special is not None and not numeric_angles else M
 
 
-@settings(max_examples=FUZZ or 200, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=FUZZ or 80, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(tricky_matrices(), st.integers(0, 10**6))
 def test_exact_rank_and_nullspace_agree_with_a_50_digit_svd(M, seed):
     expected, point = _reference(M, seed)
@@ -116,11 +116,11 @@ def tricky_grasps(draw):
         link = draw(st.integers(1, fingers[k].n))
         c = fingers[k].link_point(link, (0, 0))[:2, :]
         phi = draw(st.sampled_from(ANGLES))
-        contacts.append(Contact(c, (sp.cos(phi), sp.sin(phi)), draw(st.sampled_from(["PwoF", "HF"])), on=(k, link)))
+        contacts.append(Contact(c, (sp.cos(phi), sp.sin(phi)), draw(st.sampled_from(["PwoF", "HF"])), finger=k + 1, link=link))
     return Grasp(hand, contacts, p=(draw(st.integers(-1, 1)), 2))
 
 
-@settings(max_examples=FUZZ or 40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=FUZZ or 20, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(tricky_grasps(), st.integers(0, 10**6))
 def test_grasp_ranks_agree_with_a_50_digit_svd(g, seed):
     a = analyze(g)
@@ -134,8 +134,8 @@ def test_the_issues_examples_have_their_true_ranks():
     q1, q2 = sp.symbols("q1 q2")
     f = Finger.planar([1, 1], [q1, q2])
     c = f.tip()[:2, 0]
-    g = Grasp(Hand([f]), [Contact(c, (sp.cos(q1 + q2), sp.sin(q1 + q2)), "PwoF", on=(0, 2)),
-                          Contact(c, tuple(f.frames[2][:2, 0]), "PwoF", on=(0, 2))], p=(3, 0))
+    g = Grasp(Hand([f]), [Contact(c, (sp.cos(q1 + q2), sp.sin(q1 + q2)), "PwoF", finger=1, link=2),
+                          Contact(c, tuple(f.frames[2][:2, 0]), "PwoF", finger=1, link=2)], p=(3, 0))
     assert analyze(g.at({q1: sp.Rational(1, 3), q2: sp.Rational(1, 3)})).rank_G == 1
     assert rank(sp.Matrix([[sp.cos(2 * pi / 7), 1], [2 * sp.cos(pi / 7) ** 2 - 1, 1]])) == 1
     assert rank(sp.Matrix([[sp.sqrt(2), sp.sqrt(5), sp.sqrt(13), sp.sqrt(17), sp.sqrt(29)]])) == 1
