@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
 
-.PHONY: lectures test check-lectures bench tex clean
+.PHONY: lectures test check-lectures notebooks bench tex clean
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,9 @@ check-lectures: $(BIN)/.installed tex
 
 test: $(BIN)/.installed
 	$(BIN)/python -m pytest
+
+notebooks: $(BIN)/.installed
+	$(BIN)/python tools/run_notebooks.py
 
 bench: $(BIN)/.installed
 	$(BIN)/python benchmarks/run.py

@@ -20,21 +20,29 @@ def main(argv=None) -> int:
     code.add_argument("--show-code", action="store_true", help="keep code cells (default)")
     p.add_argument("--execute", action="store_true", help="re-execute the notebooks first (default: stored outputs)")
     p.add_argument("--no-combined", action="store_true", help="skip the combined course PDF")
-    p.add_argument("--check", action="store_true", help="after building, check every PDF (pages, text, fonts, log)")
+    p.add_argument("--variant", choices=("student", "instructor", "both"), default="both",
+                   help="student sheets (answer lines), instructor sheets (worked solutions) or both (default)")
+    p.add_argument("--check", action="store_true",
+                   help="after building, check every PDF (pages, text, fonts, log: errors, overfull lines, labels)")
     args = parser.parse_args(argv)
+    variants = lectures.VARIANTS if args.variant == "both" else (args.variant,)
     try:
         results = lectures.build(args.notebooks, root=args.root, out=args.out, paper=args.paper,
-                                 show_code=not args.hide_code, execute=args.execute, combined=not args.no_combined)
+                                 show_code=not args.hide_code, execute=args.execute, combined=not args.no_combined,
+                                 variants=variants)
     except (RuntimeError, FileNotFoundError, ValueError) as exc:
         print(f"graspsym lectures: {exc}", file=sys.stderr)
         return 2
     failed = [r for r in results if not r.ok]
     if args.check:
         for r in results:
-            expected = lectures.KEY_RESULTS.get(r.name, [])
-            if r.name == lectures.COURSE_NAME:
+            base = r.name.removesuffix("_instructor")
+            expected = list(lectures.KEY_RESULTS.get(base, []))
+            if base == lectures.COURSE_NAME:
                 expected = [p for name in lectures.KEY_RESULTS for p in lectures.KEY_RESULTS[name][:1]]
-            problems = lectures.check_pdf(r.pdf, expected, max_pages=200 if r.name == lectures.COURSE_NAME else 60) \
+            if r.name.endswith("_instructor"):
+                expected.append("Solution")
+            problems = lectures.check_pdf(r.pdf, expected, max_pages=200 if base == lectures.COURSE_NAME else 60) \
                 if r.pdf else [f"{r.name}: not built"]
             print(("check ok   " if not problems else "check FAIL ") + r.name)
             for prob in problems:

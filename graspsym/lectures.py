@@ -5,7 +5,11 @@ where they are used, so that ``import graspsym`` works without them.
 
 ``build(...)`` converts each notebook with the project's template
 (``lectures/template/graspsym.tex.j2``), runs ``latexmk -xelatex`` and reports one
-line per notebook; ``check_pdf`` verifies a built PDF (pages, text, fonts, log).
+line per notebook; ``check_pdf`` verifies a built PDF (pages, text, fonts, the
+log: no error, no line wider than the page by more than ``OVERFULL_PT``, no label
+defined twice, no section levels skipped).  Each notebook gives two handouts:
+the student sheet (an exercise cell becomes its question's answer line) and the
+instructor sheet (the worked solution from :mod:`graspsym.exercise_book`).
 The command line is ``graspsym lectures`` (see :mod:`graspsym.cli`).
 """
 from __future__ import annotations
@@ -19,9 +23,14 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-__all__ = ["build", "check_pdf", "missing_tools", "LectureResult", "KEY_RESULTS", "COURSE_NAME"]
+__all__ = ["build", "check_pdf", "missing_tools", "LectureResult", "KEY_RESULTS", "COURSE_NAME", "VARIANTS",
+           "OVERFULL_PT"]
 
 COURSE_NAME = "graspsym_course"
+#: handout variants: the student sheet (answer lines) and the instructor sheet (worked solutions)
+VARIANTS = ("student", "instructor")
+#: a line may stick out of the page by at most this much (LaTeX "Overfull \hbox")
+OVERFULL_PT = 3.0
 TOOLS = {"xelatex": "texlive-xetex", "latexmk": "latexmk", "pandoc": "pandoc",
          "pdftotext": "poppler-utils", "pdffonts": "poppler-utils", "pdfinfo": "poppler-utils"}
 DEBIAN_PACKAGES = ["texlive-xetex", "texlive-fonts-recommended", "texlive-plain-generic", "texlive-latex-extra",
@@ -67,10 +76,23 @@ def _meta(nb, path: Path, combined: bool, paper: str) -> dict:
             "combined": combined}
 
 
-def _prepare(nb, strip_title: bool):
-    """Drop the setup cell; the first H1 becomes the title block (single notebooks)."""
+def _exercise_cell(cell, variant: str):
+    """An exercise cell as the student (answer line) or the instructor (worked solution) sees it."""
+    import nbformat
+    from .exercise_book import solution
+    key = cell.metadata.get("graspsym", {}).get("exercise")
+    text = ("**Your answer:** \\hrulefill" if variant == "student" else "**Solution.** " + solution(key))
+    return nbformat.v4.new_markdown_cell(text)
+
+
+def _prepare(nb, strip_title: bool, variant: str = "student"):
+    """Drop the setup and interactive cells, turn exercises into the variant's form;
+    the first H1 becomes the title block (single notebooks)."""
     nb = copy.deepcopy(nb)
-    nb.cells = [c for c in nb.cells if "setup" not in c.get("metadata", {}).get("tags", [])]
+    drop = {"setup", "interactive"}
+    nb.cells = [c for c in nb.cells if not drop & set(c.get("metadata", {}).get("tags", []))]
+    nb.cells = [_exercise_cell(c, variant) if c.get("metadata", {}).get("graspsym", {}).get("exercise") else c
+                for c in nb.cells]
     if strip_title:
         for c in nb.cells:
             if c.cell_type == "markdown":
@@ -87,6 +109,18 @@ def _prepare(nb, strip_title: bool):
     return nb
 
 
+def _unique_labels(tex: str) -> str:
+    """Number repeated ``\\label``/``\\hypertarget`` names (every lecture has its "Exercises" section)."""
+    seen = {}
+
+    def rename(m):
+        kind, name = m.group(1), m.group(2)
+        n = seen[(kind, name)] = seen.get((kind, name), 0) + 1
+        return m.group(0) if n == 1 else "\\%s{%s-%d}" % (kind, name, n)
+
+    return re.sub(r"\\(label|hypertarget)\{([^}]*)\}", rename, tex)
+
+
 def _exporter(template_dir: Path, show_code: bool):
     from nbconvert import LatexExporter
     from traitlets.config import Config
@@ -100,12 +134,57 @@ def _exporter(template_dir: Path, show_code: bool):
     return LatexExporter(config=cfg)
 
 
+def _layout_problems(log: str) -> list:
+    """Lines wider than the page (by more than OVERFULL_PT) and labels defined twice, from a LaTeX log."""
+    out = []
+    for m in re.finditer(r"Overfull \\hbox \(([0-9.]+)pt too wide\)(.*)", log):
+        if float(m.group(1)) > OVERFULL_PT:
+            out.append(f"a line {float(m.group(1)):.0f}pt wider than the page{m.group(2).strip() and ' (' + m.group(2).strip() + ')'}")
+    for m in re.finditer(r"Label `([^']*)' multiply defined", log):
+        out.append(f"the label {m.group(1)!r} is defined more than once")
+    return out
+
+
+def _heading_problems(tex: str) -> list:
+    """Section levels used before their parent (LaTeX would number them 0.1) or starred beside numbered ones."""
+    out, seen = [], set()
+    levels = {"section": 1, "subsection": 2, "subsubsection": 3}
+    kinds = re.findall(r"\\(section|subsection|subsubsection)(\*?)\{([^}]*)\}", tex)
+    for name, star, title in kinds:
+        depth = levels[name]
+        if depth > 1 and depth - 1 not in seen:
+            out.append(f"the heading {title!r} is a {name} before any {'sub' * (depth - 2)}section (it would be numbered 0.x)")
+        seen.add(depth)
+    if {s for _, s, _ in kinds} == {"", "*"}:
+        out.append("numbered and unnumbered headings are mixed")
+    return out
+
+
+#: Markdown or LaTeX that reached the page as text instead of being typeset (as it reads in the .tex)
+_LEFT_MARKUP = {"\\{\\#": "a heading attribute {#…}", "**": "Markdown bold **…**", "\\$\\$": "a display-math $$",
+                "\\textbackslash{}": "a LaTeX command (backslash printed)"}
+
+
+def _markup_problems(tex: str) -> list:
+    """Markup printed literally: searched in the LaTeX source outside code listings (Verbatim)."""
+    prose = re.sub(r"\\begin\{Verbatim\}.*?\\end\{Verbatim\}", "", tex, flags=re.S)
+    out = []
+    for mark, what in _LEFT_MARKUP.items():
+        k = prose.find(mark)
+        if k >= 0:
+            excerpt = re.sub(r"\s+", " ", prose[max(0, k - 30):k + 30]).strip()
+            out.append(f"{what} printed as text: …{excerpt}…")
+    return out
+
+
 def _latex_errors(log: str, limit: int = 12) -> list:
     lines = log.splitlines()
     out = []
     for i, line in enumerate(lines):
-        if line.startswith("!") or "Missing character" in line:
-            out += lines[i: i + 3] if line.startswith("!") else [line]
+        if line.startswith("!") or re.match(r"^\S*\.tex:\d+: ", line):
+            out += lines[i: i + 3]
+        elif "Missing character" in line:
+            out.append(line)
         if len(out) >= limit:
             break
     return out
@@ -128,8 +207,12 @@ def _compile(tex: str, resources: dict, name: str, build_dir: Path) -> tuple:
 
 
 def build(notebooks=None, root=".", out=None, paper: str = "a4", show_code: bool = True, execute: bool = False,
-          combined: bool = True, stream=sys.stdout) -> list:
-    """Build PDFs; returns a list of :class:`LectureResult` (the combined course last)."""
+          combined: bool = True, stream=sys.stdout, variants=VARIANTS) -> list:
+    """Build PDFs; returns a list of :class:`LectureResult` (per variant, the combined course last).
+
+    ``variants``: ``"student"`` (``NAME.pdf``: exercise cells become answer lines) and/or
+    ``"instructor"`` (``NAME_instructor.pdf``: exercise cells become worked solutions).
+    """
     import nbformat
     root = Path(root)
     nb_dir = root / "notebooks"
@@ -140,23 +223,41 @@ def build(notebooks=None, root=".", out=None, paper: str = "a4", show_code: bool
                                 "(run from the graspsym repository root or pass --root)")
     if paper not in ("a4", "letter"):
         raise ValueError(f"paper: expected 'a4' or 'letter', got {paper!r}")
+    bad = [v for v in variants if v not in VARIANTS]
+    if bad or not variants:
+        raise ValueError(f"variants: expected some of {VARIANTS}, got {list(variants)}")
     paths = sorted(nb_dir.glob("[0-9]*.ipynb")) if not notebooks else [_resolve(nb_dir, n) for n in notebooks]
     missing = missing_tools()
     if missing:
         raise RuntimeError(install_hint(missing))
     out.mkdir(parents=True, exist_ok=True)
-    build_dir = out / "build"
     exporter = _exporter(template_dir, show_code)
-    results, loaded = [], []
     t_all = time.time()
+    loaded = []
     for path in paths:
-        t = time.time()
         nb = nbformat.read(path, as_version=4)
         if execute:
             from nbclient import NotebookClient
-            NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(nb_dir)}}).execute()
+            NotebookClient(nb, timeout=600, kernel_name="python3", record_timing=False,
+                           resources={"metadata": {"path": str(nb_dir)}}).execute()
         loaded.append((path, nb))
-        res = _one(exporter, nb, path, path.stem, build_dir, out, paper, combined=False)
+    results = []
+    for variant in variants:
+        results += _build_variant(exporter, loaded, out, paper, combined, variant, stream)
+    good = sum(r.ok for r in results)
+    print(f"{good}/{len(results)} PDFs built in {time.time() - t_all:.1f}s into {out}/", file=stream)
+    return results
+
+
+def _build_variant(exporter, loaded, out: Path, paper: str, combined: bool, variant: str, stream) -> list:
+    import nbformat
+    suffix = "" if variant == "student" else f"_{variant}"
+    build_dir = out / "build"
+    results = []
+    for path, nb in loaded:
+        t = time.time()
+        res = _one(exporter, _prepare(nb, True, variant), path, path.stem + suffix, build_dir, out,
+                   paper, combined=False, source=nb)
         res.seconds = time.time() - t
         results.append(res)
         _report(res, stream)
@@ -165,13 +266,12 @@ def build(notebooks=None, root=".", out=None, paper: str = "a4", show_code: bool
         merged = nbformat.v4.new_notebook(metadata=copy.deepcopy(loaded[0][1].metadata))
         merged.metadata["graspsym"] = dict(merged.metadata.get("graspsym", {}), title="Kinematic Models of Grasping: the course")
         for path, nb in loaded:
-            merged.cells += _prepare(nb, strip_title=False).cells
-        res = _one(exporter, merged, Path(COURSE_NAME), COURSE_NAME, build_dir, out, paper, combined=True)
+            merged.cells += _prepare(nb, False, variant).cells
+        res = _one(exporter, merged, Path(COURSE_NAME), COURSE_NAME + suffix, build_dir, out, paper, combined=True,
+                   source=merged)
         res.seconds = time.time() - t
         results.append(res)
         _report(res, stream)
-    good = sum(r.ok for r in results)
-    print(f"{good}/{len(results)} PDFs built in {time.time() - t_all:.1f}s into {out}/", file=stream)
     return results
 
 
@@ -187,11 +287,11 @@ def _resolve(nb_dir: Path, name) -> Path:
                             f"(have {[q.stem for q in sorted(nb_dir.glob('*.ipynb'))]})")
 
 
-def _one(exporter, nb, path, name, build_dir, out, paper, combined) -> LectureResult:
-    prepared = nb if combined else _prepare(nb, strip_title=True)
-    resources = {"graspsym": _meta(nb, path, combined, paper), "metadata": {"name": name}}
+def _one(exporter, prepared, path, name, build_dir, out, paper, combined, source) -> LectureResult:
+    resources = {"graspsym": _meta(source, path, combined, paper), "metadata": {"name": name}}
     try:
         tex, res = exporter.from_notebook_node(prepared, resources=resources)
+        tex = _unique_labels(tex)
     except Exception as exc:      # nbconvert/pandoc failure: say which notebook
         return LectureResult(name, None, 0.0, False, f"nbconvert failed: {exc}")
     pdf, log = _compile(tex, res, name, build_dir)
@@ -212,7 +312,7 @@ def _pages(pdf: Path) -> int:
 def _report(res: LectureResult, stream):
     status = "ok  " if res.ok else "FAIL"
     where = f"{res.pdf} ({res.pages} pages)" if res.pdf else ""
-    print(f"{status} {res.name:<32} {res.seconds:6.1f}s  {where}", file=stream)
+    print(f"{status} {res.name:<36} {res.seconds:6.1f}s  {where}", file=stream)
     if not res.ok:
         print(f"     in notebook {res.name}: {res.message}", file=stream)
 
@@ -221,8 +321,10 @@ def check_pdf(pdf, expected=(), min_pages: int = 2, max_pages: int = 80) -> list
     """Problems found in a built PDF (empty list: fine).
 
     Checks: it exists; its page count is within [min_pages, max_pages]; its text
-    (pdftotext) contains each of ``expected``; every font is embedded (pdffonts);
-    the LaTeX log next to its build has no errors or missing characters.
+    (pdftotext) contains each of ``expected`` and no unconverted markup; every font is embedded (pdffonts);
+    the LaTeX log next to its build has no errors, no missing characters, no line
+    wider than the page by more than OVERFULL_PT and no label defined twice; the
+    LaTeX source uses no section level before its parent.
     """
     pdf = Path(pdf)
     if not pdf.exists():
@@ -244,7 +346,12 @@ def check_pdf(pdf, expected=(), min_pages: int = 2, max_pages: int = 80) -> list
             problems.append(f"{pdf.name}: font not embedded: {cols[0]}")
     log = pdf.parent / "build" / pdf.stem / f"{pdf.stem}.log"
     if log.exists():
-        problems += [f"{pdf.name}: {e}" for e in _latex_errors(log.read_text(encoding="utf-8", errors="replace"))]
+        text = log.read_text(encoding="utf-8", errors="replace")
+        problems += [f"{pdf.name}: {e}" for e in _latex_errors(text) + _layout_problems(text)]
+        tex = log.with_suffix(".tex")
+        if tex.exists():
+            source = tex.read_text(encoding="utf-8")
+            problems += [f"{pdf.name}: {e}" for e in _heading_problems(source) + _markup_problems(source)]
     else:
         problems.append(f"{pdf.name}: no build log at {log}")
     return problems
