@@ -12,6 +12,8 @@ The package, bottom up (one concept per module; conventions in ``CONVENTIONS.md`
 * :mod:`graspsym.grasp`     — G̃, J̃, H, G, J and [J −G^T]
 * :mod:`graspsym.analysis`  — a grasp's motions, internal forces and classes
 * :mod:`graspsym.mobility`  — a mechanism's count vs. true mobility, singular sets
+* :mod:`graspsym.cones`, :mod:`graspsym.statics`, :mod:`graspsym.closure` — friction cones; G λ = −w_ext;
+  form and force closure with certificates, the least friction coefficient
 * :mod:`graspsym.typeset`, :mod:`graspsym.display` — how wide a formula prints; matrices shown readable
   (sums of angles) and fitted to the page, tables
 * :mod:`graspsym.numeric`, :mod:`graspsym.plotting`, :mod:`graspsym.models` — numbers, figures, the
@@ -25,6 +27,8 @@ import importlib
 from . import algebra, display, models, numeric, spatial
 from .algebra import Nullspace, is_zero, nullspace, rank, readable, reduce_trig
 from .analysis import GraspAnalysis, MotionKind, analyze
+from .closure import form_closure, force_closure, friction_threshold
+from .cones import FrictionCone
 from .contacts import HF, SF, Contact, ContactModel, PwoF
 from .display import show, table
 from .dof import GrublerCount, grubler
@@ -34,12 +38,14 @@ from .joints import JointKind
 from .mechanism import Mechanism
 from .mobility import MobilityAnalysis, SecondOrder, mobility_analysis, singular_set
 from .numeric import numeric_rank
+from .statics import equilibrium, joint_torques
 
 __all__ = [
     "Contact", "ContactModel", "PwoF", "HF", "SF", "grubler", "GrublerCount", "JointKind",
     "Mechanism", "Finger", "Hand", "dh_transform", "Grasp",
     "rank", "nullspace", "Nullspace", "is_zero", "reduce_trig", "readable", "numeric_rank", "show", "table",
     "analyze", "GraspAnalysis", "MotionKind", "mobility_analysis", "MobilityAnalysis", "singular_set", "SecondOrder",
+    "FrictionCone", "equilibrium", "joint_torques", "form_closure", "force_closure", "friction_threshold",
     "algebra", "display", "spatial", "models", "numeric",
 ]
 __version__ = "0.1.0"

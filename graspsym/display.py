@@ -325,6 +325,28 @@ def _content(entries) -> sp.Rational:
     return sp.Rational(math.gcd(*nums), math.lcm(*dens)) if nums else sp.Integer(1)
 
 
+def common_factor(v) -> tuple:
+    """``(c, w)`` with ``v = c · w``: the rational content and the monomial every entry of ``v`` shares.
+
+    >>> g, m = sp.symbols("g m", positive=True)
+    >>> common_factor(sp.Matrix([-7 * g * m / 8, sp.sqrt(3) * g * m / 8, 0]))
+    (g*m/8, Matrix([
+    [     -7],
+    [sqrt(3)],
+    [      0]]))
+    """
+    v = sp.Matrix(v)
+    if all(e == 0 for e in v):
+        return sp.Integer(1), v
+    tags = sp.symbols(f"_tag0:{len(v)}", cls=sp.Dummy)
+    outer = sp.factor_terms(sp.Add(*[t * e for t, e in zip(tags, v)]))
+    c, rest = outer.as_independent(*tags, as_Add=False)
+    if c == 0 or c.has(*tags):
+        return sp.Integer(1), v
+    c = -c if c.could_extract_minus_sign() else c
+    return c, v.applyfunc(lambda e: sp.expand(e / c) if e != 0 else e)
+
+
 def _rational_content(M) -> sp.Rational:
     """The factor to pull out in front of ``M``: the content its columns all share (else 1).
 

@@ -24,6 +24,7 @@ __all__ = [
     "free_body", "pinned_body", "four_bar", "three_bar", "PUMA560_DH", "PUMA560_CONFIG", "puma560_chain",
     "puma560", "puma560_fixed", "bennett_linkage", "concurrent_contacts", "basketball_palming",
     "palm_two_fingers", "two_finger_disk", "fingers_on_sphere", "three_finger_sphere", "box_four_contacts",
+    "square_four_contacts", "rectangle_five_contacts", "cube_seven_contacts", "disk_two_contacts",
 ]
 
 half = sp.Rational(1, 2)
@@ -353,3 +354,50 @@ def box_four_contacts() -> Grasp:
            ((half, -1, 0), (0, 1, 0)), ((-half, 1, 0), (0, -1, 0))]
     return Grasp(Hand([]), [Contact(c, n, "PwoF", name=f"face {k + 1}") for k, (c, n) in enumerate(pts)],
                  p=(0, 0, 0), name="box with four frictionless contacts")
+
+
+def square_four_contacts(pinwheel: bool = False) -> Grasp:
+    """A square [−1, 1]² held by four frictionless fixed contacts, one per side (closure lecture).
+
+    At the side midpoints every normal passes through the centre, so nothing resists a turn;
+    ``pinwheel=True`` moves each contact half a side off centre so that all four push the same way
+    round: a turn one way is resisted, the other way leaves all four.  Neither is form closure.
+    """
+    pts = ([((-1, -half), (1, 0)), ((1, half), (-1, 0)), ((half, -1), (0, 1)), ((-half, 1), (0, -1))] if pinwheel
+           else [((-1, 0), (1, 0)), ((1, 0), (-1, 0)), ((0, -1), (0, 1)), ((0, 1), (0, -1))])
+    square = ("polygon", [(-1, -1), (1, -1), (1, 1), (-1, 1)])
+    return Grasp(Hand([]), [Contact(c, n, "PwoF", name=f"side {k + 1}") for k, (c, n) in enumerate(pts)], p=(0, 0),
+                 name="square, four frictionless contacts" + (" (pinwheel)" if pinwheel else ""), shape=square)
+
+
+def rectangle_five_contacts() -> Grasp:
+    """The square with five frictionless contacts in planar form closure: two on the left side at y = ±½,
+    one at the centre of each other side (λ = (1, 1, 2, 1, 1) balances)."""
+    pts = [((-1, half), (1, 0)), ((-1, -half), (1, 0)), ((1, 0), (-1, 0)), ((0, -1), (0, 1)), ((0, 1), (0, -1))]
+    square = ("polygon", [(-1, -1), (1, -1), (1, 1), (-1, 1)])
+    return Grasp(Hand([]), [Contact(c, n, "PwoF") for c, n in pts], p=(0, 0),
+                 name="square, five frictionless contacts", shape=square)
+
+
+def cube_seven_contacts() -> Grasp:
+    """The cube [−1, 1]³ in form closure with seven frictionless contacts (the fewest in space).
+
+    One contact on each face, off centre so that their torques point different ways, and a
+    seventh on the face x = +1; found by search and certified by :func:`graspsym.form_closure`.
+    """
+    data = [((-1, 0, half), (1, 0, 0)), ((1, -half, 0), (-1, 0, 0)), ((-half, -1, -half), (0, 1, 0)),
+            ((-half, 1, 0), (0, -1, 0)), ((half, 0, -1), (0, 0, 1)), ((0, half, 1), (0, 0, -1)),
+            ((1, half, half), (-1, 0, 0))]
+    return Grasp(Hand([]), [Contact(c, n, "PwoF") for c, n in data], p=(0, 0, 0),
+                 name="cube, seven frictionless contacts")
+
+
+def disk_two_contacts(point=(-sp.Rational(7, 25), sp.Rational(24, 25)), model="HF") -> Grasp:
+    """Two fixed contacts on the unit disk: at (−1, 0) and at ``point`` on the circle, normals inward.
+
+    The chord between them makes the angle θ with each normal, and two hard fingers are in
+    force closure exactly when μ > tan θ (for the default point, tan θ = 4/3).
+    """
+    c2 = sp.Matrix([as_expr(x, "point") for x in point])
+    return Grasp(Hand([]), [Contact((-1, 0), (1, 0), model), Contact(c2, -c2, model)], p=(0, 0),
+                 name="disk, two contacts", shape=("circle", (0, 0), 1))

@@ -11,7 +11,7 @@ from __future__ import annotations
 import random
 from typing import NamedTuple
 
-import sympy as sp
+import sympy as sp  # noqa: F401  (the doctests use sp)
 
 from .convert import has_floats, matrix_of
 from .polymatrix import ModPoint, PolyMatrix, mod_point

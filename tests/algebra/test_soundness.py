@@ -39,10 +39,10 @@ def _rewritten(e):
 
 
 def _at(M, point, digits):
-    """M at ``point`` as an mpmath matrix with ``digits`` digits (compiled with mpmath, not substituted)."""
-    f = sp.lambdify([q, r], M, modules="mpmath")
+    """M at ``point`` as an mpmath matrix: q, r as ``digits`` + 10 digit floats, each entry evaluated to that precision."""
+    N = M.xreplace({k: sp.Float(v, digits + 10) for k, v in point.items()})
     with mpmath.workdps(digits):
-        return mpmath.matrix(f(mpmath.mpf(point[q].p) / point[q].q, mpmath.mpf(point[r].p) / point[r].q))
+        return mpmath.matrix([[mpmath.mpf(N[i, j].evalf(digits + 10)) for j in range(N.cols)] for i in range(N.rows)])
 
 
 def _reference(M, seed: int, digits: int = 50):
@@ -88,7 +88,7 @@ def tricky_matrices(draw):
     return M.subs(q, special) if special is not None and not numeric_angles else M
 
 
-@settings(max_examples=FUZZ or 80, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=FUZZ or 200, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(tricky_matrices(), st.integers(0, 10**6))
 def test_exact_rank_and_nullspace_agree_with_a_50_digit_svd(M, seed):
     expected, point = _reference(M, seed)
@@ -120,7 +120,7 @@ def tricky_grasps(draw):
     return Grasp(hand, contacts, p=(draw(st.integers(-1, 1)), 2))
 
 
-@settings(max_examples=FUZZ or 20, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@settings(max_examples=FUZZ or 40, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(tricky_grasps(), st.integers(0, 10**6))
 def test_grasp_ranks_agree_with_a_50_digit_svd(g, seed):
     a = analyze(g)

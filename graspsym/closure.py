@@ -1,0 +1,341 @@
+"""Form and force closure, decided exactly with a certificate; the friction coefficient closure needs.
+
+A grasp is in **form closure** (first order) when frictionless contacts alone
+immobilise the object: the wrench matrix W of the contact normals (the f_n columns
+of G) spans every wrench and some strictly positive combination of its columns is
+zero (Murray, Li & Sastry, *A Mathematical Introduction to Robotic Manipulation*,
+§5.3; Lynch & Park, *Modern Robotics*, §12.1).  It is in **force closure** when the
+same holds for the wrenches of every force in the friction cones.  Both questions
+are the exact linear program of :func:`graspsym.algebra.lp.feasible`; the answer
+carries its proof:
+
+* closure: contact forces λ > 0 (in every cone's interior direction) with G λ = 0 —
+  a squeeze, which can be scaled to resist any wrench;
+* no closure: an object twist ν that no contact force resists: either Wᵀν = 0 (the
+  contacts let it slide) or Wᵀν ≥ 0 with some component > 0 (the object leaves those
+  contacts and slides at the rest).
+
+Coulomb cones in space are round: closure with the polyhedral cone *inside* each one
+(:meth:`FrictionCone.edges` ``"inner"``) proves closure, failure with the one
+*around* it proves its absence; between the two the edges double (to ``max_edges``),
+and a grasp still undecided is refused, never guessed.  Planar cones are exact.
+
+:func:`friction_threshold` gives the least μ in closed form when the grasp has one
+internal force d: a contact force inside every cone's interior can only be a multiple
+of d, so μ must exceed ``max_i ‖d_t,i‖ / d_n,i`` (Bicchi, "On the closure properties
+of robotic grasping", IJRR 1995: force closure iff G has full rank and an internal
+force lies in the interior of the cones).
+
+>>> from graspsym import models
+>>> form_closure(models.box_four_contacts()).holds
+False
+>>> friction_threshold(models.basketball_palming()).mu
+sqrt(3)
+"""
+from __future__ import annotations
+
+import sympy as sp
+from sympy.printing.defaults import Printable
+
+from ._checks import ReadOnly, describe
+from .algebra import nullspace, rank, reduce_trig
+from .algebra.lp import LPError, feasible, sign
+from .cones import FrictionCone
+from .contacts import ContactModel
+from .grasp import Grasp
+
+__all__ = ["Closure", "form_closure", "force_closure", "FrictionThreshold", "friction_threshold", "squeeze_to_hold",
+           "Undecided"]
+
+
+class Undecided(ValueError):
+    """Closure could not be decided within the edge budget: the grasp is too close to its boundary."""
+
+
+class Closure(ReadOnly, Printable):
+    """The answer to a closure question, with its certificate.
+
+    Attributes
+    ----------
+    kind : "form" or "force"
+    holds : bool
+    forces : Matrix or None — when it holds: λ (the grasp's contact force components,
+        contact by contact, ordered as H selects them) with G λ = 0, inside every cone
+        and strictly positive along every edge used
+    escape : Matrix or None — when it does not: an object twist ν (at p) no contact resists
+    leaves : list of int — contacts (from 1) the escape twist separates; the others slide
+    cones : str — the cones used (exact, or inner/outer polyhedral with m edges)
+    """
+
+    def __init__(self, grasp, kind, holds, forces, escape, leaves, cones):
+        self.grasp, self.kind, self.holds = grasp, kind, holds
+        self.forces, self.escape, self.leaves, self.cones = forces, escape, leaves, cones
+        self._freeze()
+
+    def reason(self) -> str:
+        if self.holds:
+            return (f"{self.kind} closure: the contact forces λ = {list(self.forces)} balance (G λ = 0) "
+                    f"strictly inside their cones ({self.cones}), so scaled up they resist any wrench")
+        if self.leaves:
+            how = f"leaves contact{'s' if len(self.leaves) > 1 else ''} {', '.join(map(str, self.leaves))}"
+            return f"no {self.kind} closure: the object can move with ν = {list(self.escape)}: it {how}"
+        return f"no {self.kind} closure: the contacts do not resist ν = {list(self.escape)} at all (it slides)"
+
+    def _sympystr(self, printer) -> str:
+        return self.reason()
+
+    def _latex(self, printer) -> str:
+        from .display import latex
+        if self.holds:
+            return (r"\text{%s closure: } G\lambda = 0 \text{ with } \lambda = %s \text{ inside the cones}"
+                    % (self.kind, latex(self.forces.T)))
+        tail = (r"\text{, leaving contact%s %s}" % ("s" if len(self.leaves) > 1 else "", ", ".join(map(str, self.leaves)))
+                if self.leaves else r"\text{, sliding at every contact}")
+        return r"\text{no %s closure: the object escapes with } \nu = %s%s" % (self.kind, latex(self.escape.T), tail)
+
+
+def _exact_grasp(grasp: Grasp, what: str) -> None:
+    if not isinstance(grasp, Grasp):
+        raise TypeError(f"grasp: expected a Grasp, got {describe(grasp)}")
+    if grasp.G.free_symbols:
+        raise ValueError(f"grasp: {what} needs numbers, and G has the symbols "
+                         f"{sorted(map(str, grasp.G.free_symbols))}: substitute values (grasp.at({{...}})), "
+                         f"or ask friction_threshold() for a closed form")
+
+
+def _offsets(grasp: Grasp) -> list:
+    out, k = [], 0
+    for c in grasp.contacts:
+        out.append(k)
+        k += c.l
+    return out
+
+
+def _primitive(v: sp.Matrix) -> sp.Matrix:
+    """``v`` scaled by a positive number to coprime integers when it is rational (certificates read better)."""
+    if not all(x.is_Rational for x in v):
+        return v
+    import math
+    den = math.lcm(*[int(x.q) for x in v]) if len(v) else 1
+    w = v * den
+    g = math.gcd(*[int(x) for x in w])
+    return w / g if g else w
+
+
+def _decide(grasp, kind, columns, cones_text) -> Closure:
+    """columns: list of (contact index, λ-vector of that column) — W = G · [λ columns]."""
+    G = grasp.G
+    d = G.rows
+    if not columns:
+        return Closure(grasp, kind, False, None, sp.eye(d)[:, 0], [], cones_text)
+    L = sp.Matrix.hstack(*[lam for _, lam in columns])             # len λ x k
+    W = (G * L).applyfunc(reduce_trig)
+    if rank(W) < d:
+        # prefer a motion the contacts do not constrain at all (N(Gᵀ)); else one the cones leave free
+        free = nullspace(G.T).basis or nullspace(W.T).basis
+        return Closure(grasp, kind, False, None, _primitive(free[0]), [], cones_text)
+    ones = sp.ones(W.cols, 1)
+    try:
+        r = feasible(W, list(-W * ones))                            # W (1 + μ) = 0, μ ≥ 0
+    except LPError as exc:
+        raise ValueError(f"grasp: {exc}") from exc
+    if r.feasible:
+        coeff = ones + sp.Matrix(r.x)
+        forces = _primitive((L * coeff).applyfunc(reduce_trig))
+        return Closure(grasp, kind, True, forces, None, [], cones_text)
+    nu = _primitive(sp.Matrix(r.y))                                 # yᵀW ≥ 0, yᵀW1 > 0
+    normal = [(G[:, k].T * nu)[0] for k in _offsets(grasp)]
+    leaves = [i + 1 for i, v in enumerate(normal) if sign(reduce_trig(v)) > 0]
+    return Closure(grasp, kind, False, None, nu, leaves, cones_text)
+
+
+def form_closure(grasp: Grasp) -> Closure:
+    """First-order form closure: do the contact normals alone immobilise the object?
+
+    Every contact counts as frictionless (its f_n column of G); friction is ignored
+    whatever the model.  Needs at least 4 contacts in the plane and 7 in space.
+    """
+    _exact_grasp(grasp, "form closure")
+    n = sum(c.l for c in grasp.contacts)
+    columns = [(i, sp.eye(n)[:, k]) for i, k in enumerate(_offsets(grasp))]
+    return _decide(grasp, "form", columns, "frictionless")
+
+
+def force_closure(grasp: Grasp, mu, mu_torsion=None, edges: int = 8, max_edges: int = 64) -> Closure:
+    """Force closure with friction coefficient ``mu`` (and ``mu_torsion`` for soft fingers).
+
+    Exact for planar grasps; in space decided with polyhedral cones inside and around
+    the Coulomb cones, doubling ``edges`` up to ``max_edges`` (then :class:`Undecided`).
+    """
+    _exact_grasp(grasp, "force closure")
+    cones = [FrictionCone(c.model, mu if c.model is not ContactModel.PwoF else None,
+                          mu_torsion if c.model is ContactModel.SF else None, c.planar) for c in grasp.contacts]
+    if any(cn.mu.free_symbols for cn in cones) or any(cn.mu_torsion is not None and cn.mu_torsion.free_symbols
+                                                      for cn in cones):
+        raise ValueError(f"mu: force_closure needs a number, got {describe(mu)}; "
+                         "friction_threshold() gives the least μ in closed form")
+    exact = grasp.planar or all(c.model is ContactModel.PwoF for c in grasp.contacts)
+    m = edges
+    while True:
+        inner = _decide(grasp, "force", _edge_columns(grasp, cones, m, "inner"),
+                        "exact" if exact else f"inner polyhedral, {m} edges")
+        if inner.holds or exact:
+            return inner
+        outer = _decide(grasp, "force", _edge_columns(grasp, cones, m, "outer"), f"outer polyhedral, {m} edges")
+        if not outer.holds:
+            return outer
+        if 2 * m > max_edges:
+            raise Undecided(f"grasp: force closure with μ = {mu} is undecided with {m} edges per cone (inner "
+                            f"cones fail, outer cones close): μ is within a few percent of the threshold; "
+                            f"raise max_edges (now {max_edges}) or move μ")
+        m *= 2
+
+
+def _edge_columns(grasp, cones, m, kind) -> list:
+    n = sum(c.l for c in grasp.contacts)
+    cols = []
+    for i, (k, cone) in enumerate(zip(_offsets(grasp), cones)):
+        for e in cone.edges(m, kind):
+            v = sp.zeros(n, 1)
+            v[k:k + len(e), 0] = e
+            cols.append((i, v))
+    return cols
+
+
+class FrictionThreshold(ReadOnly, Printable):
+    """The least friction coefficient μ* for which an internal force lies inside every cone.
+
+    Attributes
+    ----------
+    mu : expression — μ*; the condition is μ > μ* (strict)
+    ratios : list — per contact ‖d_t‖/d_n (0 for frictionless contacts), contacts from 1
+    binding : list of int — the contacts where the maximum is reached
+    internal : Matrix — the internal force d, oriented so that every d_n > 0
+    force_closure : bool — True when G has full rank, so μ > μ* is force closure; otherwise
+        μ > μ* lets a squeeze hold every load in the range of G (but not every wrench)
+    """
+
+    def __init__(self, grasp, mu, ratios, binding, internal, full_rank):
+        self.grasp, self.mu, self.ratios, self.binding = grasp, mu, ratios, binding
+        self.internal, self.force_closure = internal, full_rank
+        self._freeze()
+
+    def _sympystr(self, printer) -> str:
+        what = "force closure" if self.force_closure else "a squeeze holds every load G can balance"
+        return (f"μ > {printer.doprint(self.mu)}: {what} (binding: contact{'s' if len(self.binding) > 1 else ''} "
+                f"{', '.join(map(str, self.binding))})")
+
+    def _latex(self, printer) -> str:
+        from .display import latex
+        what = r"\text{force closure}" if self.force_closure else r"\text{a squeeze holds every load in } R(G)"
+        return r"\mu > %s:\ %s" % (latex(self.mu), what)
+
+
+def friction_threshold(grasp: Grasp, mu_torsion=None) -> FrictionThreshold:
+    """μ* in closed form for a grasp with exactly one internal force (dim N(G) = 1).
+
+    Symbolic grasps are allowed where the signs of the normal components of d are
+    decided (numbers); with symbolic d_n the result is refused rather than guessed.
+    """
+    if not isinstance(grasp, Grasp):
+        raise TypeError(f"grasp: expected a Grasp, got {describe(grasp)}")
+    NG = nullspace(grasp.G)
+    if NG.nullity != 1:
+        raise ValueError(f"grasp: a closed-form threshold needs exactly one internal force; this grasp has "
+                         f"dim N(G) = {NG.nullity} (use force_closure(grasp, mu) at given values of μ)")
+    d = NG.basis[0]
+    offs = _offsets(grasp)
+    dn = [reduce_trig(d[k]) for k in offs]
+    if any(e.free_symbols for e in dn):
+        raise ValueError("grasp: the normal components of the internal force depend on the symbols "
+                         f"{sorted(map(str, set().union(*[e.free_symbols for e in dn])))}; their signs decide "
+                         "the threshold: substitute values (grasp.at({...}))")
+    signs = [sign(e) for e in dn]
+    if not (all(s > 0 for s in signs) or all(s < 0 for s in signs)):
+        raise ValueError(f"grasp: no squeeze exists — the internal force pushes at some contacts and pulls at "
+                         f"others (normal components {dn}); no friction coefficient gives closure")
+    if signs[0] < 0:
+        d = -d
+    ratios = []
+    for c, k in zip(grasp.contacts, offs):
+        block = [reduce_trig(d[k + j]) for j in range(c.l)]
+        fn, tang = block[0], sum(x ** 2 for x in block[1:3])
+        if c.model is ContactModel.SF and block[3] != 0:
+            if mu_torsion is None:
+                raise ValueError("mu_torsion: the internal force twists a soft finger; its threshold needs μ_τ")
+            den = fn ** 2 - block[3] ** 2 / sp.sympify(mu_torsion) ** 2
+            ratios.append(sp.sqrt(reduce_trig(tang)) / sp.sqrt(den))
+        else:
+            ratios.append(sp.sqrt(reduce_trig(tang)) / fn)
+    ratios = [sp.radsimp(r) if r.is_number else r for r in ratios]
+    best = ratios[0]
+    for r in ratios[1:]:
+        if r.free_symbols or best.free_symbols:
+            best = sp.Max(best, r)
+        elif sign(r - best) > 0:
+            best = r
+    binding = [i + 1 for i, r in enumerate(ratios) if not (r - best).free_symbols and sign(r - best) == 0]
+    full = NG.rank == grasp.G.rows
+    return FrictionThreshold(grasp, best, ratios, binding, d, full)
+
+
+def _tidy_bound(x):
+    """A bound as short as factoring over its own algebraic numbers makes it (numbers: radicals rationalised)."""
+    if x.is_number:
+        return sp.radsimp(x)
+    ext = sorted({a for a in x.atoms(sp.Pow) if a.is_number}, key=str) or None
+    # factoring over the bound's own radicals cancels what they share, (7μ² + 8√3μ + 3)/(μ² − 3) into
+    # (7μ + √3)/(μ − √3); cancel and factor_terms then clear the monic normalisation
+    return sp.factor_terms(sp.cancel(sp.factor(x, extension=ext)))
+
+
+def squeeze_to_hold(grasp: Grasp, w_ext, mu):
+    """The least squeeze s for which λ = λ_p + s d holds ``w_ext`` inside every cone (dim N(G) = 1).
+
+    d is the internal force of :func:`friction_threshold` (every d_n > 0), λ_p the least-norm
+    particular part of :func:`graspsym.statics.equilibrium`.  Each hard or frictionless contact
+    stays in its cone for s ≥ its larger root of μ²λ_n(s)² − ‖λ_t(s)‖² (and λ_n(s) ≥ 0); the answer
+    is the largest of these, exact (numbers) or in closed form in μ and the load's symbols, valid for
+    μ > μ*.  Soft fingers are refused (their cone couples the torsion).
+    """
+    from .statics import equilibrium
+    t = friction_threshold(grasp)
+    mu = sp.sympify(mu, strict=True)
+    if mu.is_number and sign(mu - t.mu) <= 0:
+        raise ValueError(f"mu: no squeeze holds a load with μ = {mu} ≤ μ* = {t.mu}; expected μ > μ*")
+    if any(c.model is ContactModel.SF for c in grasp.contacts):
+        raise ValueError("grasp: squeeze_to_hold takes hard and frictionless contacts only")
+    eq = equilibrium(grasp, w_ext)
+    if not eq.balanced:
+        raise ValueError(f"w_ext: no contact force balances it (the contacts do not resist ν = {list(eq.escape)})")
+    s = sp.Symbol("s")
+    bounds = []
+    for c, k in zip(grasp.contacts, _offsets(grasp)):
+        lam = [reduce_trig(eq.particular[k + j] + s * t.internal[k + j]) for j in range(c.l)]
+        a, b = sp.expand(lam[0]).coeff(s, 0), sp.expand(lam[0]).coeff(s, 1)
+        if c.model is not ContactModel.HF:
+            bounds.append(-a / b)                                    # λ_n(s) ≥ 0
+        else:
+            # q(s) = μ²λ_n² − ‖λ_t‖² is ≤ 0 where λ_n = 0, so that root lies between q's two roots and
+            # s ≥ (the larger root) already gives λ_n ≥ 0
+            q = sp.Poly(sp.expand(mu ** 2 * lam[0] ** 2 - sum(x ** 2 for x in lam[1:])), s)
+            A, B, C = (q.coeff_monomial(s ** 2), q.coeff_monomial(s), q.coeff_monomial(1))
+            disc = sp.expand(B ** 2 - 4 * A * C)
+            if disc.is_number and sign(disc) < 0:
+                bounds.append(-a / b)                                # q > 0 everywhere: only λ_n ≥ 0 binds
+                continue
+            ext = sorted(disc.atoms(sp.Pow) & {x for x in disc.atoms(sp.Pow) if x.is_number}, key=str) or None
+            root = sp.sqrt(sp.factor(disc, extension=ext))            # a square of a polynomial in μ: exact
+            bounds.append((-B + root) / (2 * A))
+    bounds = [_tidy_bound(x) for x in bounds]
+    if all(x.is_number for x in bounds):
+        best = bounds[0]
+        for x in bounds[1:]:
+            if sign(x - best) > 0:
+                best = x
+        return best
+    # compare the bounds where they are valid, μ = μ* + u with u > 0, so that SymPy can drop the dominated
+    u = sp.Dummy("u", positive=True)
+    shifted = [b.subs(mu, t.mu + u) if isinstance(mu, sp.Symbol) else b for b in bounds]
+    best = sp.Max(*shifted)
+    return _tidy_bound(best.subs(u, mu - t.mu)) if not isinstance(best, sp.Max) else sp.Max(*bounds)

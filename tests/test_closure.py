@@ -1,0 +1,176 @@
+"""Form and force closure with certificates, and the friction threshold: textbook cases with known answers."""
+import numpy as np
+import pytest
+import sympy as sp
+
+from graspsym import Contact, Grasp, Hand, models
+from graspsym.closure import Undecided, force_closure, form_closure, friction_threshold
+
+half = sp.Rational(1, 2)
+
+
+def _fixed(contacts, p):
+    return Grasp(Hand([]), contacts, p=p)
+
+
+def _normal_wrenches(g):
+    """W from the contact data directly (not from G): columns (n̂, c × n̂) at p = 0, planar (n̂, (c × n̂)_z)."""
+    cols = []
+    for c in g.contacts:
+        n, x = c.n, c.c
+        m = x.cross(n)
+        cols.append(sp.Matrix([n[0], n[1], m[2]]) if g.planar else n.col_join(m))
+    return sp.Matrix.hstack(*cols)
+
+
+def _check_certificate(g, r):
+    """Closure: G λ = 0 and λ inside every cone. No closure: an escape twist every contact allows."""
+    if r.holds:
+        assert all(sp.simplify(e) == 0 for e in g.G * r.forces)
+        k = 0
+        for c in g.contacts:
+            assert r.forces[k] > 0                                  # pushes at every contact
+            k += c.l
+    else:
+        v = _normal_wrenches(g).T * r.escape
+        assert any(sp.simplify(x) != 0 for x in r.escape)
+        assert all(sp.N(x, 30) >= -1e-25 for x in v)                # no contact is penetrated
+
+
+def test_seven_frictionless_contacts_immobilise_a_cube():
+    data = [((-1, 0, half), (1, 0, 0)), ((1, -half, 0), (-1, 0, 0)), ((-half, -1, -half), (0, 1, 0)),
+            ((-half, 1, 0), (0, -1, 0)), ((half, 0, -1), (0, 0, 1)), ((0, half, 1), (0, 0, -1)),
+            ((1, half, half), (-1, 0, 0))]
+    g = _fixed([Contact(c, n, "PwoF") for c, n in data], (0, 0, 0))
+    r = form_closure(g)
+    assert r.holds and np.linalg.matrix_rank(np.array(_normal_wrenches(g), float)) == 6
+    _check_certificate(g, r)
+    # any six of them do not: spatial form closure needs seven contacts
+    for k in range(7):
+        sub = _fixed([Contact(c, n, "PwoF") for j, (c, n) in enumerate(data) if j != k], (0, 0, 0))
+        s = form_closure(sub)
+        assert not s.holds
+        _check_certificate(sub, s)
+
+
+def test_four_frictionless_contacts_on_a_square_are_not_form_closure():
+    mid = [((-1, 0), (1, 0)), ((1, 0), (-1, 0)), ((0, -1), (0, 1)), ((0, 1), (0, -1))]
+    g = _fixed([Contact(c, n, "PwoF") for c, n in mid], (0, 0))
+    r = form_closure(g)
+    assert not r.holds and list(r.escape) == [0, 0, 1] and r.leaves == []     # it turns freely
+    pinwheel = [((-1, -half), (1, 0)), ((1, half), (-1, 0)), ((half, -1), (0, 1)), ((-half, 1), (0, -1))]
+    g = _fixed([Contact(c, n, "PwoF") for c, n in pinwheel], (0, 0))
+    r = form_closure(g)
+    assert not r.holds and r.leaves
+    _check_certificate(g, r)
+    assert all(x > 0 for x in _normal_wrenches(g).T * sp.Matrix([0, 0, 1]))   # turning one way leaves all four
+
+
+def test_five_contacts_on_a_rectangle_are_planar_form_closure():
+    data = [((-1, half), (1, 0)), ((-1, -half), (1, 0)), ((1, 0), (-1, 0)), ((0, -1), (0, 1)), ((0, 1), (0, -1))]
+    g = _fixed([Contact(c, n, "PwoF") for c, n in data], (0, 0))
+    r = form_closure(g)
+    assert r.holds and list(r.forces) == [1, 1, 2, 1, 1]
+    _check_certificate(g, r)
+
+
+@pytest.mark.parametrize("point, tan", [((sp.Rational(3, 5), sp.Rational(4, 5)), half),
+                                        ((0, 1), 1), ((sp.Rational(-7, 25), sp.Rational(24, 25)), sp.Rational(4, 3))])
+def test_two_hard_fingers_on_a_disk_close_iff_mu_exceeds_the_tangent_of_the_chord_angle(point, tan):
+    """Antipodal rule: the line between the contacts must lie inside both cones, μ > tan θ."""
+    c2 = sp.Matrix(point)
+    g = _fixed([Contact((-1, 0), (1, 0), "HF"), Contact(c2, -c2, "HF")], (0, 0))
+    chord = c2 - sp.Matrix([-1, 0])
+    assert sp.simplify(chord[1] / chord[0] - tan) == 0             # θ between the chord and n̂₁ = x̂
+    t = friction_threshold(g)
+    assert t.mu == tan and t.force_closure and t.binding == [1, 2]
+    above, below = force_closure(g, tan + sp.Rational(1, 100)), force_closure(g, tan - sp.Rational(1, 100))
+    assert above.holds and not below.holds and not force_closure(g, tan).holds   # strict
+    _check_certificate(g, above)
+    _check_certificate(g, below)
+
+
+def test_basketball_needs_mu_above_root_3_and_is_never_force_closure():
+    g = models.basketball_palming()
+    t = friction_threshold(g)
+    assert t.mu == sp.sqrt(3) and t.binding == [1, 2] and not t.force_closure    # rank G = 5
+    r = force_closure(g, 2)
+    assert not r.holds and r.leaves == []                           # the spin about the contact line
+    assert all(sp.simplify(x) == 0 for x in g.G.T * r.escape)
+
+
+def test_spatial_coulomb_cones_are_decided_between_inner_and_outer_cones():
+    g = models.three_finger_sphere("HF")
+    r = force_closure(g, sp.Rational(1, 10))
+    assert r.holds and "inner" in r.cones
+    _check_certificate(g, r)
+    assert not form_closure(g).holds
+
+
+def _tilted_three():
+    """Three hard fingers on a circle whose normals tilt up by α (cos α = 4/5): the radial squeeze is the
+    best internal force (some contact must push with f_z ≤ 0, at ≥ α from its normal), so μ* = tan α = 3/4.
+    Each tangent is turned so that the squeeze's tangential part points between the polygon's vertices."""
+    us = [(1, 0), (sp.Rational(-3, 5), sp.Rational(4, 5)), (sp.Rational(-3, 5), sp.Rational(-4, 5))]
+    f = sp.Rational
+    contacts = []
+    for x, y in us:
+        n = sp.Matrix([-f(4, 5) * x, -f(4, 5) * y, f(3, 5)])
+        a = sp.Matrix([-y, x, 0])                                   # horizontal tangent
+        e = sp.Matrix([-f(3, 5) * x, -f(3, 5) * y, -f(4, 5)])      # the squeeze's tangential direction
+        contacts.append(Contact((x, y, 0), n, "HF", tangent=f(3, 5) * a + f(4, 5) * e))
+    return _fixed(contacts, (0, 0, 0))
+
+
+def test_coulomb_cones_decided_on_both_sides_of_a_known_threshold():
+    g = _tilted_three()
+    r = force_closure(g, 1)
+    assert r.holds and r.cones == "inner polyhedral, 8 edges"
+    _check_certificate(g, r)
+    r = force_closure(g, half)
+    assert not r.holds and r.cones.startswith("outer")
+    _check_certificate(g, r)
+    r = force_closure(g, sp.Rational(77, 100))                     # 3 % above: needs finer cones
+    assert r.holds and r.cones != "inner polyhedral, 8 edges"
+
+
+def test_undecided_is_refused_not_guessed():
+    with pytest.raises(Undecided, match="undecided"):
+        force_closure(_tilted_three(), sp.Rational(3, 4) + sp.Rational(1, 10**6), max_edges=16)
+
+
+def test_bad_input_names_the_argument():
+    g = models.two_finger_disk("HF")
+    with pytest.raises(ValueError, match="mu"):
+        force_closure(g, -1)
+    with pytest.raises(ValueError, match="mu"):
+        force_closure(g, sp.Symbol("mu"))
+    q = sp.Symbol("q")
+    with pytest.raises(ValueError, match="symbols"):
+        form_closure(_fixed([Contact((0, sp.sin(q)), (1, 0), "PwoF")], (0, 0)))
+    with pytest.raises(TypeError, match="grasp"):
+        form_closure("grasp")
+    with pytest.raises(ValueError, match="internal force"):
+        friction_threshold(models.three_finger_sphere("HF"))
+
+
+def test_squeeze_that_holds_the_basketball():
+    """By hand: the palm slips first, s ≥ m g (7μ + √3) / (2(μ − √3)), which tends to ∞ as μ → √3."""
+    from graspsym.closure import squeeze_to_hold
+    from graspsym.cones import FrictionCone
+    from graspsym.statics import equilibrium
+    m, g0, mu = sp.symbols("m g mu", positive=True)
+    bb = models.basketball_palming()
+    w = (0, 0, -m * g0, 0, 0, 0)
+    s_mu = squeeze_to_hold(bb, w, mu)
+    hand = m * g0 * (7 * mu + sp.sqrt(3)) / (2 * (mu - sp.sqrt(3)))
+    assert sp.simplify(s_mu.args[-1] - hand) == 0 if isinstance(s_mu, sp.Max) else sp.simplify(s_mu - hand) == 0
+    s2 = squeeze_to_hold(bb, w, 2)
+    assert sp.simplify(s2 - hand.subs(mu, 2)) == 0
+    eq, d = equilibrium(bb, w), friction_threshold(bb).internal
+    for s, inside in ((s2, True), (s2 - sp.Rational(1, 100), False)):
+        lam = (eq.particular + s * d).subs({m: 1, g0: 1})
+        cones = [FrictionCone("HF", 2).contains(list(lam[3 * i:3 * i + 3])) for i in range(2)]
+        assert all(cones) == inside
+    with pytest.raises(ValueError, match="mu: no squeeze"):
+        squeeze_to_hold(bb, w, sp.Rational(17, 10))
