@@ -20,6 +20,7 @@ import sympy as sp
 from . import models
 from .algebra import rank
 from .analysis import analyze
+from .closure import friction_threshold, squeeze_to_hold
 from .contacts import Contact, ContactModel
 from .dof import grubler
 from .grasp import Grasp
@@ -122,6 +123,20 @@ EXERCISES = {e.key: e for e in [
              lambda: analyze(models.fingers_on_sphere(4, "HF")).dim["N(G)"],
              lambda: f"12 components on 6 freedoms, $G$ of full rank: $\\dim N(G) = "
                      f"{analyze(models.fingers_on_sphere(4, 'HF')).dim['N(G)']}$."),
+    Exercise("07-disk-threshold", "the least μ for force closure of two hard fingers on the disk at (−1, 0) and "
+             "(3/5, 4/5)", "value",
+             lambda: friction_threshold(models.disk_two_contacts((sp.Rational(3, 5), sp.Rational(4, 5)))).mu,
+             lambda: "The one internal force is the squeeze along the chord from $(-1, 0)$ to $(3/5, 4/5)$, "
+                     "direction $(8/5, 4/5)$; against the normal $\\hat x$ at the first contact it leans by "
+                     "$\\tan\\theta = 1/2$, and by the same angle at the second: force closure iff "
+                     f"$\\mu > {sp.latex(friction_threshold(models.disk_two_contacts((sp.Rational(3, 5), sp.Rational(4, 5)))).mu)}$."),
+    Exercise("07-ball-squeeze", "the least squeeze s, in units of m g, that holds the basketball with μ = 2", "value",
+             lambda: squeeze_to_hold(models.basketball_palming(), (0, 0, -1, 0, 0, 0), 2),
+             lambda: "The palm slips first: with $\\lambda = \\lambda_p + s\\,d$ its cone needs "
+                     "$s \\ge m g\\,(7\\mu + \\sqrt 3)/(2(\\mu - \\sqrt 3))$, at $\\mu = 2$ "
+                     f"$s = \\left({sp.latex(squeeze_to_hold(models.basketball_palming(), (0, 0, -1, 0, 0, 0), 2))}"
+                     f"\\right) m g \\approx {float(squeeze_to_hold(models.basketball_palming(), (0, 0, -1, 0, 0, 0), 2)):.1f}"
+                     "\\,m g$."),
 ]}
 
 

@@ -49,6 +49,11 @@ class Verdict(Printable):
         mark = {True: r"\checkmark", False: r"\times", None: r"\cdot"}[self.ok]
         return r"%s\ \text{%s}" % (mark, _escape_text(self.message))
 
+    def _repr_latex_(self):
+        """Text with the mark as math, so that a long question wraps in the handouts instead of running off."""
+        mark = {True: r"\checkmark", False: r"\times", None: r"\cdot"}[self.ok]
+        return r"$%s$ %s" % (mark, _escape_text(self.message))
+
 
 #: LaTeX's special characters inside ``\text{...}``.  SymPy's ``latex_escape`` is not used: it writes
 #: ``^`` as ``\textasciicircum`` with no terminator, so "G^T" becomes the undefined ``\textasciicircumT``.

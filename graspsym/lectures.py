@@ -44,6 +44,7 @@ KEY_RESULTS = {
     "04_grasp_modelling": ["Physical interpretation", "transmitted to the object by the hand", "All contacts together"],
     "05_grasp_examples": ["basketball", "= 1", "= −3", "no equilibrium"],
     "06_three_finger_grasp": ["graspable", "hyperstatic", "indeterminate"],
+    "07_statics_and_closure": ["equilibrium", "form closure", "force closure", "escape", "squeeze"],
 }
 
 
@@ -70,9 +71,13 @@ def install_hint(missing) -> str:
 
 
 def _meta(nb, path: Path, combined: bool, paper: str) -> dict:
-    title = nb.metadata.get("graspsym", {}).get("title") or path.stem.replace("_", " ")
+    meta = nb.metadata.get("graspsym", {})
+    title = meta.get("title") or path.stem.replace("_", " ")
     return {"title": title, "short": title if len(title) < 60 else title[:57] + "…", "paper": paper,
-            "subtitle": "graspsym lecture notebook", "lecture_date": nb.metadata.get("graspsym", {}).get("date", ""),
+            "subtitle": "graspsym lecture notebook",
+            # the seed's lectures carry their date; the later ones say what they build on
+            "course": meta.get("course", "Kinematic Models of Grasping"),
+            "lecture_date": ("lecture of " + meta["date"]) if meta.get("date") else meta.get("note", ""),
             "combined": combined}
 
 

@@ -18,7 +18,7 @@ from .mechanism import GROUND, Mechanism
 __all__ = ["draw_mechanism", "draw_grasp", "draw_spatial", "figure_grid"]
 
 COLORS = {"link": "#1f4e79", "joint": "#ffffff", "ground": "#555555", "object": "#f2c14e",
-          "normal": "#c0392b", "tangent": "#2e86c1", "motion": "#27ae60", "ghost": "#7f8c8d"}
+          "normal": "#c0392b", "tangent": "#2e86c1", "motion": "#27ae60", "ghost": "#7f8c8d", "cone": "#e67e22"}
 
 
 def _f(x) -> float:
@@ -157,11 +157,13 @@ def _displaced_finger(finger, dq):
 
 
 def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bool = True, labels: bool = True,
-               arrow: float = 0.45) -> dict:
+               arrow: float = 0.45, mu=None) -> dict:
     """Planar grasp: palm, finger links and joints, the object, contacts with n̂ (red) and t̂ (blue).
 
     ``motion`` = (q̇; ν) (e.g. a basis vector of N([J −G^T])) adds a ghosted pose
     displaced by ``eps`` times the normalised motion and the object's velocity arrow.
+    ``mu`` shades the friction cone n̂ ± μ t̂ of every hard-finger contact (the forces it can
+    apply to the object).
     """
     if not grasp.planar:
         raise ValueError("grasp: draw_grasp draws planar grasps; use draw_spatial for spatial ones")
@@ -189,12 +191,15 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
             drawn["ghost"].append(ax.plot([p[0] for p in G], [p[1] for p in G], "--", color=COLORS["ghost"], lw=2, zorder=2)[0])
     xs += [_f(c.c[0]) for c in grasp.contacts]
     lo, hi = (min(xs), max(xs)) if xs else (-1, 1)
-    ax.plot([lo - 0.5, hi + 0.5], [0, 0], color=COLORS["ground"], lw=3, zorder=1)
-    for x0 in np.linspace(lo - 0.5, hi + 0.5, 14):
-        ax.plot([x0, x0 - 0.15], [0, -0.15], color=COLORS["ground"], lw=0.8, zorder=1)
-    drawn["connectors"] = []
+    if grasp.hand.fingers:                      # the fingers' ground; contacts from fixed supports have none
+        ax.plot([lo - 0.5, hi + 0.5], [0, 0], color=COLORS["ground"], lw=3, zorder=1)
+        for x0 in np.linspace(lo - 0.5, hi + 0.5, 14):
+            ax.plot([x0, x0 - 0.15], [0, -0.15], color=COLORS["ground"], lw=0.8, zorder=1)
+    drawn["connectors"], drawn["cones"] = [], []
     for i, c in enumerate(grasp.contacts):
         cx, cy = _f(c.c[0]), _f(c.c[1])
+        if mu is not None and c.model.name == "HF":
+            drawn["cones"].append(_draw_cone(ax, (cx, cy), c, _f(mu), 1.6 * arrow))
         drawn["contacts"].append(ax.plot(cx, cy, "o", color="k", ms=5, zorder=6)[0])
         off = _off_link(grasp, c)
         if off is not None:
@@ -208,12 +213,14 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
             n, t = np.array([_f(c.n[0]), _f(c.n[1])]), np.array([_f(c.t[0]), _f(c.t[1])])
             avoid = [seg for P in fingers_drawn for seg in zip(P[:-1], P[1:])]
             avoid += [((cx, cy), (cx + arrow * n[0], cy + arrow * n[1])), ((cx, cy), (cx + arrow * t[0], cy + arrow * t[1]))]
-            avoid += [((lo - 0.5, 0.0), (hi + 0.5, 0.0))]
+            avoid += [((lo - 0.5, 0.0), (hi + 0.5, 0.0))] if grasp.hand.fingers else []
             for poly in grasp.palm or []:
                 pts = [(_f(x), _f(y)) for x, y in poly]
                 avoid += list(zip(pts, pts[1:] + pts[:1]))
             spot = _free_spot(np.array([cx, cy]), avoid, 0.65 * arrow, [shape] + [("polygon", P) for P in grasp.palm or []])
-            ax.annotate(f"$c_{{{i + 1}}}$", tuple(spot), fontsize=10, ha="center", va="center", zorder=8)
+            ax.annotate(f"$c_{{{i + 1}}}$", tuple(spot), fontsize=10, ha="center", va="center", zorder=8,
+                        annotation_clip=False)
+            ax.update_datalim([tuple(spot)])                 # the label counts when the view is fitted
     if m is not None:
         nu = m[grasp.nq:]
         _draw_object(ax, grasp, shape, drawn, eps * nu)
@@ -228,6 +235,17 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
     ax.margins(0.15)
     ax.axis("off")
     return drawn
+
+
+def _draw_cone(ax, c, contact, mu: float, length: float):
+    """The planar friction cone at ``c``: the wedge between n̂ − μ t̂ and n̂ + μ t̂, shaded."""
+    if mu < 0:
+        raise ValueError(f"mu: expected a friction coefficient ≥ 0, got {mu}")
+    n = np.array([_f(contact.n[0]), _f(contact.n[1])])
+    t = np.array([_f(contact.t[0]), _f(contact.t[1])])
+    ends = [np.array(c) + length * (n + s * mu * t) / np.hypot(1, mu) for s in (-1, 1)]
+    return ax.fill([c[0], ends[0][0], ends[1][0]], [c[1], ends[0][1], ends[1][1]], color=COLORS["cone"],
+                   alpha=0.3, lw=0.8, zorder=5)[0]
 
 
 def _segment_distance(x, a, b) -> float:
