@@ -14,6 +14,8 @@ The package, bottom up (one concept per module; conventions in ``CONVENTIONS.md`
 * :mod:`graspsym.mobility`  — a mechanism's count vs. true mobility, singular sets
 * :mod:`graspsym.cones`, :mod:`graspsym.statics`, :mod:`graspsym.closure` — friction cones; G λ = −w_ext;
   form and force closure with certificates, the least friction coefficient
+* :mod:`graspsym.quality`, :mod:`graspsym.compliance` — σ_min, isotropy, ellipsoids, Ferrari–Canny ε;
+  grasp stiffness and the quasi-static response
 * :mod:`graspsym.typeset`, :mod:`graspsym.display` — how wide a formula prints; matrices shown readable
   (sums of angles) and fitted to the page, tables
 * :mod:`graspsym.numeric`, :mod:`graspsym.plotting`, :mod:`graspsym.models` — numbers, figures, the
@@ -24,7 +26,7 @@ The package, bottom up (one concept per module; conventions in ``CONVENTIONS.md`
 """
 import importlib
 
-from . import algebra, display, models, numeric, spatial
+from . import algebra, compliance, display, models, numeric, quality, spatial
 from .algebra import Nullspace, is_zero, nullspace, rank, readable, reduce_trig
 from .analysis import GraspAnalysis, MotionKind, analyze
 from .closure import form_closure, force_closure, friction_threshold
@@ -46,7 +48,7 @@ __all__ = [
     "rank", "nullspace", "Nullspace", "is_zero", "reduce_trig", "readable", "numeric_rank", "show", "table",
     "analyze", "GraspAnalysis", "MotionKind", "mobility_analysis", "MobilityAnalysis", "singular_set", "SecondOrder",
     "FrictionCone", "equilibrium", "joint_torques", "form_closure", "force_closure", "friction_threshold",
-    "algebra", "display", "spatial", "models", "numeric",
+    "algebra", "compliance", "display", "quality", "spatial", "models", "numeric",
 ]
 __version__ = "0.1.0"
 
