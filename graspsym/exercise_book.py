@@ -21,6 +21,7 @@ from . import models
 from .algebra import rank
 from .analysis import analyze
 from .closure import friction_threshold, squeeze_to_hold
+from .quality import sigma_min
 from .contacts import Contact, ContactModel
 from .dof import grubler
 from .grasp import Grasp
@@ -130,6 +131,10 @@ EXERCISES = {e.key: e for e in [
                      "direction $(8/5, 4/5)$; against the normal $\\hat x$ at the first contact it leans by "
                      "$\\tan\\theta = 1/2$, and by the same angle at the second: force closure iff "
                      f"$\\mu > {sp.latex(friction_threshold(models.disk_two_contacts((sp.Rational(3, 5), sp.Rational(4, 5)))).mu)}$."),
+    Exercise("08-disk-sigma", "the smallest singular value of G for the two hard fingers on the disk", "value",
+             lambda: sigma_min(models.two_finger_disk("HF").G),
+             lambda: "$G G^T$ is $2 I$ for the two opposite hard fingers at distance 1 from $p$, so every "
+                     f"singular value is $\\sqrt 2$: $\\sigma_{{min}}(G) = {sp.latex(sigma_min(models.two_finger_disk('HF').G))}$."),
     Exercise("07-ball-squeeze", "the least squeeze s, in units of m g, that holds the basketball with μ = 2", "value",
              lambda: squeeze_to_hold(models.basketball_palming(), (0, 0, -1, 0, 0, 0), 2),
              lambda: "The palm slips first: with $\\lambda = \\lambda_p + s\\,d$ its cone needs "

@@ -45,6 +45,7 @@ KEY_RESULTS = {
     "05_grasp_examples": ["basketball", "= 1", "= −3", "no equilibrium"],
     "06_three_finger_grasp": ["graspable", "hyperstatic", "indeterminate"],
     "07_statics_and_closure": ["equilibrium", "form closure", "force closure", "escape", "squeeze"],
+    "08_quality_and_compliance": ["isotropy", "Ferrari", "stiffness", "synergy"],
 }
 
 
