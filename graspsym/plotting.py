@@ -15,7 +15,7 @@ from .hands import Finger, Hand, dh_transform
 from .joints import JointKind
 from .mechanism import GROUND, Mechanism
 
-__all__ = ["draw_mechanism", "draw_grasp", "draw_spatial", "figure_grid"]
+__all__ = ["draw_ellipse", "draw_mechanism", "draw_grasp", "draw_spatial", "figure_grid"]
 
 COLORS = {"link": "#1f4e79", "joint": "#ffffff", "ground": "#555555", "object": "#f2c14e",
           "normal": "#c0392b", "tangent": "#2e86c1", "motion": "#27ae60", "ghost": "#7f8c8d", "cone": "#e67e22"}
@@ -248,6 +248,20 @@ def _draw_cone(ax, c, contact, mu: float, length: float):
                    alpha=0.3, lw=0.8, zorder=5)[0]
 
 
+def draw_ellipse(ax, M, centre, scale: float = 1.0, **style):
+    """The ellipse {x : (x − c)ᵀ M (x − c) ≤ scale²} of a 2 x 2 symmetric positive definite ``M`` (e.g. a
+    manipulability ellipsoid's translational part), drawn as an outline at ``centre``."""
+    M = np.array(M, dtype=float)
+    if M.shape != (2, 2) or not np.allclose(M, M.T) or np.linalg.eigvalsh(M).min() <= 0:
+        raise ValueError(f"M: expected a symmetric positive definite 2 x 2 matrix, got {M.tolist()}")
+    w, V = np.linalg.eigh(M)
+    t = np.linspace(0, 2 * np.pi, 120)
+    pts = V @ (scale / np.sqrt(w)[:, None] * np.vstack([np.cos(t), np.sin(t)]))
+    c = np.array([_f(x) for x in centre], dtype=float)
+    style = {"color": COLORS["motion"], "lw": 1.4, **style}
+    return ax.plot(c[0] + pts[0], c[1] + pts[1], **style)[0]
+
+
 def _segment_distance(x, a, b) -> float:
     a, b = np.array(a, float), np.array(b, float)
     d = b - a
@@ -314,17 +328,18 @@ def _draw_object(ax, grasp, shape, drawn, disp):
         ax.plot(px, py, "+", color="k", ms=8, zorder=5)
 
 
-def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60) -> dict:
+def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60, mu=None) -> dict:
     """3-D view of a spatial grasp, hand or serial chain (e.g. the Puma 560).
 
     Links as lines between frame origins with each joint's axis drawn short,
     joints as dots and each finger's base as a square, contacts with their
     normals and names, the palm as a surface (a grasp's ``palm``), and an optional
     sphere ``(centre, radius)`` (taken from the grasp's shape when it has one).
+    ``mu`` draws the Coulomb cone of every hard or soft finger, opening into the object.
     Three ticks per axis, equal aspect.
     """
     ax = _ax(ax, three_d=True)
-    drawn = {"links": [], "contacts": [], "sphere": None, "palm": None, "axes": []}
+    drawn = {"links": [], "contacts": [], "sphere": None, "palm": None, "axes": [], "cones": []}
     if isinstance(obj, Grasp):
         fingers, contacts = obj.hand.fingers, obj.contacts
         shape = getattr(obj, "shape", None)
@@ -344,6 +359,8 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60)
         n = [0.4 * _f(v) for v in c.n]
         allp.append(np.array([x, y, z]))
         drawn["contacts"].append(ax.quiver(x, y, z, *n, color=COLORS["normal"]))
+        if mu is not None and c.model.name in ("HF", "SF"):
+            drawn["cones"].append(_cone_3d(ax, c, _f(mu), 0.85))
         ax.text(x - 0.35 * n[0], y - 0.35 * n[1], z - 0.35 * n[2] + 0.08, f"$c_{{{i + 1}}}$", fontsize=9)
         off = _off_link(obj, c) if isinstance(obj, Grasp) else None
         if off is not None:
@@ -359,6 +376,17 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60)
         allp += [np.array([cx - r, cy - r, cz - r]), np.array([cx + r, cy + r, cz + r])]
     _frame_3d(ax, allp, elev, azim)
     return drawn
+
+
+def _cone_3d(ax, contact, mu: float, length: float):
+    """The Coulomb cone at a contact: the surface swept by n̂ + μ(cos θ t̂ + sin θ ô), scaled to ``length``."""
+    if mu < 0:
+        raise ValueError(f"mu: expected a friction coefficient ≥ 0, got {mu}")
+    c = np.array([_f(v) for v in contact.c])
+    n, t, o = (np.array([_f(v) for v in contact.R[:, k]]) for k in range(3))
+    theta, r = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, length / np.hypot(1, mu), 2))
+    P = [c[k] + r * (n[k] + mu * (np.cos(theta) * t[k] + np.sin(theta) * o[k])) for k in range(3)]
+    return ax.plot_surface(*P, color="#d35400", alpha=0.6, lw=0, zorder=6)
 
 
 def _draw_chain(ax, f, drawn) -> list:

@@ -67,3 +67,27 @@ def test_friction_cones_drawn_at_hard_finger_contacts_only():
     pw = draw_grasp(models.square_four_contacts(), ax=plt.subplots()[1], mu=1)
     assert pw["cones"] == []
     plt.close("all")
+
+
+def test_spatial_friction_cones_drawn_at_each_frictional_contact_and_a_negative_mu_refused():
+    fig = plt.figure()
+    ax = fig.add_subplot(projection="3d")
+    g = models.three_finger_sphere("HF")
+    drawn = draw_spatial(g, ax=ax, mu=0.5)
+    assert len(drawn["cones"]) == 3
+    plt.close("all")
+    with pytest.raises(ValueError, match="mu"):
+        draw_spatial(g, ax=plt.figure().add_subplot(projection="3d"), mu=-1)
+    plt.close("all")
+
+
+def test_ellipse_has_the_semi_axes_of_its_matrix():
+    import numpy as np
+    from graspsym.plotting import draw_ellipse
+    fig, ax = plt.subplots()
+    line = draw_ellipse(ax, [[4, 0], [0, 1]], (1, 2), scale=2)        # semi-axes 2/2 = 1 along x, 2 along y
+    x, y = line.get_data()
+    assert np.isclose(x.max() - 1, 1, atol=1e-3) and np.isclose(y.max() - 2, 2, atol=1e-3)
+    with pytest.raises(ValueError, match="M: expected a symmetric positive definite"):
+        draw_ellipse(ax, [[1, 2], [0, 1]], (0, 0))
+    plt.close("all")
