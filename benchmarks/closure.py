@@ -24,7 +24,6 @@ from graspsym import models
 from graspsym.algebra import reduce_trig
 from graspsym.closure import _edge_columns, _offsets, force_closure, form_closure, friction_threshold
 from graspsym.cones import FrictionCone
-from graspsym.contacts import ContactModel
 from graspsym.quality import ferrari_canny, primitive_wrenches
 
 
@@ -53,8 +52,7 @@ def _wrench_matrix(g, mu=None, edges=8):
         n = sum(c.l for c in g.contacts)
         cols = [sp.eye(n)[:, k] for k in _offsets(g)]
     else:
-        cones = [FrictionCone(c.model, mu if c.model is not ContactModel.PwoF else None, None, c.planar)
-                 for c in g.contacts]
+        cones = [FrictionCone.for_contact(c, mu) for c in g.contacts]
         cols = [v for _, v in _edge_columns(g, cones, edges, "inner")]
     return (g.G * sp.Matrix.hstack(*cols)).applyfunc(reduce_trig)
 

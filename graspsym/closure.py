@@ -42,6 +42,7 @@ from .algebra import nullspace, rank, reduce_trig
 from .algebra.lp import LPError, feasible, sign
 from .cones import FrictionCone
 from .contacts import ContactModel
+from .display import _content, latex
 from .grasp import Grasp
 
 __all__ = ["Closure", "form_closure", "force_closure", "FrictionThreshold", "friction_threshold", "squeeze_to_hold",
@@ -85,7 +86,6 @@ class Closure(ReadOnly, Printable):
         return self.reason()
 
     def _latex(self, printer) -> str:
-        from .display import latex
         if self.holds:
             return (r"\text{%s closure: } G\lambda = 0 \text{ with } \lambda = %s \text{ inside the cones}"
                     % (self.kind, latex(self.forces.T)))
@@ -113,13 +113,7 @@ def _offsets(grasp: Grasp) -> list:
 
 def _primitive(v: sp.Matrix) -> sp.Matrix:
     """``v`` scaled by a positive number to coprime integers when it is rational (certificates read better)."""
-    if not all(x.is_Rational for x in v):
-        return v
-    import math
-    den = math.lcm(*[int(x.q) for x in v]) if len(v) else 1
-    w = v * den
-    g = math.gcd(*[int(x) for x in w])
-    return w / g if g else w
+    return v / _content(v) if all(x.is_Rational for x in v) else v
 
 
 def _decide(grasp, kind, columns, cones_text) -> Closure:
@@ -168,8 +162,7 @@ def force_closure(grasp: Grasp, mu, mu_torsion=None, edges: int = 8, max_edges: 
     the Coulomb cones, doubling ``edges`` up to ``max_edges`` (then :class:`Undecided`).
     """
     _exact_grasp(grasp, "force closure")
-    cones = [FrictionCone(c.model, mu if c.model is not ContactModel.PwoF else None,
-                          mu_torsion if c.model is ContactModel.SF else None, c.planar) for c in grasp.contacts]
+    cones = [FrictionCone.for_contact(c, mu, mu_torsion) for c in grasp.contacts]
     if any(cn.mu.free_symbols for cn in cones) or any(cn.mu_torsion is not None and cn.mu_torsion.free_symbols
                                                       for cn in cones):
         raise ValueError(f"mu: force_closure needs a number, got {describe(mu)}; "
@@ -226,7 +219,6 @@ class FrictionThreshold(ReadOnly, Printable):
                 f"{', '.join(map(str, self.binding))})")
 
     def _latex(self, printer) -> str:
-        from .display import latex
         what = r"\text{force closure}" if self.force_closure else r"\text{a squeeze holds every load in } R(G)"
         return r"\mu > %s:\ %s" % (latex(self.mu), what)
 
@@ -279,14 +271,18 @@ def friction_threshold(grasp: Grasp, mu_torsion=None) -> FrictionThreshold:
     return FrictionThreshold(grasp, best, ratios, binding, d, full)
 
 
+def _radicals(x) -> list | None:
+    """The numeric powers (√3, …) in ``x``, as ``sympy.factor``'s ``extension``; None when there are none."""
+    return sorted({a for a in x.atoms(sp.Pow) if a.is_number}, key=str) or None
+
+
 def _tidy_bound(x):
     """A bound as short as factoring over its own algebraic numbers makes it (numbers: radicals rationalised)."""
     if x.is_number:
         return sp.radsimp(x)
-    ext = sorted({a for a in x.atoms(sp.Pow) if a.is_number}, key=str) or None
     # factoring over the bound's own radicals cancels what they share, (7μ² + 8√3μ + 3)/(μ² − 3) into
     # (7μ + √3)/(μ − √3); cancel and factor_terms then clear the monic normalisation
-    return sp.factor_terms(sp.cancel(sp.factor(x, extension=ext)))
+    return sp.factor_terms(sp.cancel(sp.factor(x, extension=_radicals(x))))
 
 
 def squeeze_to_hold(grasp: Grasp, w_ext, mu):
@@ -324,8 +320,7 @@ def squeeze_to_hold(grasp: Grasp, w_ext, mu):
             if disc.is_number and sign(disc) < 0:
                 bounds.append(-a / b)                                # q > 0 everywhere: only λ_n ≥ 0 binds
                 continue
-            ext = sorted(disc.atoms(sp.Pow) & {x for x in disc.atoms(sp.Pow) if x.is_number}, key=str) or None
-            root = sp.sqrt(sp.factor(disc, extension=ext))            # a square of a polynomial in μ: exact
+            root = sp.sqrt(sp.factor(disc, extension=_radicals(disc)))   # a square of a polynomial in μ: exact
             bounds.append((-B + root) / (2 * A))
     bounds = [_tidy_bound(x) for x in bounds]
     if all(x.is_number for x in bounds):

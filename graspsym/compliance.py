@@ -77,6 +77,11 @@ def grasp_stiffness(grasp: Grasp, K_c, K_q) -> sp.Matrix | np.ndarray:
     _check(grasp)
     Kc, Kq = contact_stiffness(grasp, K_c), joint_stiffness(grasp, K_q)
     exact, (Kc, Kq, J) = _as_field(Kc, Kq, grasp.J)
+    return _series(Kc, Kq, J, exact)
+
+
+def _series(Kc, Kq, J, exact: bool):
+    """K = (K_c⁻¹ + J K_q⁻¹ Jᵀ)⁻¹, in exact rationals or in floats."""
     if exact:
         return (Kc.inv() + J * Kq.inv() * J.T).inv()
     return np.linalg.inv(np.linalg.inv(Kc) + J @ np.linalg.inv(Kq) @ J.T)
@@ -101,7 +106,7 @@ def _check(grasp):
                          f"{sorted(map(str, grasp.G.free_symbols | grasp.J.free_symbols))} (use grasp.at({{...}}))")
 
 
-def _vector(v, n, name, default_zero=True):
+def _vector(v, n, name):
     if v is None:
         return sp.zeros(n, 1)
     V = sp.Matrix(list(v) if not isinstance(v, sp.MatrixBase) else v)
@@ -131,15 +136,14 @@ def quasi_static(grasp: Grasp, K_c, K_q, dq_r=None, dw=None, S=None, dz=None) ->
     w = _vector(dw, grasp.G.rows, "dw")
     Kc, Kq = contact_stiffness(grasp, K_c), joint_stiffness(grasp, K_q)
     exact, (Kc, Kq, G, J, dq, w) = _as_field(Kc, Kq, grasp.G, grasp.J, dq, w)
+    K = _series(Kc, Kq, J, exact)
     if exact:
-        K = (Kc.inv() + J * Kq.inv() * J.T).inv()
         GKG = G * K * G.T
         if GKG.det() == 0:
             raise ValueError("grasp: G K Gᵀ is singular: the springs do not hold some object motion")
         du = GKG.inv() * (G * K * J * dq + w)
         dlam = K * (J * dq - G.T * du)
         return QuasiStatic(du, dlam, dq - Kq.inv() * J.T * dlam, K)
-    K = np.linalg.inv(np.linalg.inv(Kc) + J @ np.linalg.inv(Kq) @ J.T)
     GKG = G @ K @ G.T
     if np.linalg.matrix_rank(GKG) < GKG.shape[0]:
         raise ValueError("grasp: G K Gᵀ is singular: the springs do not hold some object motion")

@@ -115,6 +115,14 @@ class FrictionCone(ReadOnly, Printable):
             self.mu_torsion = None
         self._freeze()
 
+    @classmethod
+    def for_contact(cls, contact, mu=None, mu_torsion=None) -> "FrictionCone":
+        """The cone of ``contact``'s model (planar or spatial as the contact is): μ only where the model
+        has friction, μ_τ only for a soft finger."""
+        model = contact.model
+        return cls(model, mu if model is not ContactModel.PwoF else None,
+                   mu_torsion if model is ContactModel.SF else None, contact.planar)
+
     @property
     def size(self) -> int:
         """Number of force components (l_i)."""

@@ -60,6 +60,21 @@ def _palm_hf_grasp():
     return Grasp(g.hand, contacts, p=g.p[:2, :])
 
 
+def _disk_pair_threshold():
+    return friction_threshold(models.disk_two_contacts((sp.Rational(3, 5), sp.Rational(4, 5)))).mu
+
+
+def _ball_squeeze():
+    """The least squeeze holding the basketball's unit weight with μ = 2 (in units of m g)."""
+    return squeeze_to_hold(models.basketball_palming(), (0, 0, -1, 0, 0, 0), 2)
+
+
+def _ball_squeeze_explained(s) -> str:
+    return ("The palm slips first: with $\\lambda = \\lambda_p + s\\,d$ its cone needs "
+            "$s \\ge m g\\,(7\\mu + \\sqrt 3)/(2(\\mu - \\sqrt 3))$, at $\\mu = 2$ "
+            f"$s = \\left({sp.latex(s)}\\right) m g \\approx {float(s):.1f}\\,m g$.")
+
+
 def _disk_translation(answer) -> bool:
     g = models.two_finger_disk("HF")
     qd = sp.Matrix(answer)
@@ -126,22 +141,18 @@ EXERCISES = {e.key: e for e in [
                      f"{analyze(models.fingers_on_sphere(4, 'HF')).dim['N(G)']}$."),
     Exercise("07-disk-threshold", "the least μ for force closure of two hard fingers on the disk at (−1, 0) and "
              "(3/5, 4/5)", "value",
-             lambda: friction_threshold(models.disk_two_contacts((sp.Rational(3, 5), sp.Rational(4, 5)))).mu,
+             _disk_pair_threshold,
              lambda: "The one internal force is the squeeze along the chord from $(-1, 0)$ to $(3/5, 4/5)$, "
                      "direction $(8/5, 4/5)$; against the normal $\\hat x$ at the first contact it leans by "
                      "$\\tan\\theta = 1/2$, and by the same angle at the second: force closure iff "
-                     f"$\\mu > {sp.latex(friction_threshold(models.disk_two_contacts((sp.Rational(3, 5), sp.Rational(4, 5)))).mu)}$."),
+                     f"$\\mu > {sp.latex(_disk_pair_threshold())}$."),
     Exercise("08-disk-sigma", "the smallest singular value of G for the two hard fingers on the disk", "value",
              lambda: sigma_min(models.two_finger_disk("HF").G),
              lambda: "$G G^T$ is $2 I$ for the two opposite hard fingers at distance 1 from $p$, so every "
                      f"singular value is $\\sqrt 2$: $\\sigma_{{min}}(G) = {sp.latex(sigma_min(models.two_finger_disk('HF').G))}$."),
     Exercise("07-ball-squeeze", "the least squeeze s, in units of m g, that holds the basketball with μ = 2", "value",
-             lambda: squeeze_to_hold(models.basketball_palming(), (0, 0, -1, 0, 0, 0), 2),
-             lambda: "The palm slips first: with $\\lambda = \\lambda_p + s\\,d$ its cone needs "
-                     "$s \\ge m g\\,(7\\mu + \\sqrt 3)/(2(\\mu - \\sqrt 3))$, at $\\mu = 2$ "
-                     f"$s = \\left({sp.latex(squeeze_to_hold(models.basketball_palming(), (0, 0, -1, 0, 0, 0), 2))}"
-                     f"\\right) m g \\approx {float(squeeze_to_hold(models.basketball_palming(), (0, 0, -1, 0, 0, 0), 2)):.1f}"
-                     "\\,m g$."),
+             _ball_squeeze,
+             lambda: _ball_squeeze_explained(_ball_squeeze())),
 ]}
 
 

@@ -37,8 +37,8 @@ import sympy as sp
 from ._checks import describe
 from .algebra.convert import has_floats
 from .cones import FrictionCone
-from .contacts import ContactModel
 from .grasp import Grasp
+from .numeric import _as_floats
 
 __all__ = ["singular_values", "sigma_min", "isotropy", "ellipsoid_volume", "manipulability",
            "ferrari_canny", "wrench_space_volume", "primitive_wrenches"]
@@ -49,7 +49,7 @@ def _numbers(M, name: str) -> np.ndarray:
     if M.free_symbols:
         raise ValueError(f"{name}: a numeric measure needs numbers; it has the symbols "
                          f"{sorted(map(str, M.free_symbols))} (substitute values, e.g. grasp.at({{...}}))")
-    return np.array(M.evalf(30), dtype=float) if M.rows and M.cols else np.zeros(M.shape)
+    return _as_floats(M) if M.rows and M.cols else np.zeros(M.shape)
 
 
 def singular_values(M, exact: bool | None = None) -> list:
@@ -70,27 +70,30 @@ def singular_values(M, exact: bool | None = None) -> list:
     found = sp.roots(sp.Poly(sp.expand(P), lam))
     if sum(found.values()) != gram.rows:
         raise ValueError(f"M: the eigenvalues of M Mᵀ have no closed form SymPy finds "
-                         f"(characteristic polynomial of degree {M.rows}); use exact=False")
+                         f"(characteristic polynomial of degree {gram.rows}); use exact=False")
     vals = [sp.sqrt(r) for r, k in found.items() for _ in range(k)]
     if all(v.is_number for v in vals):
         vals.sort(key=lambda v: float(sp.N(v, 30)), reverse=True)
     return vals
 
 
+def _ordered(s) -> bool:
+    """Whether :func:`singular_values` could sort ``s`` (numbers: largest first); symbolic ones stay unsorted."""
+    return all(sp.sympify(v).is_number for v in s)
+
+
 def sigma_min(M):
     """The smallest singular value (closed form for small exact matrices, see :func:`singular_values`)."""
     s = singular_values(M)
-    return min(s, key=lambda v: float(sp.N(v, 30))) if all(sp.sympify(v).is_number for v in s) else sp.Min(*s)
+    return s[-1] if _ordered(s) else sp.Min(*s)
 
 
 def isotropy(M):
     """σ_min/σ_max of ``M`` (1: isotropic; 0: singular)."""
     s = singular_values(M)
-    if all(sp.sympify(v).is_number for v in s):
-        big = max(s, key=lambda v: float(sp.N(v, 30)))
-        small = min(s, key=lambda v: float(sp.N(v, 30)))
-        return sp.radsimp(small / big) if isinstance(big, sp.Expr) else small / big
-    return sp.Min(*s) / sp.Max(*s)
+    if not _ordered(s):
+        return sp.Min(*s) / sp.Max(*s)
+    return sp.radsimp(s[-1] / s[0]) if isinstance(s[0], sp.Expr) else s[-1] / s[0]
 
 
 def ellipsoid_volume(M):
@@ -135,8 +138,7 @@ def primitive_wrenches(grasp: Grasp, mu, mu_torsion=None, edges: int = 8, rho=No
     scale[(2 if grasp.planar else 3):] = 1.0 / rho
     out, k = [], 0
     for c in grasp.contacts:
-        cone = FrictionCone(c.model, mu if c.model is not ContactModel.PwoF else None,
-                            mu_torsion if c.model is ContactModel.SF else None, c.planar)
+        cone = FrictionCone.for_contact(c, mu, mu_torsion)
         Gi = G[:, k:k + c.l]
         ws = []
         for e in cone.edges(edges, "inner"):

@@ -29,7 +29,9 @@ from sympy.printing.defaults import Printable
 from ._checks import ReadOnly, as_vector, describe
 from .algebra import nullspace, reduce_trig
 from .algebra.convert import has_floats
+from .display import common_factor, latex
 from .grasp import Grasp
+from .numeric import _as_floats, numeric_nullspace
 
 __all__ = ["Equilibrium", "equilibrium", "force_labels", "joint_torques"]
 
@@ -94,12 +96,10 @@ class Equilibrium(ReadOnly, Printable):
                 f"({', '.join(self.labels)}); {k} internal force{'s' if k != 1 else ''}")
 
     def _latex(self, printer) -> str:
-        from .display import latex
         if not self.balanced:
             return (r"\text{no contact force balances } w_{ext}:\ \text{the contacts do not resist } \nu = %s"
                     % latex(self.escape.T))
         parts = [r"\lambda = " + _factored(self.particular)]
-        from .display import common_factor, latex
         for k, v in enumerate(self.internal.basis):      # y is free: each direction shown without its factor
             y = "y" if self.internal.nullity == 1 else "y_{%d}" % (k + 1)
             parts.append(r" + %s\,%s" % (latex(common_factor(v)[1]), y))
@@ -108,7 +108,6 @@ class Equilibrium(ReadOnly, Printable):
 
 def _factored(v) -> str:
     """A column with its common factor in front, as a textbook writes it: (g m/8)[−7, √3, …]ᵀ."""
-    from .display import common_factor, latex
     c, w = common_factor(v)
     if c == 1:
         return latex(w)
@@ -147,8 +146,7 @@ def equilibrium(grasp: Grasp, w_ext) -> Equilibrium:
 
 
 def _numeric(grasp, G, w) -> Equilibrium:
-    Gn, wn = np.array(G.evalf(), dtype=float), np.array(w.evalf(), dtype=float)
-    from .numeric import numeric_nullspace
+    Gn, wn = _as_floats(G), _as_floats(w)
     NG = numeric_nullspace(G)
     lam = -np.linalg.pinv(Gn) @ wn
     resid = np.linalg.norm(Gn @ lam + wn) / max(1.0, np.linalg.norm(wn))

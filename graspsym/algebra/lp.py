@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import sympy as sp
 from sympy.polys.constructor import construct_domain
 
-from .convert import has_floats
+from .convert import has_floats, is_zero
 
 __all__ = ["Feasibility", "feasible", "LPError", "MAX_DEGREE", "sign"]
 
@@ -64,7 +64,6 @@ def sign(value, digits: int = 30) -> int:
     value = sp.sympify(value, strict=True)
     if value.is_Rational:
         return int(sp.sign(value))
-    from .convert import is_zero
     if is_zero(value):
         return 0
     for prec in (digits, 2 * digits, 4 * digits, 8 * digits):
@@ -206,7 +205,6 @@ def feasible(A, b) -> Feasibility:
 
 
 def _check_x(A, b, x) -> None:
-    from .convert import is_zero
     if any(sign(v) < 0 for v in x) or any(not is_zero(e) for e in (A * sp.Matrix(x) - sp.Matrix(b))):
         raise LPError("internal error: the simplex solution does not check")
 
