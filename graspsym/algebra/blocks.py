@@ -18,7 +18,7 @@ from .kernel import Kernel, kernel, spot_check
 from .minors import Unexpanded
 from .polymatrix import PolyMatrix
 from .rank import generic_rank
-from .solve import solve
+from .solve import CRAMER_MAX, solve, solve_in
 
 __all__ = ["block_kernel"]
 
@@ -48,22 +48,32 @@ def _solve_block(pm: PolyMatrix, rows_k, priv, shared, trials, seed) -> tuple:
     if piv.rank == 0:
         return _Block(Ck, Fk, None, R.one), [[pm.rows[i][j] for j in shared] for i in rows_k]
     rhs_cols = Fk + shared
-    X, d = solve([[pm.rows[i][j] for j in Ck] for i in Ik], [[-pm.rows[i][j] for j in rhs_cols] for i in Ik], R)
-    d = ctx.reduce(d)
-    Xe = [[ctx.reduce(X[a][b]) for b in range(len(rhs_cols))] for a in range(len(Ck))]
+    F = ctx.arith()
+    conv = {}
+
+    def at(i, j):                                          # entries in F's arithmetic, each converted once
+        if (i, j) not in conv:
+            conv[(i, j)] = F.to(pm.rows[i][j])
+        return conv[(i, j)]
+    if len(Ck) <= CRAMER_MAX and ctx.gens:
+        X, d = solve_in(F, [[at(i, j) for j in Ck] for i in Ik], [[-at(i, j) for j in rhs_cols] for i in Ik])
+    else:                                              # elimination, in SymPy's ring
+        X, d = solve([[pm.rows[i][j] for j in Ck] for i in Ik], [[-pm.rows[i][j] for j in rhs_cols] for i in Ik], ctx)
+        X, d = [[F.to(x) for x in row] for row in X], F.to(d)
     coupling = []
     for i in (i for i in rows_k if i not in Ik):       # residual of a dependent row after substituting the pivots
         res = []
         for b, j in enumerate(rhs_cols):
-            acc = d * pm.rows[i][j]
+            acc = d * at(i, j)
             for a, c in enumerate(Ck):
-                if pm.rows[i][c] != R.zero and Xe[a][b] != R.zero:
-                    acc += pm.rows[i][c] * Xe[a][b]
-            res.append(ctx.reduce(acc))
-        if any(x != R.zero for x in res[: len(Fk)]):
+                if pm.rows[i][c] and X[a][b]:
+                    acc += at(i, c) * X[a][b]
+            res.append(F.normal(acc))
+        if any(res[: len(Fk)]):
             raise _Unlucky
-        coupling.append(res[len(Fk):])
-    return _Block(Ck, Fk, Xe, d), coupling
+        coupling.append([F.back(x) for x in res[len(Fk):]])
+    Xe = [[F.back(x) for x in row] for row in X]
+    return _Block(Ck, Fk, Xe, F.back(d)), coupling
 
 
 def _follow(s, blocks, n, shared, R, ctx) -> list:

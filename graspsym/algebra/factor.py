@@ -13,9 +13,10 @@ import sympy as sp
 from sympy.polys.polyerrors import DomainError
 from sympy.polys.rings import PolyRing
 
+from . import flintring
 from .trig import TrigContext
 
-__all__ = ["subring", "to_subring", "from_subring", "gcd", "factor", "trig_factors", "content_free", "cancel"]
+__all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "trig_factors", "content_free", "cancel"]
 
 _SUBRINGS: dict = {}
 
@@ -73,6 +74,8 @@ def gcd(a, b):
         return b if not a else a
     if a.is_ground or b.is_ground:
         return P.one
+    if P.domain == sp.QQ and flintring.enabled():
+        return flintring.FlintRing.of(P).gcd(a, b)
     if P.domain == sp.QQ:
         S, idx = subring((a, b), P, sp.ZZ)
         a, b = a.clear_denoms()[1], b.clear_denoms()[1]
@@ -86,10 +89,20 @@ def gcd(a, b):
 def _full_factor(p):
     """``p.factor_list()`` computed in the small ZZ ring of the variables p uses."""
     P = p.ring
+    if P.domain == sp.QQ and flintring.enabled():
+        return flintring.FlintRing.of(P).factor_list(p)
     S, idx = subring((p,), P, sp.ZZ)
     den, pz = p.clear_denoms()
     coeff, factors = to_subring(pz, idx, S, _zz_coeff).factor_list()
     return (sp.QQ(coeff) / den, [(from_subring(f, idx, P, _qq_coeff), e) for f, e in factors])
+
+
+def exquo(a, b):
+    """a / b for ring elements when b divides a (FLINT's exact division when it is on)."""
+    P = a.ring
+    if P.domain == sp.QQ and flintring.enabled():
+        return flintring.FlintRing.of(P).exquo(a, b)
+    return a.exquo(b)
 
 
 def _split_linear(f, lin):
@@ -154,7 +167,7 @@ def factor(p) -> tuple:
         if g.is_ground:
             add(f)
         else:
-            add(f.exquo(g))
+            add(exquo(f, g))
             stack.append(g)
     return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key()))
 
@@ -189,7 +202,7 @@ def content_free(vec, R) -> list:
                 return vec
     if g == R.zero or g.is_ground:
         return vec
-    out = [R.exquo(p, g) if p != R.zero else p for p in vec]
+    out = [exquo(p, g) if p != R.zero else p for p in vec]
     lead = next((p for p in out if p != R.zero), None)
     if lead is not None and R.domain in (sp.QQ, sp.ZZ) and lead.LC < 0:
         out = [-p for p in out]
@@ -206,4 +219,4 @@ def cancel(nums, den, R) -> tuple:
             g = gcd(g, p)
     if g.is_ground:
         return nums, den
-    return [R.exquo(p, g) if p != R.zero else p for p in nums], R.exquo(den, g)
+    return [exquo(p, g) if p != R.zero else p for p in nums], exquo(den, g)

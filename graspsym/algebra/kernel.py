@@ -72,21 +72,20 @@ def _solved_vectors(pm: PolyMatrix, piv, limit) -> tuple:
     free = [j for j in range(n) if j not in cols]
     block = [[pm.rows[i][j] for j in cols] for i in rows]
     if free and piv.rank > 0:
-        X, den = solve(block, [[-pm.rows[i][j] for j in free] for i in rows], R, limit)
-        den = ctx.reduce(den)
+        X, den = solve(block, [[-pm.rows[i][j] for j in free] for i in rows], ctx, limit)
         vectors = []
         for k, f in enumerate(free):
             vec = [R.zero] * n
             for i, j in enumerate(cols):
-                vec[j] = ctx.reduce(X[i][k])
+                vec[j] = X[i][k]
             vec[f] = den
             vectors.append(content_free(vec, R) if ctx.gens else vec)
         return vectors, den
     if free:                       # rank 0: the unit vectors
         return [[R.one if j == f else R.zero for j in range(n)] for f in free], R.one
     if piv.rank > 0:               # full column rank: the pivot minor is the block's determinant
-        _, den = solve(block, [[R.zero] for _ in rows], R, limit)
-        return [], ctx.reduce(den)
+        _, den = solve(block, [[R.zero] for _ in rows], ctx, limit)
+        return [], den
     return [], R.one
 
 
@@ -156,14 +155,22 @@ def verify(pm: PolyMatrix, vectors, only=None) -> bool:
     """Exact check of M · v = 0 for vectors of (numerator, denominator) ring pairs.
 
     Each row is multiplied by the product of the distinct denominators it meets
-    (per block in a block-angular basis, 1 elsewhere) and reduced exactly.
-    ``only``: the row indices to check (default all).
+    (per block in a block-angular basis, 1 elsewhere) and reduced exactly, in
+    the context's arithmetic (FLINT when it is on).  ``only``: the row indices
+    to check (default all).
     """
     R, ctx = pm.ring, pm.ctx
+    F = ctx.arith() if ctx.gens else None
     check = range(pm.shape[0]) if only is None else only
+    if F is not None:
+        rows = {i: [F.to(a) if a else None for a in pm.rows[i]] for i in check}
     for vec in vectors:
         memo = {}                         # unexpanded entries are expanded once per vector
         vec = [(num.to_ring(R, memo) if isinstance(num, Unexpanded) else num, den) for num, den in vec]
+        if F is not None:
+            if not _verify_in(F, rows, vec, R):
+                return False
+            continue
         for i in check:
             row = pm.rows[i]
             dens = {vec[j][1] for j, a in enumerate(row) if a != R.zero and vec[j][0] != R.zero} - {R.one}
@@ -175,10 +182,34 @@ def verify(pm: PolyMatrix, vectors, only=None) -> bool:
                 num, den = vec[j]
                 if a != R.zero and num != R.zero:
                     acc += a * num * (common if den == R.one else R.exquo(common, den))
-            if ctx.gens:
-                acc = ctx.reduce(acc)
             if acc != R.zero:
                 return False
+    return True
+
+
+def _verify_in(F, rows, vec, R) -> bool:
+    """:func:`verify` of one vector, rows and entries in the arithmetic F (reduced there)."""
+    conv = {}                              # each distinct numerator and denominator converted once
+    fvec = []
+    for num, den in vec:
+        if not num:
+            fvec.append(None)
+            continue
+        fvec.append((F.to(num), den))
+    for i, row in rows.items():
+        dens = {fvec[j][1] for j, a in enumerate(row) if a is not None and fvec[j] is not None} - {R.one}
+        common = F.one
+        for dd in dens:
+            if dd not in conv:
+                conv[dd] = F.to(dd)
+            common = common * conv[dd]
+        acc = F.zero
+        for j, a in enumerate(row):
+            if a is not None and fvec[j] is not None:
+                num, den = fvec[j]
+                acc += a * num * (common if den == R.one else F.div_exact(common, conv[den]))
+        if F.normal(acc):
+            return False
     return True
 
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from . import flintring
 from .blocks import block_kernel
 from .convert import matrix_of
 from .factor import trig_factors
@@ -115,7 +116,8 @@ def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=Non
     M = matrix_of(M)
     refuse_floats(M)
     pm = PolyMatrix.from_matrix(M)
-    k = block_kernel(pm, blocks, trials, seed) if blocks else kernel(pm, trials, seed)
+    with flintring.memo():
+        k = block_kernel(pm, blocks, trials, seed) if blocks else kernel(pm, trials, seed)
     return _Deferred(pm, k, factor)
 
 

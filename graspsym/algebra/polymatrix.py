@@ -17,6 +17,7 @@ import random
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
 
+from . import flintring
 from .convert import NotConvertible, from_exprs
 from .trig import TrigContext
 
@@ -108,11 +109,17 @@ class ModPoint:
             vals.append((2 * t * inv % P, (1 - t * t) * inv % P))
         point = ([v[0] for v in vals] + [v[1] for v in vals] + [rng.randrange(1, P) for _ in ctx.others]
                  + [roots[int(p)] for _, _, p in ctx.radicals] + ([u] if ctx.u is not None else []) + list(others))
+        self.point = point
         self.powers = [[1, v] for v in point]
         self.coeffs = {}
 
     def value(self, poly) -> int:
-        P, coeffs, powers = self.P, self.coeffs, self.powers
+        P = self.P
+        if poly.ring.domain == sp.QQ and flintring.enabled():
+            # FLINT evaluates exactly at the residues (in C); the rational value reduced mod P is the same
+            v = flintring.FlintRing.of(poly.ring).to(poly)(*self.point)
+            return int(v.p) * pow(int(v.q), -1, P) % P
+        coeffs, powers = self.coeffs, self.powers
         acc = 0
         for monom, coeff in poly.iterterms():
             if coeff not in coeffs:

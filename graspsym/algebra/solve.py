@@ -13,7 +13,7 @@ from sympy.polys.matrices import DomainMatrix
 from . import minors
 from .factor import from_subring, subring, to_subring
 
-__all__ = ["det", "solve", "CRAMER_MAX"]
+__all__ = ["det", "solve", "solve_in", "CRAMER_MAX"]
 
 #: largest pivot block solved by Cramer's rule
 CRAMER_MAX = 7
@@ -23,10 +23,11 @@ def det(M, R, limit: int | None = None):
     """Determinant of the square matrix M (rows of elements of R) by Laplace expansion.
 
     Evaluates :func:`~graspsym.algebra.minors.det_tree` (no division; exact in
-    any ring).  Past ``limit`` terms in any minor it raises ``TooBig``.
+    any ring; R needs only ``zero``).  Past ``limit`` terms in any minor it
+    raises ``TooBig``.
     """
     tree = minors.det_tree(M)
-    return tree.to_ring(R, limit=limit) if isinstance(tree, minors.Unexpanded) else R(tree)
+    return tree.to_ring(R, limit=limit) if isinstance(tree, minors.Unexpanded) else R.zero + tree
 
 
 def _cramer(A_rows, B_rows, R, limit=None):
@@ -34,7 +35,8 @@ def _cramer(A_rows, B_rows, R, limit=None):
 
     ``det(A with column i := b) = Σ_j b_j C_ji`` with the cofactors C of A, so the r²
     cofactors are computed once for every right-hand side (Laplace's expansion of each
-    replaced determinant would recompute them per column).
+    replaced determinant would recompute them per column).  ``R`` gives ``zero`` and
+    ``one``: a SymPy ring, or a :class:`~graspsym.algebra.flintring.FlintRing` for elements in FLINT.
     """
     r = len(A_rows)
     cof = [[R.zero] * r for _ in range(r)]              # cof[j][i] = (−1)^(i+j) det(A without row j, column i)
@@ -51,7 +53,7 @@ def _cramer(A_rows, B_rows, R, limit=None):
     X = [[R.zero] * len(B_rows[0]) for _ in range(r)]
     for k in range(len(B_rows[0])):
         b = [row[k] for row in B_rows]
-        if all(x == R.zero for x in b):
+        if not any(b):
             continue
         for i in range(r):
             acc = R.zero
@@ -69,17 +71,30 @@ def _check(p, limit):
     return p
 
 
-def solve(A_rows, B_rows, R, limit: int | None = None) -> tuple:
-    """``(X, den)`` with ``A X = den B`` (A square and non-singular, rows of ring elements).
+def solve_in(F, A_rows, B_rows, limit: int | None = None) -> tuple:
+    """:func:`solve` by Cramer's rule on elements already in the arithmetic ``F`` (``TrigContext.arith()``), reduced."""
+    X, den = _cramer(A_rows, B_rows, F, limit)
+    return [[F.normal(x) for x in row] for row in X], F.normal(den)
 
-    With ``limit``, a block beyond Cramer's size (or a minor past ``limit``
-    terms) raises ``TooBig``: its minors are to be kept unexpanded.
+
+def solve(A_rows, B_rows, ctx, limit: int | None = None) -> tuple:
+    """``(X, den)`` with ``A X = den B`` (A square and non-singular, rows of ring elements), in normal form.
+
+    ``ctx`` is the rows' :class:`~graspsym.algebra.trig.TrigContext`; the small
+    blocks' products run in its arithmetic (FLINT when it is on), and every
+    entry comes back reduced.  With ``limit``, a block beyond Cramer's size (or
+    a minor past ``limit`` terms) raises ``TooBig``: its minors are to be kept
+    unexpanded.
     """
-    if len(A_rows) <= CRAMER_MAX and getattr(R, "gens", None):
-        return _cramer(A_rows, B_rows, R, limit)
+    if len(A_rows) <= CRAMER_MAX and ctx.gens:
+        F = ctx.arith()
+        X, den = solve_in(F, [[F.to(x) for x in row] for row in A_rows], [[F.to(x) for x in row] for row in B_rows],
+                          limit)
+        return [[F.back(x) for x in row] for row in X], F.back(den)
     if limit is not None:
         raise minors.TooBig
-    return _elimination(A_rows, B_rows, R)
+    X, den = _elimination(A_rows, B_rows, ctx.ring())
+    return [[ctx.reduce(x) for x in row] for row in X], ctx.reduce(den)
 
 
 def _elimination(A_rows, B_rows, R) -> tuple:

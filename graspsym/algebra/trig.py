@@ -29,9 +29,10 @@ from math import comb
 import sympy as sp
 from sympy.polys.domains.domain import Domain
 
+from . import flintring
 from .constants import Cyclotomic, modular_primes
 
-__all__ = ["TrigContext", "sqrt_parts"]
+__all__ = ["TrigContext", "PlainArith", "sqrt_parts"]
 
 
 def sqrt_parts(n: int) -> tuple:
@@ -140,6 +141,9 @@ class TrigContext:
         """
         if not (self.pairs or self._relations) or not p:
             return p
+        if not fold_cos and flintring.enabled():
+            F = self.flint()
+            return F.back(F.normal(F.to(p)))
         R = p.ring
         k = len(self.pairs)
         circle = list(range(k, 2 * k) if fold_cos else range(k))
@@ -152,6 +156,33 @@ class TrigContext:
                 for key, cf in self._fold_constants(m1, c1):
                     out[key] = out.get(key, 0) + cf
         return R.dtype({m: c for m, c in out.items() if c})
+
+    def relation_polys(self) -> list:
+        """The relations as ``{exponents: coefficient}`` dicts: ``s² + c² − 1`` for each angle, then each constant's."""
+        n, k = len(self.gens), len(self.pairs)
+        unit = lambda i, e: tuple(e if j == i else 0 for j in range(n))
+        out = [{unit(i, 2): 1, unit(k + i, 2): 1, (0,) * n: -1} for i in range(k)]
+        for i, (d, rule) in self._relations.items():
+            top = {unit(i, d): 1}
+            for j, c in rule(d).items():                # x^d = Σ c_j x^j
+                top[unit(i, j)] = top.get(unit(i, j), 0) - c
+            out.append({m: c for m, c in top.items() if c})
+        return out
+
+    def flint(self) -> "flintring.FlintRing":
+        """The ring mirrored in FLINT, with these relations (built once): see :mod:`.flintring`."""
+        if "_flint" not in self.__dict__:
+            F = flintring.FlintRing(self.ring())
+            F.set_relations(self.relation_polys())
+            self.__dict__["_flint"] = F
+        return self.__dict__["_flint"]
+
+    def arith(self):
+        """Where products and normal forms run: :meth:`flint` when FLINT is on, else :class:`PlainArith`.
+
+        Both have ``to`` (ring element in), ``back`` (out), ``normal``, ``zero`` and ``one``.
+        """
+        return self.flint() if flintring.enabled() and self.gens else PlainArith(self)
 
     def _fold_constants(self, monom, coeff) -> list:
         terms = [(monom, coeff)]
@@ -172,6 +203,22 @@ class TrigContext:
         return modular_primes(self.cyclotomic.M if self.u is not None else 0,
                               tuple(int(p) for _, _, p in self.radicals),
                               tuple(tuple(f) for _, _, f in self.algebraics))
+
+
+class PlainArith:
+    """The pure-SymPy twin of :class:`~graspsym.algebra.flintring.FlintRing`: elements stay PolyElements."""
+
+    def __init__(self, ctx: TrigContext):
+        R = ctx.ring()
+        self.zero, self.one, self.normal, self.div_exact = R.zero, R.one, ctx.reduce, R.exquo
+
+    @staticmethod
+    def to(p):
+        return p
+
+    @staticmethod
+    def back(p):
+        return p
 
 
 def _fold_circle(monom, coeff, circle, k) -> list:

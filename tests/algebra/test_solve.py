@@ -6,6 +6,7 @@ import sympy as sp
 from graspsym import nullspace
 from graspsym.algebra.convert import from_exprs
 from graspsym.algebra.solve import CRAMER_MAX, det, solve
+from graspsym.algebra.trig import TrigContext
 
 q1, q2, a = sp.symbols("q1 q2 a", real=True)
 
@@ -16,7 +17,7 @@ def test_cramer_solve_is_exact():
     ctx, fr = from_exprs(list(A) + list(B))
     R = ctx.ring()
     rows = [[fr[0][0], fr[1][0]], [fr[2][0], fr[3][0]]]
-    X, den = solve(rows, [[fr[4][0]], [fr[5][0]]], R)
+    X, den = solve(rows, [[fr[4][0]], [fr[5][0]]], ctx)
     for i in range(2):                             # A X = den B, exactly, modulo the circles
         lhs = sum((rows[i][k] * X[k][0] for k in range(2)), R.zero)
         assert ctx.reduce(lhs - den * [fr[4][0], fr[5][0]][i]) == R.zero
@@ -35,5 +36,5 @@ def test_large_pivot_block_uses_elimination():
 
 
 def test_numeric_solve_over_QQ():
-    X, den = solve([[sp.QQ(2), sp.QQ(1)], [sp.QQ(1), sp.QQ(3)]], [[sp.QQ(1)], [sp.QQ(0)]], sp.QQ)
+    X, den = solve([[sp.QQ(2), sp.QQ(1)], [sp.QQ(1), sp.QQ(3)]], [[sp.QQ(1)], [sp.QQ(0)]], TrigContext())
     assert [x / den for x in (X[0][0], X[1][0])] == [sp.QQ(3, 5), sp.QQ(-1, 5)]

@@ -1,0 +1,117 @@
+"""How the exact nullspace scales: joints per finger and fingers per hand, side by side in one run.
+
+    python benchmarks/scale.py [--json FILE] [--cap SECONDS] [--ours-cap SECONDS] [--joints 2 3 ...] [--fingers 2 5 ...]
+
+Every case is ``models.fingers_on_sphere`` with every joint angle symbolic (three fingers of 2R…8R, HF and SF;
+then 2…20 fingers of 3R, HF), solved in a fresh process per route:
+  flint  — graspsym: ``world_constraints`` + ``nullspace(blocks=…)`` (verified), FLINT arithmetic on
+  plain  — the same with FLINT switched off (``flintring.disabled()``): the pure-SymPy path
+  ring   — the best plain-SymPy route: ``DomainMatrix.from_Matrix(A, composite=True)``, its fraction-free
+           ``nullspace()`` (no trigonometric reduction: its kernel is not proven for the circle relations)
+  naive  — ``A.nullspace()`` of SymPy
+"show s" is the time to then build the shown basis (SymPy expressions, factored) — paid only when the basis
+is read (the nullspace defers it); "x/joint" the growth of the flint time per added joint; "MB" the peak
+resident memory of the flint process (Python, SymPy and graspsym loaded: about 150 MB of it).
+Routes past their cap print "> cap".  Nothing here is asserted: this is a measurement.
+"""
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import resource
+import time
+
+from run import run          # benchmarks/run.py: one case in a fresh process, with a time cap
+
+
+def _grasp(case):
+    from graspsym import models
+    fingers, joints, model = case
+    return models.fingers_on_sphere(fingers, model, True, joints=joints)
+
+
+def _ours(case, out, flint=True):
+    from graspsym.algebra import flintring, nullspace
+    from graspsym.analysis import world_constraints
+    g = _grasp(case)
+    with flintring.disabled() if not flint else contextlib.nullcontext():
+        t = time.perf_counter()
+        Aw, blocks = world_constraints(g)
+        ns = nullspace(Aw, blocks=blocks)
+        seconds = time.perf_counter() - t
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        t = time.perf_counter()
+        basis = ns.basis
+        show = time.perf_counter() - t
+    out.put({"seconds": seconds, "show_seconds": show, "peak_mb": peak, "nullity": len(basis),
+             "A": list(g.A.shape), "flint": flintring.enabled()})
+
+
+def _plain(case, out):
+    _ours(case, out, flint=False)
+
+
+def _ring(case, out):
+    from sympy.polys.matrices import DomainMatrix
+    g = _grasp(case)
+    t = time.perf_counter()
+    dM = DomainMatrix.from_Matrix(g.A, composite=True)
+    ns = dM.nullspace()                     # fraction-free over a ring domain
+    out.put({"seconds": time.perf_counter() - t, "nullity": ns.shape[0]})
+
+
+def _naive(case, out):
+    g = _grasp(case)
+    t = time.perf_counter()
+    ns = g.A.nullspace()
+    out.put({"seconds": time.perf_counter() - t, "nullity": len(ns)})
+
+
+def _cell(res, cap):
+    return f"{res['seconds']:.2f}" if res and "error" not in res else f"> {cap:.0f}"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--json")
+    ap.add_argument("--cap", type=float, default=30, help="seconds for each plain-SymPy route")
+    ap.add_argument("--ours-cap", type=float, default=300, help="seconds for graspsym's routes")
+    ap.add_argument("--joints", type=int, nargs="*", default=[2, 3, 4, 5, 6, 7, 8])
+    ap.add_argument("--fingers", type=int, nargs="*", default=[2, 5, 10, 20])
+    ap.add_argument("--skip-sympy", action="store_true", help="only graspsym's two paths")
+    opts = ap.parse_args(argv)
+    cases = [(3, j, m) for m in ("HF", "SF") for j in opts.joints] + [(n, 3, "HF") for n in opts.fingers]
+    rows, prev = [], {}
+    print(f"{'case':14s} {'A':>7s} {'flint s':>8s} {'show s':>7s} {'x/joint':>7s} {'MB':>5s} {'plain s':>8s} "
+          f"{'ring s':>7s} {'naive s':>8s}  plain/flint  ring/flint")
+    for case in cases:
+        fingers, joints, model = case
+        flint = run(_ours, case, opts.ours_cap)
+        plain = run(_plain, case, opts.ours_cap)
+        ring = None if opts.skip_sympy else run(_ring, case, opts.cap)
+        naive = None if opts.skip_sympy else run(_naive, case, opts.cap)
+        ok = flint and "error" not in flint
+        key = (fingers, model)
+        growth = (flint["seconds"] / prev[key]) if ok and key in prev and joints == prev.get((key, "j"), 0) + 1 else None
+        if ok:
+            prev[key], prev[(key, "j")] = flint["seconds"], joints
+        ratio = lambda other, cap: ((f"{other['seconds'] / flint['seconds']:.1f}x" if other and "error" not in other
+                                     else f"> {cap / flint['seconds']:.0f}x") if ok else "-")
+        label = f"{fingers}x{joints}R {model}"
+        print(f"{label:14s} {'x'.join(map(str, flint['A'])) if ok else '-':>7s} {_cell(flint, opts.ours_cap):>8s} "
+              f"{flint['show_seconds'] if ok else float('nan'):7.2f} {f'{growth:.2f}' if growth else '':>7s} "
+              f"{flint['peak_mb'] if ok else 0:5.0f} {_cell(plain, opts.ours_cap):>8s} "
+              f"{'-' if opts.skip_sympy else _cell(ring, opts.cap):>7s} {'-' if opts.skip_sympy else _cell(naive, opts.cap):>8s}"
+              f"  {ratio(plain, opts.ours_cap):>11s}  {'-' if opts.skip_sympy else ratio(ring, opts.cap):>10s}",
+              flush=True)
+        rows.append({"case": label, "fingers": fingers, "joints": joints, "model": model, "flint": flint,
+                     "plain": plain, "ring": ring, "naive": naive, "growth_per_joint": growth,
+                     "cap": opts.cap, "ours_cap": opts.ours_cap})
+    if opts.json:
+        with open(opts.json, "w") as fh:
+            json.dump({"date": time.strftime("%Y-%m-%d"), "rows": rows}, fh, indent=1, default=str)
+
+
+if __name__ == "__main__":
+    main()

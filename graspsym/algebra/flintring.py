@@ -1,0 +1,178 @@
+"""FLINT under the ring: products, normal forms, gcds and factors in C, the same elements out.
+
+The engine's ring elements are SymPy ``PolyElement`` s (dictionaries from
+exponent tuples to rationals), and every algorithm is written for them.  The
+heavy steps — the products of a Cramer solve, the normal form modulo
+``s² + c² − 1``, gcds and factoring — run 20–100× faster in python-flint's
+``fmpq_mpoly`` (FLINT's multivariate polynomials over QQ, in C).  This module
+maps an element there and back; the engine calls it where it pays and keeps
+the pure-SymPy path where python-flint is absent.  Both paths give the same
+elements: normal forms are unique (:mod:`.trig`), gcds and factors are
+normalised here to SymPy's convention (primitive over ZZ, positive leading
+coefficient in the ring's order).
+
+When python-flint is installed SymPy itself uses it for its rationals (its
+``GROUND_TYPES`` is ``"flint"``), so coefficients pass unconverted; with other
+ground types this module stays off.  ``GRASPSYM_FLINT=0`` in the environment, or
+:func:`disabled`, turns it off (the tests compare both paths).
+
+>>> import sympy as sp
+>>> R, x, y = sp.ring("x y", sp.QQ)
+>>> F = FlintRing.of(R) if enabled() else None
+>>> F is None or F.back(F.to(x + y) * F.to(x - y)) == x**2 - y**2
+True
+"""
+from __future__ import annotations
+
+import os
+from contextlib import contextmanager
+
+try:                                  # optional: the pure-SymPy path runs without it
+    import flint
+except ImportError:                   # pragma: no cover - python-flint is a dependency
+    flint = None
+
+from sympy.external.gmpy import GROUND_TYPES
+
+__all__ = ["enabled", "disabled", "memo", "FlintRing"]
+
+_OFF = [os.environ.get("GRASPSYM_FLINT", "1") == "0"]
+
+
+def enabled() -> bool:
+    """Whether the FLINT path is on: python-flint present, SymPy on its ground types, not switched off."""
+    return flint is not None and GROUND_TYPES == "flint" and not _OFF[-1]
+
+
+@contextmanager
+def disabled():
+    """Run the pure-SymPy path inside the block (for tests and benchmarks)."""
+    _OFF.append(True)
+    try:
+        yield
+    finally:
+        _OFF.pop()
+
+
+_SCOPES: list = []
+
+
+@contextmanager
+def memo():
+    """Inside the block each ring element is converted to FLINT once (the engine does not mutate elements)."""
+    _SCOPES.append({})
+    try:
+        yield
+    finally:
+        _SCOPES.pop()
+
+
+class FlintRing:
+    """A SymPy polynomial ring over QQ mirrored in FLINT: the same generators, in the same order.
+
+    ``to(p)`` and ``back(f)`` convert (about 1 µs a term each way); ``zero``
+    and ``one`` are FLINT's.  The FLINT context orders monomials
+    lexicographically, as SymPy's default ring does, so that in each
+    relation ``s² + c² − 1`` (every ``s`` before every ``c``) and ``x^d +
+    …`` of a constant the leading term is the one the normal form removes.
+    """
+
+    _cache: dict = {}
+
+    def __init__(self, P):
+        self.P = P
+        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(f"x{i}" for i in range(P.ngens)), "lex")
+        self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * P.ngens: 1})
+        self._relations = None
+
+    @classmethod
+    def of(cls, P) -> "FlintRing":
+        """The mirror of PolyRing ``P`` (cached)."""
+        if P not in cls._cache:
+            cls._cache[P] = cls(P)
+        return cls._cache[P]
+
+    def to(self, p):
+        """PolyElement → fmpq_mpoly (once per element inside :func:`memo`)."""
+        if _SCOPES:
+            hit = _SCOPES[-1].get(id(p))
+            if hit is not None and hit[0] is p:
+                return hit[1]
+            f = self.ctx.from_dict(dict(p))
+            _SCOPES[-1][id(p)] = (p, f)          # the element is kept alive, so its id is not reused
+            return f
+        return self.ctx.from_dict(dict(p))
+
+    def back(self, f):
+        """fmpq_mpoly → PolyElement."""
+        return self.P.dtype(zip(f.monoms(), f.coeffs()))
+
+    def exquo(self, a, b):
+        """a / b for PolyElements when b divides a exactly (FLINT raises otherwise)."""
+        return self.back(self.to(a) / self.to(b))
+
+    @staticmethod
+    def div_exact(f, g):
+        """f / g for FLINT elements when g divides f."""
+        return f / g
+
+    # -- the normal form -------------------------------------------------------------------------
+    def set_relations(self, relations) -> None:
+        """The relations of a :class:`~graspsym.algebra.trig.TrigContext`, as ``{monomial: coefficient}`` dicts.
+
+        Their leading terms (in lex order) are pairwise coprime powers, so
+        dividing by each in turn leaves the unique normal form.
+        """
+        self._relations = []
+        for r in relations:
+            lead = max(r)                                     # lex: the power of one generator
+            i = next(k for k, e in enumerate(lead) if e)
+            self._relations.append((i, lead[i], self.ctx.from_dict(r)))
+
+    def normal(self, f):
+        """The normal form of ``f`` modulo the relations (remainder of the division by each it needs).
+
+        Dividing by one relation raises no other relation's generator (a
+        circle's ``s²`` becomes ``1 − c²``, a constant's power its remainder),
+        so the degrees read once tell which divisions are needed.
+        """
+        if f.is_zero():
+            return f
+        degrees = f.degrees()
+        for i, d, r in self._relations:
+            if degrees[i] >= d:
+                f = divmod(f, r)[1]
+        return f
+
+    # -- gcd and factors, in SymPy's normalisation --------------------------------------------------
+    def _primitive(self, f):
+        """``f`` as a PolyElement scaled to integer coprime coefficients and a positive leading coefficient."""
+        p = self.back(f)
+        _, p = p.clear_denoms()
+        p = p.primitive()[1]
+        return -p if p.LC < 0 else p
+
+    def gcd(self, a, b):
+        """gcd of PolyElements a, b as SymPy's ZZ gcd of their cleared forms gives it.
+
+        That is: each cleared of denominators, the gcd of their integer contents
+        times their primitive gcd with positive leading coefficient.
+        """
+        from math import gcd as igcd
+        ca = a.clear_denoms()[1].primitive()[0]
+        cb = b.clear_denoms()[1].primitive()[0]
+        g = self._primitive(self.to(a).gcd(self.to(b)))
+        k = igcd(int(ca), int(cb))
+        return g if k == 1 else g * k
+
+    def factor_list(self, p) -> tuple:
+        """``(coeff, [(factor, multiplicity)])`` of a PolyElement, factors primitive with positive leading coefficient."""
+        c, fs = self.to(p).factor()
+        K = self.P.domain
+        coeff, out = K.convert(c), []
+        for f, e in fs:
+            g = self._primitive(f)
+            # f = λ g, λ the ratio of leading coefficients (both rings order lexicographically)
+            coeff = coeff * (K.convert(f.leading_coefficient()) / g.LC) ** e
+            out.append((g, e))
+        return coeff, out
