@@ -31,6 +31,7 @@ class _Block:
     free: list
     X: list | None
     den: object
+    arith: object = None           # the block's arithmetic (its FLINT subring, when FLINT is on)
 
 
 class _Unlucky(Exception):
@@ -48,7 +49,8 @@ def _solve_block(pm: PolyMatrix, rows_k, priv, shared, trials, seed) -> tuple:
     if piv.rank == 0:
         return _Block(Ck, Fk, None, R.one), [[pm.rows[i][j] for j in shared] for i in rows_k]
     rhs_cols = Fk + shared
-    F = ctx.arith()
+    # the block's arithmetic: FLINT's ring of the generators its rows use (a finger's angles and the constants)
+    F = ctx.arith([pm.rows[i][j] for i in rows_k for j in priv + shared if pm.rows[i][j]])
     conv = {}
 
     def at(i, j):                                          # entries in F's arithmetic, each converted once
@@ -73,7 +75,7 @@ def _solve_block(pm: PolyMatrix, rows_k, priv, shared, trials, seed) -> tuple:
             raise _Unlucky
         coupling.append([F.back(x) for x in res[len(Fk):]])
     Xe = [[F.back(x) for x in row] for row in X]
-    return _Block(Ck, Fk, Xe, F.back(d)), coupling
+    return _Block(Ck, Fk, Xe, F.back(d), F), coupling
 
 
 def _follow(s, blocks, n, shared, R, ctx) -> list:
@@ -101,7 +103,7 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
         # cancel common factors only when the shared motion is constant (no coupling rows):
         # then N_k and d_k live in the finger's own variables and the gcd is cheap
         constant = (not ctx.gens) or (not lazy and all(x.is_ground for x in s))
-        Nk, dk = cancel(Nk, blk.den, R) if (ctx.gens and constant) else (Nk, blk.den)
+        Nk, dk = cancel(Nk, blk.den, R, blk.arith) if (ctx.gens and constant) else (Nk, blk.den)
         for c, x in zip(blk.cols, Nk):
             vec[c] = (x, dk)
     return vec
@@ -149,7 +151,7 @@ def block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int) -> Kernel:
             vec[f] = blk.den
             for a, c in enumerate(blk.cols):
                 vec[c] = blk.X[a][b]
-            vec = content_free(vec, R) if ctx.gens else vec
+            vec = content_free(vec, R, blk.arith) if ctx.gens else vec
             vectors.append([(x, R.one) for x in vec])
     vectors += [_follow(s, solved, n, shared, R, ctx) for s in shared_basis]
     # every row is zero by construction: pivot rows by each block's adjugate identity, dependent

@@ -191,32 +191,38 @@ def trig_factors(p, ctx: TrigContext) -> tuple:
     return best[1]
 
 
-def content_free(vec, R) -> list:
-    """Divide a ring vector by the gcd of its entries and fix the sign."""
+def content_free(vec, R, F=None) -> list:
+    """Divide a ring vector by the gcd of its entries and fix the sign (``F`` as in :func:`cancel`)."""
+    gcd_, exquo_ = (F.gcd, F.exquo) if isinstance(F, flintring.FlintRing) else (gcd, exquo)
     g = R.zero
     for p in vec:
         if p != R.zero:
             try:
-                g = p if g == R.zero else gcd(g, p)
+                g = p if g == R.zero else gcd_(g, p)
             except (NotImplementedError, DomainError):
                 return vec
     if g == R.zero or g.is_ground:
         return vec
-    out = [exquo(p, g) if p != R.zero else p for p in vec]
+    out = [exquo_(p, g) if p != R.zero else p for p in vec]
     lead = next((p for p in out if p != R.zero), None)
     if lead is not None and R.domain in (sp.QQ, sp.ZZ) and lead.LC < 0:
         out = [-p for p in out]
     return out
 
 
-def cancel(nums, den, R) -> tuple:
-    """Divide ``nums`` and ``den`` by their common polynomial factor: ``(nums, den)``."""
+def cancel(nums, den, R, F=None) -> tuple:
+    """Divide ``nums`` and ``den`` by their common polynomial factor: ``(nums, den)``.
+
+    ``F``: a FLINT ring that holds them all (a block's :class:`~graspsym.algebra.flintring.SubRing`), whose
+    ``gcd`` and ``exquo`` are then used; the result is the same.
+    """
+    gcd_, exquo_ = (F.gcd, F.exquo) if isinstance(F, flintring.FlintRing) else (gcd, exquo)
     g = den
     for p in nums:
         if g == R.one:
             break
         if p != R.zero:
-            g = gcd(g, p)
+            g = gcd_(g, p)
     if g.is_ground:
         return nums, den
-    return [exquo(p, g) if p != R.zero else p for p in nums], exquo(den, g)
+    return [exquo_(p, g) if p != R.zero else p for p in nums], exquo_(den, g)

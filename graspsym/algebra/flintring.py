@@ -123,6 +123,7 @@ class FlintRing:
         Their leading terms (in lex order) are pairwise coprime powers, so
         dividing by each in turn leaves the unique normal form.
         """
+        self._relation_dicts = list(relations)
         self._relations = []
         for r in relations:
             lead = max(r)                                     # lex: the power of one generator
@@ -143,6 +144,10 @@ class FlintRing:
             if degrees[i] >= d:
                 f = divmod(f, r)[1]
         return f
+
+    def sub(self, idx) -> "SubRing":
+        """The ring of the generators ``idx`` only (with the relations among them): see :class:`SubRing`."""
+        return SubRing(self, idx)
 
     # -- gcd and factors, in SymPy's normalisation --------------------------------------------------
     def _primitive(self, f):
@@ -176,3 +181,41 @@ class FlintRing:
             coeff = coeff * (K.convert(f.leading_coefficient()) / g.LC) ** e
             out.append((g, e))
         return coeff, out
+
+
+class SubRing(FlintRing):
+    """The FLINT ring on a few of a :class:`FlintRing`'s generators, ``idx`` (a finger's, in a block solve).
+
+    FLINT's cost per term grows with the number of generators (exponent
+    vectors), and a grasp's ring has every finger's: a block's elements use a
+    dozen.  ``to`` keeps the exponents at ``idx`` (the element must use no
+    other generator), ``back`` puts them back in place; the relations are the
+    full ring's whose generators all lie in ``idx`` (an angle's ``s`` and ``c``
+    come together), so normal forms agree.
+    """
+
+    def __init__(self, full: FlintRing, idx):
+        self.full, self.idx, self.P = full, list(idx), full.P
+        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(f"x{i}" for i in range(len(self.idx))), "lex")
+        self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * len(self.idx): 1})
+        pos = {g: k for k, g in enumerate(self.idx)}
+        kept = []
+        for r in full._relation_dicts:
+            used = {i for m in r for i, e in enumerate(m) if e}
+            if used <= pos.keys():
+                kept.append({tuple(m[i] for i in self.idx): c for m, c in r.items()})
+        self.set_relations(kept)
+
+    def to(self, p):
+        idx = self.idx
+        return self.ctx.from_dict({tuple(m[i] for i in idx): c for m, c in p.items()})
+
+    def back(self, f):
+        n, idx = self.P.ngens, self.idx
+        out = {}
+        for m, c in zip(f.monoms(), f.coeffs()):
+            full = [0] * n
+            for i, e in zip(idx, m):
+                full[i] = e
+            out[tuple(full)] = c
+        return self.P.dtype(out)

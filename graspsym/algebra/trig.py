@@ -141,15 +141,15 @@ class TrigContext:
         """
         if not (self.pairs or self._relations) or not p:
             return p
-        if not fold_cos and flintring.enabled():
-            F = self.flint()
-            return F.back(F.normal(F.to(p)))
         R = p.ring
         k = len(self.pairs)
         circle = list(range(k, 2 * k) if fold_cos else range(k))
         limits = [(i, 2) for i in circle] + [(i, d) for i, (d, _) in self._relations.items()]
         if all(m[i] < d for m in p.itermonoms() for i, d in limits):
             return p
+        if not fold_cos and flintring.enabled():
+            F = self.flint()
+            return F.back(F.normal(F.to(p)))
         out = {}
         for monom, coeff in p.iterterms():
             for m1, c1 in _fold_circle(monom, coeff, circle, k):
@@ -177,12 +177,24 @@ class TrigContext:
             self.__dict__["_flint"] = F
         return self.__dict__["_flint"]
 
-    def arith(self):
+    def arith(self, polys=None):
         """Where products and normal forms run: :meth:`flint` when FLINT is on, else :class:`PlainArith`.
 
-        Both have ``to`` (ring element in), ``back`` (out), ``normal``, ``zero`` and ``one``.
+        Both have ``to`` (ring element in), ``back`` (out), ``normal``, ``zero`` and ``one``.  With
+        ``polys``, FLINT's ring is cut to the generators they use (each angle's ``s`` and ``c``
+        together): every element passed to ``to`` must then be one of them or their product.
         """
-        return self.flint() if flintring.enabled() and self.gens else PlainArith(self)
+        if not (flintring.enabled() and self.gens):
+            return PlainArith(self)
+        if polys is None:
+            return self.flint()
+        used = set()
+        for p in polys:
+            for m in p.itermonoms():
+                used.update(i for i, e in enumerate(m) if e)
+        k = len(self.pairs)
+        used |= {i + k for i in used if i < k} | {i - k for i in used if k <= i < 2 * k}
+        return self.flint().sub(sorted(used) or [0])
 
     def _fold_constants(self, monom, coeff) -> list:
         terms = [(monom, coeff)]
