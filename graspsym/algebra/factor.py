@@ -133,6 +133,9 @@ def factor(p) -> tuple:
         return (p.LC if p else P.domain.zero), []
     if P.domain not in (sp.QQ, sp.ZZ):
         return p.factor_list()
+    if P.domain == sp.QQ and flintring.enabled():           # FLINT factors the whole at once, normalised alike
+        coeff, fs = flintring.FlintRing.of(P).factor_list(p)
+        return coeff, sorted(fs, key=lambda t: (len(t[0]), t[0].sort_key()))
     coeff, q = p.primitive()
     found = {}
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import os
 from contextlib import contextmanager
+from math import gcd, lcm
 
 try:                                  # optional: the pure-SymPy path runs without it
     import flint
@@ -55,6 +56,13 @@ def disabled():
 
 
 _SCOPES: list = []
+
+
+def _integer_content(f) -> tuple:
+    """``(L, g)``: L the lcm of f's denominators, g the gcd of the integers L·f's coefficients."""
+    coeffs = f.coeffs()
+    L = lcm(*[int(c.q) for c in coeffs]) if coeffs else 1
+    return L, gcd(*[int(c.p) * (L // int(c.q)) for c in coeffs]) if coeffs else 1
 
 
 @contextmanager
@@ -152,10 +160,11 @@ class FlintRing:
     # -- gcd and factors, in SymPy's normalisation --------------------------------------------------
     def _primitive(self, f):
         """``f`` as a PolyElement scaled to integer coprime coefficients and a positive leading coefficient."""
-        p = self.back(f)
-        _, p = p.clear_denoms()
-        p = p.primitive()[1]
-        return -p if p.LC < 0 else p
+        lcm, content = _integer_content(f)
+        scale = flint.fmpq(lcm, content)
+        if f.leading_coefficient() < 0:
+            scale = -scale
+        return self.back(f * scale)
 
     def gcd(self, a, b):
         """gcd of PolyElements a, b as SymPy's ZZ gcd of their cleared forms gives it.
@@ -163,11 +172,9 @@ class FlintRing:
         That is: each cleared of denominators, the gcd of their integer contents
         times their primitive gcd with positive leading coefficient.
         """
-        from math import gcd as igcd
-        ca = a.clear_denoms()[1].primitive()[0]
-        cb = b.clear_denoms()[1].primitive()[0]
-        g = self._primitive(self.to(a).gcd(self.to(b)))
-        k = igcd(int(ca), int(cb))
+        fa, fb = self.to(a), self.to(b)
+        k = gcd(_integer_content(fa)[1], _integer_content(fb)[1])
+        g = self._primitive(fa.gcd(fb))
         return g if k == 1 else g * k
 
     def factor_list(self, p) -> tuple:

@@ -106,26 +106,90 @@ class TrigContext:
     def to_expr(self, p) -> sp.Expr:
         """Ring element ``p`` as a SymPy expression in sin/cos of the basis angles, the symbols and the constants.
 
-        Built term by term from the generators' atoms (no substitution pass).
+        Built term by term from the generators' atoms (no substitution pass).  A term of sines,
+        cosines, symbols and at most one constant is assembled in SymPy's canonical order
+        directly (its factors' order is read once from SymPy's own comparison), skipping
+        ``Mul``'s flattening, which here could change nothing; terms with two constants
+        (√2·√3 = √6) go through ``Mul``.  The terms are handed to ``Add`` in the order of
+        ``Basic.compare`` (nearly: Add's own sort checks it in about n comparisons).
         """
         if not self.gens:
             return p.ring.to_sympy(p) if hasattr(p, "ring") else sp.sympify(p)
-        atoms, powers = self._atoms, self._powers
+        atoms, powers, plain, ranks = self._atoms, self._powers, self._plain, self._ranks
         to_rational = p.ring.domain.to_sympy
-        terms = []
+        keyed = []
         for monom, coeff in p.iterterms():
-            factors = []
-            for i, e in enumerate(monom):
-                if e:
-                    if (i, e) not in powers:
-                        powers[(i, e)] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
-                    factors.append(powers[(i, e)])
-            terms.append(sp.Mul(to_rational(coeff), *factors))
-        return sp.Add(*terms)
+            used = [(i, e) for i, e in enumerate(monom) if e]
+            for key in used:
+                if key not in powers:
+                    i, e = key
+                    powers[key] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
+            c = to_rational(coeff)
+            if any(k not in ranks for k in used):
+                self._rank(used)
+            if sum(1 for i, _ in used if not plain[i]) > 1:     # two constants may merge (√2·√3 = √6)
+                term = sp.Mul(c, *[powers[k] for k in used])
+                keyed.append((self._key(term), term))
+                continue
+            order = sorted(ranks[k] for k in used)
+            factors = tuple(self._by_rank[r] for r in order)
+            fkeys = tuple((self._class_of_rank[r], (r,)) for r in order)
+            if not factors:
+                term, key = c, (_class_key(type(c)), c._hashable_content())
+            elif c == 1 and len(factors) == 1:
+                term, key = factors[0], fkeys[0]
+            else:
+                args = factors if c == 1 else (c,) + factors
+                term = sp.Mul._from_args(args, True)
+                head = () if c == 1 else ((_class_key(type(c)), c._hashable_content()),)
+                key = (_MUL_KEY, (len(args),) + head + fkeys)
+            keyed.append((key, term))
+        try:
+            keyed.sort(key=lambda t: t[0])   # Basic.compare's order, nearly: Add's own sort then checks it in ~n steps
+        except TypeError:                    # pragma: no cover - a key of another shape: Add sorts them all
+            pass
+        return sp.Add(*[t for _, t in keyed])
+
+    @cached_property
+    def _plain(self) -> list:
+        """Per generator: is it a sine, cosine or symbol (which ``Mul`` never merges with another factor)?
+
+        A constant (√p, cos(2π/M), an algebraic number) keeps its place beside a rational
+        coefficient and such factors (checked in the tests); two constants may merge.
+        """
+        k = 2 * len(self.pairs)
+        return [i < k or isinstance(a, sp.Symbol) for i, a in enumerate(self._atoms)]
 
     @cached_property
     def _powers(self) -> dict:
         return {}
+
+    @cached_property
+    def _ranks(self) -> dict:
+        return {}
+
+    def _rank(self, more) -> None:
+        """Rank every power seen so far in SymPy's canonical order of ``Mul`` arguments (``Basic.compare``)."""
+        from sympy.core.mul import _mulsort
+        keys = list(self._ranks) + [k for k in more if k not in self._ranks]
+        objs = {self._powers[k]: k for k in keys}
+        ordered = list(objs)
+        _mulsort(ordered)
+        self._ranks.clear()
+        self._ranks.update({objs[o]: r for r, o in enumerate(ordered)})
+        self._by_rank = ordered
+        self._class_of_rank = [_class_key(type(o)) for o in ordered]
+        self._rank_of = {o: r for r, o in enumerate(ordered)}
+
+    def _key(self, x) -> tuple:
+        """A sort key for ``x`` close to ``Basic.compare``'s order (a hint for ``Add``'s sort, not relied on)."""
+        if x.is_Number:
+            return (_class_key(type(x)), x._hashable_content())
+        if x in self._rank_of:
+            return (_class_key(type(x)), (self._rank_of[x],))
+        if x.is_Mul:
+            return (_MUL_KEY, (len(x.args),) + tuple(self._key(a) for a in x.args))
+        return (_class_key(type(x)), ())
 
     def reduce(self, p, fold_cos: bool = False):
         """Normal form of ring element ``p``: ``s² → 1 − c²``, constants below their degrees.
@@ -147,9 +211,13 @@ class TrigContext:
         limits = [(i, 2) for i in circle] + [(i, d) for i, (d, _) in self._relations.items()]
         if all(m[i] < d for m in p.itermonoms() for i, d in limits):
             return p
-        if not fold_cos and flintring.enabled():
+        if flintring.enabled():
             F = self.flint()
-            return F.back(F.normal(F.to(p)))
+            if not fold_cos:
+                return F.back(F.normal(F.to(p)))
+            # c² → 1 − s² is s² → 1 − c² with every s and c swapped (the relation is symmetric)
+            swap = self._swap_gens(F)
+            return F.back(F.normal(F.to(p).compose(*swap)).compose(*swap))
         out = {}
         for monom, coeff in p.iterterms():
             for m1, c1 in _fold_circle(monom, coeff, circle, k):
@@ -176,6 +244,11 @@ class TrigContext:
             F.set_relations(self.relation_polys())
             self.__dict__["_flint"] = F
         return self.__dict__["_flint"]
+
+    def _swap_gens(self, F) -> list:
+        """FLINT's generators with each angle's s and c exchanged (an involution)."""
+        gens, k = list(F.ctx.gens()), len(self.pairs)
+        return gens[k:2 * k] + gens[:k] + gens[2 * k:]
 
     def arith(self, polys=None):
         """Where products and normal forms run: :meth:`flint` when FLINT is on, else :class:`PlainArith`.
@@ -215,6 +288,19 @@ class TrigContext:
         return modular_primes(self.cyclotomic.M if self.u is not None else 0,
                               tuple(int(p) for _, _, p in self.radicals),
                               tuple(tuple(f) for _, _, f in self.algebraics))
+
+
+def _class_key(cls) -> tuple:
+    """The order of SymPy classes in ``Basic.compare`` (``ordering_of_classes``, then names)."""
+    from sympy.core.basic import ordering_of_classes
+    name = cls.__name__
+    try:
+        return (ordering_of_classes.index(name), "")
+    except ValueError:
+        return (len(ordering_of_classes) + 1, name)
+
+
+_MUL_KEY = _class_key(sp.Mul)
 
 
 class PlainArith:

@@ -38,8 +38,9 @@ def test_normal_forms_agree():
     assert ctx.radicals and ctx.u is not None and ctx.algebraics     # every kind of relation is exercised
     for p in _random_polys(ctx.ring(), 200, 3):
         with flintring.disabled():
-            plain = ctx.reduce(p)
+            plain, plain_cos = ctx.reduce(p), ctx.reduce(p, fold_cos=True)
         assert ctx.reduce(p) == plain
+        assert ctx.reduce(p, fold_cos=True) == plain_cos         # the other representative, c² → 1 − s²
 
 
 def test_gcd_and_factor_agree():
