@@ -101,8 +101,10 @@ def compile_matrix(M, symbols=None, backend: str = "numpy") -> tuple:
     ``symbols`` defaults to M's free symbols sorted by name.  ``backend="numpy"``
     accepts arrays (broadcasting); ``backend="math"`` is for one configuration
     of Python floats at a time and is several times faster there (``math.sin``
-    on a float, one flat list, one reshape).  For many configurations at once
-    use :func:`compile_batch`.
+    on a float, one flat list, one reshape); ``backend="c"`` compiles M to C
+    (:mod:`graspsym.codegen`: the system's C compiler, cached; about a
+    microsecond a configuration) and raises ``CompilerMissing`` where there is
+    no compiler.  For many configurations at once use :func:`compile_batch`.
 
     >>> import sympy as sp
     >>> q = sp.Symbol('q')
@@ -114,8 +116,11 @@ def compile_matrix(M, symbols=None, backend: str = "numpy") -> tuple:
     syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
     if backend == "numpy":
         return sp.lambdify(syms, M, modules="numpy", cse=True), syms
+    if backend == "c":
+        from .codegen import compile_c
+        return compile_c(M, syms)[0], syms
     if backend != "math":
-        raise ValueError(f"backend: expected 'numpy' or 'math', got {backend!r}")
+        raise ValueError(f"backend: expected 'numpy', 'math' or 'c', got {backend!r}")
     flat = sp.lambdify(syms, list(M), modules="math", cse=True)
     shape = M.shape
 
@@ -125,7 +130,7 @@ def compile_matrix(M, symbols=None, backend: str = "numpy") -> tuple:
     return f, syms
 
 
-def compile_batch(M, symbols=None, chunk: int = 2048) -> tuple:
+def compile_batch(M, symbols=None, chunk: int = 2048, backend: str = "numpy") -> tuple:
     """``(f, symbols)``: f(values) → array (N, rows, cols) of M at N configurations at once.
 
     ``values`` has shape (N, len(symbols)), one configuration per row.  The
@@ -134,6 +139,8 @@ def compile_batch(M, symbols=None, chunk: int = 2048) -> tuple:
     configurations, so the interpreter's cost per operation is paid once per
     batch, not once per configuration.  Configurations are processed ``chunk``
     at a time, which bounds the memory of the intermediate arrays.
+    ``backend="c"``: one compiled C loop over the configurations instead
+    (:mod:`graspsym.codegen`).
 
     >>> import sympy as sp
     >>> q = sp.Symbol('q')
@@ -143,6 +150,11 @@ def compile_batch(M, symbols=None, chunk: int = 2048) -> tuple:
     """
     M = matrix_of(M)
     syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
+    if backend == "c":
+        from .codegen import compile_c
+        return compile_c(M, syms)[1], syms
+    if backend != "numpy":
+        raise ValueError(f"backend: expected 'numpy' or 'c', got {backend!r}")
     where = [(i, j) for i in range(M.rows) for j in range(M.cols) if M[i, j] != 0]
     g = sp.lambdify(syms, [M[i, j] for i, j in where], modules="numpy", cse=True)
     rows_idx = np.array([i for i, _ in where], dtype=int)
