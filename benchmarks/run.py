@@ -7,8 +7,9 @@ For each case, in a fresh subprocess (own timer, own peak memory):
   ours   — ``world_constraints`` + ``nullspace(blocks=...)`` (verified exactly), and ``rank`` alone
 and for ours: basis size (count_ops of the factored basis), SVD agreement at random configurations,
 and the time to evaluate the compiled basis vs a numpy SVD nullspace, in µs per configuration:
-at one configuration ("1 eval": ``compile_matrix(backend="math")``, vs "1 svd") and over N = 20000 configurations at once
-("N eval": ``compile_batch`` on arrays, vs "N svd": numpy's batched SVD of the stacked A).
+at one configuration ("1 eval": ``compile_matrix(backend="math")``; "1 C": ``backend="c"``, generated C; vs "1 svd")
+and over N = 20000 configurations at once ("N eval": ``compile_batch`` on arrays; "N C": its C loop; vs "N svd":
+numpy's batched SVD of the stacked A).
 "MB" is the peak resident memory of building the grasp and analysing it (the compiled
 evaluations and this script's own count_ops/cse come after; "peak_mb_all" in the JSON).
 Ratios are naive / ours.  Nothing here is asserted: this is a measurement.
@@ -127,6 +128,18 @@ def _ours(name, q):
     for _ in range(reps):
         fB(*vals)
     eval_us = (time.perf_counter() - t) / reps * 1e6
+    try:                         # the closed form compiled to C (graspsym.codegen), where there is a compiler
+        fC, _ = compile_matrix(B, syms, backend="c")
+        fCb, _ = compile_batch(B, syms, backend="c")
+        fC(*vals)
+        t = time.perf_counter()
+        for _ in range(20 * reps):
+            fC(*vals)
+        c_us = (time.perf_counter() - t) / (20 * reps) * 1e6
+        c_err = float(np.max(np.abs(fC(*vals) - np.asarray(fB(*vals), dtype=float))))
+    except Exception as exc:     # noqa: BLE001 - a measurement: say what happened
+        fC = fCb = None
+        c_us, c_err = None, repr(exc)
     An = np.asarray(fA(*vals), dtype=float)
     t = time.perf_counter()
     for _ in range(reps):
@@ -147,6 +160,13 @@ def _ours(name, q):
     t = time.perf_counter()
     _, sb, vtb = np.linalg.svd(Ab)
     batch_svd_us = (time.perf_counter() - t) / N * 1e6
+    c_batch_us = None
+    if fCb is not None:
+        fCb(V[:10])
+        t = time.perf_counter()
+        Bc = fCb(V)
+        c_batch_us = (time.perf_counter() - t) / N * 1e6
+        c_err = max(c_err, float(np.max(np.abs(Bc - Bb))))
     batch_resid = float(np.max(np.linalg.norm(Ab @ Bb, axis=(1, 2))
                                / (np.linalg.norm(Ab, axis=(1, 2)) * np.linalg.norm(Bb, axis=(1, 2))))) if B.cols else 0.0
     reduced, exprs = sp.cse(list(B))
@@ -155,6 +175,7 @@ def _ours(name, q):
            "ops": int(sum(sp.count_ops(v) for v in ns.basis)), "cse_ops": int(cse_ops),
            "residual": check["max_residual"], "svd_agrees": check["nullity_agrees"],
            "eval_us": eval_us, "svd_us": svd_us, "batch_us": batch_us, "batch_svd_us": batch_svd_us,
+           "c_eval_us": c_us, "c_batch_us": c_batch_us, "c_max_difference": c_err,
            "batch_residual": batch_resid, "shape": list(g.A.shape),
            "peak_mb": analysis_mb, "peak_mb_all": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
 
@@ -171,6 +192,10 @@ def run(target, name, cap):
     return q.get() if not q.empty() else {"error": f"exit code {p.exitcode}"}
 
 
+def _us(x):
+    return "-" if x is None else f"{x:.2f}"
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cap", type=float, default=120.0, help="cap for the naive SymPy run, seconds (default 120)")
@@ -180,7 +205,7 @@ def main(argv=None):
     names = args.only or CASES
     rows = []
     head = (f"{'case':<36} {'A':>6} {'naive s':>8} {'ours s':>7} {'ratio':>7} {'rank s':>6} {'ops ours/naive':>15} "
-            f"{'cse':>5} {'resid':>7} {'1 eval':>7} {'1 svd':>6} {'N eval':>7} {'N svd':>6} {'MB':>4}")
+            f"{'cse':>5} {'resid':>7} {'1 eval':>7} {'1 C':>5} {'1 svd':>6} {'N eval':>7} {'N C':>5} {'N svd':>6} {'MB':>4}")
     print(head)
     print("-" * len(head))
     for name in names:
@@ -194,7 +219,8 @@ def main(argv=None):
             ops = f"{ours['ops']}/{naive['ops'] if naive and 'ops' in naive else '-'}"
             print(f"{name:<36} {'x'.join(map(str, ours['shape'])):>6} {n_s:>8} {ours['seconds']:>7.2f} {ratio:>7} "
                   f"{ours['rank_seconds']:>6.2f} {ops:>15} {ours['cse_ops']:>5} {max(ours['residual'], ours['batch_residual']):>7.1e} "
-                  f"{ours['eval_us']:>7.1f} {ours['svd_us']:>6.1f} {ours['batch_us']:>7.2f} {ours['batch_svd_us']:>6.2f} "
+                  f"{ours['eval_us']:>7.1f} {_us(ours['c_eval_us']):>5} {ours['svd_us']:>6.1f} {ours['batch_us']:>7.2f} "
+                  f"{_us(ours['c_batch_us']):>5} {ours['batch_svd_us']:>6.2f} "
                   f"{ours['peak_mb']:>4.0f}", flush=True)
         else:
             print(f"{name:<36} {'':>6} {n_s:>8} {'> ' + str(int(args.ours_cap)):>7}  (graspsym did not finish within its cap)", flush=True)

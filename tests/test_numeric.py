@@ -37,8 +37,8 @@ def test_math_backend_equals_numpy_backend():
     fn, _ = compile_matrix(g.A, syms)
     fm, _ = compile_matrix(g.A, syms, backend="math")
     assert np.allclose(np.asarray(fn(*vals), dtype=float), fm(*vals), rtol=1e-14, atol=1e-14)
-    with pytest.raises(ValueError, match="backend: expected 'numpy' or 'math', got 'c'"):
-        compile_matrix(g.A, syms, backend="c")
+    with pytest.raises(ValueError, match="backend: expected 'numpy', 'math' or 'c', got 'cuda'"):
+        compile_matrix(g.A, syms, backend="cuda")
 
 
 def test_crosscheck_catches_a_wrong_basis():

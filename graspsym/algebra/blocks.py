@@ -13,7 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .factor import cancel, content_free
+from .factor import cancel_in, content_free_in
+from .flintring import pending
 from .kernel import Kernel, kernel, spot_check
 from .minors import Unexpanded
 from .polymatrix import PolyMatrix
@@ -29,9 +30,14 @@ class _Block:
 
     cols: list
     free: list
-    X: list | None
-    den: object
-    arith: object = None           # the block's arithmetic (its FLINT subring, when FLINT is on)
+    X: list | None                 # in the block's arithmetic (its FLINT subring when FLINT is on)
+    den: object                    # a ring element (the block's pivot minor)
+    arith: object = None           # the block's arithmetic
+    den_in: object = None          # den in that arithmetic
+
+    def entry(self, a, b):
+        """X[a][b] as a ring element (converted only where one is needed)."""
+        return self.arith.back(self.X[a][b])
 
 
 class _Unlucky(Exception):
@@ -47,7 +53,8 @@ def _solve_block(pm: PolyMatrix, rows_k, priv, shared, trials, seed) -> tuple:
     Fk = [j for j in priv if j not in Ck]
     Ik = [rows_k[i] for i in piv.rows]
     if piv.rank == 0:
-        return _Block(Ck, Fk, None, R.one), [[pm.rows[i][j] for j in shared] for i in rows_k]
+        F = ctx.arith()
+        return _Block(Ck, Fk, None, R.one, F, F.one), [[pm.rows[i][j] for j in shared] for i in rows_k]
     rhs_cols = Fk + shared
     # the block's arithmetic: FLINT's ring of the generators its rows use (a finger's angles and the constants)
     F = ctx.arith([pm.rows[i][j] for i in rows_k for j in priv + shared if pm.rows[i][j]])
@@ -74,8 +81,8 @@ def _solve_block(pm: PolyMatrix, rows_k, priv, shared, trials, seed) -> tuple:
         if any(res[: len(Fk)]):
             raise _Unlucky
         coupling.append([F.back(x) for x in res[len(Fk):]])
-    Xe = [[F.back(x) for x in row] for row in X]
-    return _Block(Ck, Fk, Xe, F.back(d), F), coupling
+    # X stays in F: the shared columns' entries are only ever used there (in _follow)
+    return _Block(Ck, Fk, X, F.back(d), F, d), coupling
 
 
 def _follow(s, blocks, n, shared, R, ctx) -> list:
@@ -84,28 +91,35 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
     for j, x in zip(shared, s):
         vec[j] = (x, R.one)
     lazy = any(isinstance(x, Unexpanded) for x in s)
+    # a constant shared motion (no coupling rows) keeps N_k in the finger's own variables: its ring,
+    # no reduction (constants times normal forms), and a cheap gcd to cancel with d_k
+    constant = (not ctx.gens) or (not lazy and all(x.is_ground for x in s))
     for blk in blocks:
         if blk.X is None:
             continue
         nf = len(blk.free)
+        if lazy:                  # N_k = Σ_b X_k[a, b] s_b, with the s_b trees shared
+            for a, c in enumerate(blk.cols):
+                terms = [(1, (blk.entry(a, nf + b), x)) for b, x in enumerate(s)
+                         if blk.X[a][nf + b] and (isinstance(x, Unexpanded) or x)]
+                vec[c] = (Unexpanded(terms) if terms else R.zero, blk.den)
+            continue
+        F, G = blk.arith, (blk.arith if constant else ctx.arith())
         Nk = []
         for a in range(len(blk.cols)):
-            if lazy:              # N_k = Σ_b X_k[a, b] s_b, with the s_b trees shared
-                terms = [(1, (blk.X[a][nf + b], x)) for b, x in enumerate(s)
-                         if blk.X[a][nf + b] and (isinstance(x, Unexpanded) or x)]
-                Nk.append(Unexpanded(terms) if terms else R.zero)
-                continue
-            acc = R.zero
+            acc = G.zero
             for b, x in enumerate(s):
-                if x != R.zero and blk.X[a][nf + b] != R.zero:
-                    acc += blk.X[a][nf + b] * x
-            Nk.append(ctx.reduce(acc))
-        # cancel common factors only when the shared motion is constant (no coupling rows):
-        # then N_k and d_k live in the finger's own variables and the gcd is cheap
-        constant = (not ctx.gens) or (not lazy and all(x.is_ground for x in s))
-        Nk, dk = cancel(Nk, blk.den, R, blk.arith) if (ctx.gens and constant) else (Nk, blk.den)
+                if x and blk.X[a][nf + b]:
+                    xab = blk.X[a][nf + b] if G is F else G.to(blk.entry(a, nf + b))
+                    acc += xab * G.to(x)
+            Nk.append(acc if constant else G.normal(acc))
+        if constant and ctx.gens:
+            Nk, dk = cancel_in(F, Nk, blk.den_in)
+            dk = blk.den if dk is blk.den_in else F.back(dk)
+        else:
+            dk = blk.den
         for c, x in zip(blk.cols, Nk):
-            vec[c] = (x, dk)
+            vec[c] = (pending(G, x) if x else R.zero, dk)
     return vec
 
 
@@ -145,14 +159,18 @@ def block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int) -> Kernel:
     else:
         shared_basis = [[R.one if a == b else R.zero for a in range(len(shared))] for b in range(len(shared))]
     vectors = []
-    for blk in solved:                     # motions of one block, the shared columns at rest
+    for blk in solved:                     # motions of one block, the shared columns at rest (in its arithmetic)
+        F = blk.arith
         for b, f in enumerate(blk.free):
-            vec = [R.zero] * n
-            vec[f] = blk.den
+            vec = {f: blk.den_in}
             for a, c in enumerate(blk.cols):
                 vec[c] = blk.X[a][b]
-            vec = content_free(vec, R, blk.arith) if ctx.gens else vec
-            vectors.append([(x, R.one) for x in vec])
+            keys = sorted(vec)              # column order: content_free fixes the sign of the first entry
+            vals = content_free_in(F, [vec[j] for j in keys]) if ctx.gens else [vec[j] for j in keys]
+            full = [(R.zero, R.one)] * n
+            for j, x in zip(keys, vals):
+                full[j] = (pending(F, x) if x else R.zero, R.one)
+            vectors.append(full)
     vectors += [_follow(s, solved, n, shared, R, ctx) for s in shared_basis]
     # every row is zero by construction: pivot rows by each block's adjugate identity, dependent
     # rows because their residuals form E and E·s = 0 was verified; spot-check the whole

@@ -16,7 +16,8 @@ from sympy.polys.rings import PolyRing
 from . import flintring
 from .trig import TrigContext
 
-__all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "trig_factors", "content_free", "cancel"]
+__all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "trig_factors", "content_free", "cancel",
+           "content_free_in", "cancel_in"]
 
 _SUBRINGS: dict = {}
 
@@ -194,38 +195,58 @@ def trig_factors(p, ctx: TrigContext) -> tuple:
     return best[1]
 
 
-def content_free(vec, R, F=None) -> list:
-    """Divide a ring vector by the gcd of its entries and fix the sign (``F`` as in :func:`cancel`)."""
-    gcd_, exquo_ = (F.gcd, F.exquo) if isinstance(F, flintring.FlintRing) else (gcd, exquo)
+def content_free(vec, R) -> list:
+    """Divide a ring vector by the gcd of its entries and fix the sign."""
     g = R.zero
     for p in vec:
         if p != R.zero:
             try:
-                g = p if g == R.zero else gcd_(g, p)
+                g = p if g == R.zero else gcd(g, p)
             except (NotImplementedError, DomainError):
                 return vec
     if g == R.zero or g.is_ground:
         return vec
-    out = [exquo_(p, g) if p != R.zero else p for p in vec]
+    out = [exquo(p, g) if p != R.zero else p for p in vec]
     lead = next((p for p in out if p != R.zero), None)
     if lead is not None and R.domain in (sp.QQ, sp.ZZ) and lead.LC < 0:
         out = [-p for p in out]
     return out
 
 
-def cancel(nums, den, R, F=None) -> tuple:
-    """Divide ``nums`` and ``den`` by their common polynomial factor: ``(nums, den)``.
-
-    ``F``: a FLINT ring that holds them all (a block's :class:`~graspsym.algebra.flintring.SubRing`), whose
-    ``gcd`` and ``exquo`` are then used; the result is the same.
-    """
-    gcd_, exquo_ = (F.gcd, F.exquo) if isinstance(F, flintring.FlintRing) else (gcd, exquo)
+def cancel(nums, den, R) -> tuple:
+    """Divide ``nums`` and ``den`` by their common polynomial factor: ``(nums, den)``."""
     g = den
     for p in nums:
         if g == R.one:
             break
         if p != R.zero:
-            g = gcd_(g, p)
+            g = gcd(g, p)
     if g.is_ground:
         return nums, den
-    return [exquo_(p, g) if p != R.zero else p for p in nums], exquo_(den, g)
+    return [exquo(p, g) if p != R.zero else p for p in nums], exquo(den, g)
+
+
+def content_free_in(F, vec) -> list:
+    """:func:`content_free` of a vector of elements of the arithmetic F (``TrigContext.arith``), in F."""
+    g = None
+    for p in vec:
+        if p:
+            g = p if g is None else F.gcd_in(g, p)
+    if g is None or F.is_constant(g):
+        return vec
+    out = [F.div_exact(p, g) if p else p for p in vec]
+    lead = next((p for p in out if p), None)
+    return [-p for p in out] if lead is not None and F.lead_negative(lead) else out
+
+
+def cancel_in(F, nums, den) -> tuple:
+    """:func:`cancel` of elements of the arithmetic F, in F."""
+    g = den
+    for p in nums:
+        if F.is_constant(g):
+            break
+        if p:
+            g = F.gcd_in(g, p)
+    if F.is_constant(g):
+        return nums, den
+    return [F.div_exact(p, g) if p else p for p in nums], F.div_exact(den, g)

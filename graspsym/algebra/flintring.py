@@ -35,7 +35,7 @@ except ImportError:                   # pragma: no cover - python-flint is a dep
 
 from sympy.external.gmpy import GROUND_TYPES
 
-__all__ = ["enabled", "disabled", "memo", "FlintRing"]
+__all__ = ["enabled", "disabled", "memo", "FlintRing", "SubRing", "Pending", "pending", "force"]
 
 _OFF = [os.environ.get("GRASPSYM_FLINT", "1") == "0"]
 
@@ -67,12 +67,73 @@ def _integer_content(f) -> tuple:
 
 @contextmanager
 def memo():
-    """Inside the block each ring element is converted to FLINT once (the engine does not mutate elements)."""
+    """Inside the block each ring element is converted to FLINT once (the engine does not mutate elements).
+
+    Every FLINT form of an element met inside (its conversion, or the FLINT result it was
+    converted back from) is kept, so a later request for another ring's form is a
+    relabelling of generators in C (:meth:`FlintRing.relabel`), not a new conversion.
+    """
     _SCOPES.append({})
     try:
         yield
     finally:
         _SCOPES.pop()
+
+
+def _forms(p):
+    """The FLINT forms ``{ring key: (ring, f)}`` of ring element p in the current scope (None outside one)."""
+    if not _SCOPES:
+        return None
+    hit = _SCOPES[-1].get(id(p))
+    if hit is None or hit[0] is not p:
+        hit = (p, {})
+        _SCOPES[-1][id(p)] = hit              # p is kept alive, so its id is not reused meanwhile
+    return hit[1]
+
+
+def value_at(p, point: list):
+    """p at the point (values of every generator, in order) from a kept FLINT form, or None when there is none."""
+    forms = _forms(p) if _SCOPES else None
+    if not forms:
+        return None
+    ring, f = min(forms.values(), key=lambda t: len(t[0].gens_idx))
+    return f(*[point[i] for i in ring.gens_idx])
+
+
+class Pending:
+    """A kernel entry still in FLINT: converted to a PolyElement when first read (:func:`force`).
+
+    Most of a large kernel's entries are only evaluated (spot checks: in C, from the FLINT
+    form) before they are shown, and showing is deferred: the conversion, a Python loop
+    over every exponent of every term, is paid only then.
+    """
+
+    __slots__ = ("arith", "f", "_p")
+
+    def __init__(self, arith, f):
+        self.arith, self.f, self._p = arith, f, None
+
+    def __bool__(self) -> bool:
+        return not self.f.is_zero()
+
+    def force(self):
+        if self._p is None:
+            self._p = self.arith._unconvert(self.f)
+        return self._p
+
+    def value(self, point: list):
+        """The exact value at a point of all the ring's generators (in C)."""
+        return self.f(*[point[i] for i in self.arith.gens_idx])
+
+
+def pending(F, f):
+    """f (an element of the arithmetic F) as a kernel entry: :class:`Pending` for FLINT, itself otherwise."""
+    return Pending(F, f) if isinstance(F, FlintRing) else f
+
+
+def force(p):
+    """The PolyElement of a kernel entry (a :class:`Pending` converted, anything else as it is)."""
+    return p.force() if isinstance(p, Pending) else p
 
 
 class FlintRing:
@@ -91,7 +152,12 @@ class FlintRing:
         self.P = P
         self.ctx = flint.fmpq_mpoly_ctx.get(tuple(f"x{i}" for i in range(P.ngens)), "lex")
         self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * P.ngens: 1})
+        self.gens_idx = tuple(range(P.ngens))       # the full ring's generators these are
         self._relations = None
+
+    @property
+    def key(self) -> tuple:
+        return (id(self.P), self.gens_idx)
 
     @classmethod
     def of(cls, P) -> "FlintRing":
@@ -101,19 +167,44 @@ class FlintRing:
         return cls._cache[P]
 
     def to(self, p):
-        """PolyElement → fmpq_mpoly (once per element inside :func:`memo`)."""
-        if _SCOPES:
-            hit = _SCOPES[-1].get(id(p))
-            if hit is not None and hit[0] is p:
-                return hit[1]
-            f = self.ctx.from_dict(dict(p))
-            _SCOPES[-1][id(p)] = (p, f)          # the element is kept alive, so its id is not reused
-            return f
-        return self.ctx.from_dict(dict(p))
+        """PolyElement → fmpq_mpoly (inside :func:`memo`: once per element and ring)."""
+        forms = _forms(p)
+        if forms is None:
+            return self._convert(p)
+        if self.key in forms:
+            return forms[self.key][1]
+        if forms:                                  # another ring's form: relabel its generators (in C)
+            ring, f = next(iter(forms.values()))
+            g = self.relabel(ring, f)
+        else:
+            g = self._convert(p)
+        forms[self.key] = (self, g)
+        return g
 
     def back(self, f):
-        """fmpq_mpoly → PolyElement."""
+        """fmpq_mpoly → PolyElement (inside :func:`memo`, f is kept as its form)."""
+        p = self._unconvert(f)
+        forms = _forms(p)
+        if forms is not None:
+            forms[self.key] = (self, f)
+        return p
+
+    def _convert(self, p):
+        return self.ctx.from_dict(dict(p))
+
+    def _unconvert(self, f):
         return self.P.dtype(zip(f.monoms(), f.coeffs()))
+
+    def relabel(self, ring: "FlintRing", f):
+        """f, an element of ``ring`` (this ring's parent, child or sibling), written in this ring.
+
+        Each generator of ``ring`` becomes the same generator here; the element must use
+        only generators this ring has (an unused one is sent anywhere).
+        """
+        gens = self.ctx.gens()
+        pos = {g: k for k, g in enumerate(self.gens_idx)}
+        images = [gens[pos[i]] if i in pos else gens[0] for i in ring.gens_idx]
+        return f.compose(*images, ctx=self.ctx) if images else self.ctx.from_dict(f.to_dict())
 
     def exquo(self, a, b):
         """a / b for PolyElements when b divides a exactly (FLINT raises otherwise)."""
@@ -158,13 +249,21 @@ class FlintRing:
         return SubRing(self, idx)
 
     # -- gcd and factors, in SymPy's normalisation --------------------------------------------------
+    def _primitive_in(self, f):
+        """``f`` scaled to integer coprime coefficients and a positive leading coefficient (FLINT element)."""
+        lcm_, content = _integer_content(f)
+        scale = flint.fmpq(lcm_, content)
+        return f * (-scale if f.leading_coefficient() < 0 else scale)
+
     def _primitive(self, f):
-        """``f`` as a PolyElement scaled to integer coprime coefficients and a positive leading coefficient."""
-        lcm, content = _integer_content(f)
-        scale = flint.fmpq(lcm, content)
-        if f.leading_coefficient() < 0:
-            scale = -scale
-        return self.back(f * scale)
+        """:meth:`_primitive_in`, as a PolyElement."""
+        return self.back(self._primitive_in(f))
+
+    def gcd_in(self, fa, fb):
+        """gcd of FLINT elements as SymPy's ZZ gcd of their cleared forms gives it (see :meth:`gcd`)."""
+        k = gcd(_integer_content(fa)[1], _integer_content(fb)[1])
+        g = self._primitive_in(fa.gcd(fb))
+        return g if k == 1 else g * k
 
     def gcd(self, a, b):
         """gcd of PolyElements a, b as SymPy's ZZ gcd of their cleared forms gives it.
@@ -172,10 +271,15 @@ class FlintRing:
         That is: each cleared of denominators, the gcd of their integer contents
         times their primitive gcd with positive leading coefficient.
         """
-        fa, fb = self.to(a), self.to(b)
-        k = gcd(_integer_content(fa)[1], _integer_content(fb)[1])
-        g = self._primitive(fa.gcd(fb))
-        return g if k == 1 else g * k
+        return self.back(self.gcd_in(self.to(a), self.to(b)))
+
+    @staticmethod
+    def lead_negative(f) -> bool:
+        return f.leading_coefficient() < 0
+
+    @staticmethod
+    def is_constant(f) -> bool:
+        return f.is_constant()
 
     def factor_list(self, p) -> tuple:
         """``(coeff, [(factor, multiplicity)])`` of a PolyElement, factors primitive with positive leading coefficient."""
@@ -203,6 +307,7 @@ class SubRing(FlintRing):
 
     def __init__(self, full: FlintRing, idx):
         self.full, self.idx, self.P = full, list(idx), full.P
+        self.gens_idx = tuple(self.idx)
         self.ctx = flint.fmpq_mpoly_ctx.get(tuple(f"x{i}" for i in range(len(self.idx))), "lex")
         self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * len(self.idx): 1})
         pos = {g: k for k, g in enumerate(self.idx)}
@@ -213,11 +318,11 @@ class SubRing(FlintRing):
                 kept.append({tuple(m[i] for i in self.idx): c for m, c in r.items()})
         self.set_relations(kept)
 
-    def to(self, p):
+    def _convert(self, p):
         idx = self.idx
         return self.ctx.from_dict({tuple(m[i] for i in idx): c for m, c in p.items()})
 
-    def back(self, f):
+    def _unconvert(self, f):
         n, idx = self.P.ngens, self.idx
         out = {}
         for m, c in zip(f.monoms(), f.coeffs()):

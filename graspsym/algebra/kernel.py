@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 from . import minors
 from .factor import content_free
+from .flintring import force
 from .minors import TooBig, Unexpanded, det_tree
 from .polymatrix import PolyMatrix, mod_point
 from .rank import generic_rank
@@ -35,7 +36,8 @@ class Kernel:
     """A verified kernel basis in the ring, before it is shown.
 
     ``vectors``: each a list of ``(numerator, denominator)`` pairs, the
-    numerator a ring element or an :class:`Unexpanded` tree, the denominator a
+    numerator a ring element, an :class:`Unexpanded` tree or (block solves with
+    FLINT) a :class:`~graspsym.algebra.flintring.Pending` one, the denominator a
     ring element (1 except in block solves, where each finger's entries share
     its pivot minor).  ``rank``: the generic rank.  ``pivot_rows``,
     ``pivot_cols``: the non-singular block (empty for block solves).
@@ -195,7 +197,7 @@ def _verify_in(F, rows, vec, R) -> bool:
         if not num:
             fvec.append(None)
             continue
-        fvec.append((F.to(num), den))
+        fvec.append((F.to(force(num)), den))
     for i, row in rows.items():
         dens = {fvec[j][1] for j, a in enumerate(row) if a is not None and fvec[j] is not None} - {R.one}
         common = F.one

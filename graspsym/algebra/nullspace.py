@@ -195,6 +195,7 @@ def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:
     for vec in k.vectors:
         entries = []
         for num, d in vec:
+            num = flintring.force(num)
             if not isinstance(num, Unexpanded) and num == R.zero:
                 entries.append(sp.Integer(0))
                 continue

@@ -115,9 +115,14 @@ class ModPoint:
 
     def value(self, poly) -> int:
         P = self.P
+        if isinstance(poly, flintring.Pending):
+            v = poly.value(self.point)
+            return int(v.p) * pow(int(v.q), -1, P) % P
         if poly.ring.domain == sp.QQ and flintring.enabled():
             # FLINT evaluates exactly at the residues (in C); the rational value reduced mod P is the same
-            v = flintring.FlintRing.of(poly.ring).to(poly)(*self.point)
+            v = flintring.value_at(poly, self.point)
+            if v is None:
+                v = flintring.FlintRing.of(poly.ring).to(poly)(*self.point)
             return int(v.p) * pow(int(v.q), -1, P) % P
         coeffs, powers = self.coeffs, self.powers
         acc = 0

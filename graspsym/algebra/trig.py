@@ -318,6 +318,19 @@ class PlainArith:
     def back(p):
         return p
 
+    @staticmethod
+    def gcd_in(a, b):
+        from .factor import gcd
+        return gcd(a, b)
+
+    @staticmethod
+    def lead_negative(p) -> bool:
+        return p.ring.domain in (sp.QQ, sp.ZZ) and p.LC < 0
+
+    @staticmethod
+    def is_constant(p) -> bool:
+        return p.is_ground if hasattr(p, "is_ground") else True
+
 
 def _fold_circle(monom, coeff, circle, k) -> list:
     """The monomials of one term after ``s^e → s^(e%2)(1 − c²)^(e//2)`` (or c ↔ s) for every high power."""
