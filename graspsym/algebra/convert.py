@@ -376,6 +376,9 @@ def from_exprs(exprs) -> tuple:
     exprs = [_entry(e, f"exprs[{k}]") for k, e in enumerate(exprs)]
     split, scan = [], _Scan()
     for k, e in enumerate(exprs):
+        if e.is_Integer or e.is_Rational:                # numbers (most entries of a grasp's matrix are 0)
+            split.append((e, sp.Integer(1)))
+            continue
         try:
             num, den = _split(e)
             scan.walk(num)
@@ -392,6 +395,9 @@ def from_exprs(exprs) -> tuple:
     out = []
     norm = ctx.reduce if ctx.gens else (lambda p: p)
     for k, (num, den) in enumerate(split):
+        if num.is_Rational and den == 1:
+            out.append((R(sp.QQ(int(num.p), int(num.q))), R.one) if ctx.gens else (sp.QQ(int(num.p), int(num.q)), R.one))
+            continue
         n = norm(build(num))
         if den == 1:
             out.append((n, R.one))
