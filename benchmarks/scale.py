@@ -10,7 +10,7 @@ then 2…20 fingers of 3R, HF), solved in a fresh process per route:
            ``nullspace()`` (no trigonometric reduction: its kernel is not proven for the circle relations)
   naive  — ``A.nullspace()`` of SymPy
 "show s" is the time to then build the shown basis (SymPy expressions, factored) — paid only when the basis
-is read (the nullspace defers it); "x/joint" the growth of the flint time per added joint; "MB" the peak
+is read (the nullspace defers it; capped by --show-cap); "x/joint" the growth of the flint time per added joint; "MB" the peak
 resident memory of the flint process (Python, SymPy and graspsym loaded: about 150 MB of it).
 Routes past their cap print "> cap".  Nothing here is asserted: this is a measurement.
 """
@@ -22,7 +22,29 @@ import json
 import resource
 import time
 
+import multiprocessing as mp
+import queue
+
 from run import run          # benchmarks/run.py: one case in a fresh process, with a time cap
+
+
+def run_two(target, case, cap, show_cap):
+    """Like ``run``, for a target that reports twice: the analysis (within cap), then its shown forms."""
+    q = mp.Queue()
+    p = mp.Process(target=target, args=(case, q))
+    p.start()
+    try:
+        first = q.get(timeout=cap)
+    except queue.Empty:
+        first = None
+    if first is not None:
+        try:
+            first.update(q.get(timeout=show_cap))
+        except queue.Empty:
+            first["show_seconds"] = None
+    p.kill()
+    p.join()
+    return first
 
 
 def _grasp(case):
@@ -41,11 +63,11 @@ def _ours(case, out, flint=True):
         ns = nullspace(Aw, blocks=blocks)
         seconds = time.perf_counter() - t
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        out.put({"seconds": seconds, "peak_mb": peak, "nullity": ns.nullity, "A": list(g.A.shape),
+                 "flint": flintring.enabled()})
         t = time.perf_counter()
-        basis = ns.basis
-        show = time.perf_counter() - t
-    out.put({"seconds": seconds, "show_seconds": show, "peak_mb": peak, "nullity": len(basis),
-             "A": list(g.A.shape), "flint": flintring.enabled()})
+        ns.basis
+        out.put({"show_seconds": time.perf_counter() - t})     # a second message: the shown forms
 
 
 def _plain(case, out):
@@ -68,6 +90,12 @@ def _naive(case, out):
     out.put({"seconds": time.perf_counter() - t, "nullity": len(ns)})
 
 
+def _show(res, cap):
+    if not res:
+        return "-"
+    return f"{res['show_seconds']:.2f}" if res.get("show_seconds") is not None else f"> {cap:.0f}"
+
+
 def _cell(res, cap):
     return f"{res['seconds']:.2f}" if res and "error" not in res else f"> {cap:.0f}"
 
@@ -76,7 +104,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json")
     ap.add_argument("--cap", type=float, default=30, help="seconds for each plain-SymPy route")
-    ap.add_argument("--ours-cap", type=float, default=300, help="seconds for graspsym's routes")
+    ap.add_argument("--ours-cap", type=float, default=120, help="seconds for graspsym's analysis")
+    ap.add_argument("--show-cap", type=float, default=120, help="seconds for building the shown basis")
     ap.add_argument("--joints", type=int, nargs="*", default=[2, 3, 4, 5, 6, 7, 8])
     ap.add_argument("--fingers", type=int, nargs="*", default=[2, 5, 10, 20])
     ap.add_argument("--skip-sympy", action="store_true", help="only graspsym's two paths")
@@ -87,8 +116,8 @@ def main(argv=None):
           f"{'ring s':>7s} {'naive s':>8s}  plain/flint  ring/flint")
     for case in cases:
         fingers, joints, model = case
-        flint = run(_ours, case, opts.ours_cap)
-        plain = run(_plain, case, opts.ours_cap)
+        flint = run_two(_ours, case, opts.ours_cap, opts.show_cap)
+        plain = run_two(_plain, case, opts.ours_cap, 0.001)
         ring = None if opts.skip_sympy else run(_ring, case, opts.cap)
         naive = None if opts.skip_sympy else run(_naive, case, opts.cap)
         ok = flint and "error" not in flint
@@ -100,7 +129,7 @@ def main(argv=None):
                                      else f"> {cap / flint['seconds']:.0f}x") if ok else "-")
         label = f"{fingers}x{joints}R {model}"
         print(f"{label:14s} {'x'.join(map(str, flint['A'])) if ok else '-':>7s} {_cell(flint, opts.ours_cap):>8s} "
-              f"{flint['show_seconds'] if ok else float('nan'):7.2f} {f'{growth:.2f}' if growth else '':>7s} "
+              f"{_show(flint, opts.show_cap):>7s} {f'{growth:.2f}' if growth else '':>7s} "
               f"{flint['peak_mb'] if ok else 0:5.0f} {_cell(plain, opts.ours_cap):>8s} "
               f"{'-' if opts.skip_sympy else _cell(ring, opts.cap):>7s} {'-' if opts.skip_sympy else _cell(naive, opts.cap):>8s}"
               f"  {ratio(plain, opts.ours_cap):>11s}  {'-' if opts.skip_sympy else ratio(ring, opts.cap):>10s}",

@@ -14,7 +14,6 @@ from sympy.polys.polyerrors import DomainError
 from sympy.polys.rings import PolyRing
 
 from . import flintring
-from .trig import TrigContext
 
 __all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "trig_factors", "content_free", "cancel",
            "content_free_in", "cancel_in"]
@@ -176,7 +175,7 @@ def factor(p) -> tuple:
     return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key()))
 
 
-def trig_factors(p, ctx: TrigContext) -> tuple:
+def trig_factors(p, ctx) -> tuple:
     """Irreducible factors of ``p`` from whichever representative factors further.
 
     Modulo ``s² + c² − 1`` a trigonometric polynomial has several polynomial
@@ -184,6 +183,7 @@ def trig_factors(p, ctx: TrigContext) -> tuple:
     are equal as functions but can split differently.  The one with more
     non-constant factors (then fewer terms) is kept: singular conditions read
     ``sin θ3 = 0`` rather than ``1 + cos θ3 = 0`` times a longer factor.
+    ``ctx`` is p's :class:`~graspsym.algebra.trig.TrigContext` (trig builds on this module, not the reverse).
     """
     best = None
     for fold_cos in ((False, True) if ctx.pairs else (False,)):

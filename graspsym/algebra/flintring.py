@@ -91,13 +91,21 @@ def _forms(p):
     return hit[1]
 
 
-def value_at(p, point: list):
-    """p at the point (values of every generator, in order) from a kept FLINT form, or None when there is none."""
-    forms = _forms(p) if _SCOPES else None
-    if not forms:
+def value_at(p, point):
+    """p at a :class:`~graspsym.algebra.polymatrix.ModPoint` from a FLINT form at hand, or None when there is none.
+
+    ``p`` is a :class:`Pending` kernel entry, or an element with a form kept in the current :func:`memo`
+    (the smallest ring's); ``point.restricted(idx)`` gives the values at a ring's generators.
+    """
+    if isinstance(p, Pending):
+        return p.f(*point.restricted(p.arith.gens_idx))
+    if not _SCOPES:
         return None
-    ring, f = min(forms.values(), key=lambda t: len(t[0].gens_idx))
-    return f(*[point[i] for i in ring.gens_idx])
+    hit = _SCOPES[-1].get(id(p))
+    if hit is None or hit[0] is not p or not hit[1]:
+        return None
+    ring, f = min(hit[1].values(), key=lambda t: len(t[0].gens_idx))
+    return f(*point.restricted(ring.gens_idx))
 
 
 class Pending:
@@ -121,9 +129,6 @@ class Pending:
             self._p = self.arith._unconvert(self.f)
         return self._p
 
-    def value(self, point: list):
-        """The exact value at a point of all the ring's generators (in C)."""
-        return self.f(*[point[i] for i in self.arith.gens_idx])
 
 
 def pending(F, f):

@@ -112,25 +112,40 @@ class ModPoint:
         self.point = point
         self.powers = [[1, v] for v in point]
         self.coeffs = {}
+        self._restricted, self._values = {}, {}
+
+    def restricted(self, idx: tuple) -> tuple:
+        """The point's values at the generators ``idx`` (cached: one FLINT subring's point)."""
+        if idx not in self._restricted:
+            self._restricted[idx] = tuple(self.point[i] for i in idx)
+        return self._restricted[idx]
 
     def value(self, poly) -> int:
+        """``poly`` at this point, modulo P (each element evaluated once: trees repeat their leaves)."""
+        hit = self._values.get(id(poly))
+        if hit is not None and hit[0] is poly:
+            return hit[1]
+        v = self._value(poly)
+        self._values[id(poly)] = (poly, v)              # poly kept alive, so its id is not reused
+        return v
+
+    def _value(self, poly) -> int:
         P = self.P
-        if isinstance(poly, flintring.Pending):
-            v = poly.value(self.point)
-            return int(v.p) * pow(int(v.q), -1, P) % P
-        if poly.ring.domain == sp.QQ and flintring.enabled():
-            # FLINT evaluates exactly at the residues (in C); the rational value reduced mod P is the same
-            v = flintring.value_at(poly, self.point)
-            if v is None:
-                v = flintring.FlintRing.of(poly.ring).to(poly)(*self.point)
+        # a FLINT form at hand (a kernel entry, or an element the solve computed) is evaluated exactly
+        # at the residues, in C; the rational value reduced mod P is the same.  Else the loop below.
+        v = flintring.value_at(poly, self) if flintring.enabled() else None
+        if v is not None:
             return int(v.p) * pow(int(v.q), -1, P) % P
         coeffs, powers = self.coeffs, self.powers
         acc = 0
         for monom, coeff in poly.iterterms():
-            if coeff not in coeffs:
-                num, den = int(coeff.numerator), int(coeff.denominator)
-                coeffs[coeff] = num * pow(den, -1, P) % P
-            term = coeffs[coeff]
+            num, den = int(coeff.numerator), int(coeff.denominator)
+            if den == 1:
+                term = num
+            else:
+                if den not in coeffs:
+                    coeffs[den] = pow(den, -1, P)
+                term = num * coeffs[den]
             for i, e in enumerate(monom):
                 if e:
                     pw = powers[i]
