@@ -136,7 +136,7 @@ def _ours(name, q):
         for _ in range(20 * reps):
             fC(*vals)
         c_us = (time.perf_counter() - t) / (20 * reps) * 1e6
-        c_err = float(np.max(np.abs(fC(*vals) - np.asarray(fB(*vals), dtype=float))))
+        c_err = float(np.max(np.abs(fC(*vals) - np.asarray(fB(*vals), dtype=float)), initial=0.0))
     except Exception as exc:     # noqa: BLE001 - a measurement: say what happened
         fC = fCb = None
         c_us, c_err = None, repr(exc)
@@ -166,7 +166,7 @@ def _ours(name, q):
         t = time.perf_counter()
         Bc = fCb(V)
         c_batch_us = (time.perf_counter() - t) / N * 1e6
-        c_err = max(c_err, float(np.max(np.abs(Bc - Bb))))
+        c_err = max(c_err, float(np.max(np.abs(Bc - Bb), initial=0.0)))
     batch_resid = float(np.max(np.linalg.norm(Ab @ Bb, axis=(1, 2))
                                / (np.linalg.norm(Ab, axis=(1, 2)) * np.linalg.norm(Bb, axis=(1, 2))))) if B.cols else 0.0
     reduced, exprs = sp.cse(list(B))

@@ -16,15 +16,19 @@ mapped into an explicit polynomial ring and:
   block, the leftover rows forming a small coupling system whose minors stay
   unexpanded when they mix fingers (:mod:`.blocks`, :mod:`.minors`).
 
-The modules, bottom up: :mod:`.trig` (the ring: sin/cos and √p as variables,
-the normal form), :mod:`.convert` (expressions into the ring; ``is_zero``,
-``reduce_trig``), :mod:`.polymatrix` (ring matrices, exact and modular
-evaluation), :mod:`.rank`, :mod:`.factor` (gcd and factoring in subrings),
+The modules, bottom up: :mod:`.flintring` (the FLINT mirror of a ring),
+:mod:`.trig` (the ring: sin/cos and √p as variables, the normal form),
+:mod:`.convert` (expressions into the ring; ``is_zero``, ``reduce_trig``),
+:mod:`.polymatrix` (ring matrices, exact and modular evaluation),
+:mod:`.rank`, :mod:`.factor` (gcd and factoring in subrings),
 :mod:`.minors` (unexpanded determinants), :mod:`.solve` (Cramer,
 elimination), :mod:`.kernel` (kernels and their verification), :mod:`.blocks`,
 :mod:`.nullspace`.  The symbols of a matrix are treated as independent (joint
 angles, lengths); the generic rank holds away from the singular set that
-``nullspace`` reports.  This package depends on SymPy only.
+``nullspace`` reports.  This package depends on SymPy, and on python-flint
+where it is installed: :mod:`.flintring` runs the heavy ring arithmetic
+(products, normal forms, gcds, factors) in FLINT, a finger's block in the
+ring of its own generators, with the same elements as the pure-SymPy path.
 
 >>> import sympy as sp
 >>> q = sp.Symbol('q')
