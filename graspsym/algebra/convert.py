@@ -40,6 +40,8 @@ _NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
 
 def _entry(value, where: str) -> sp.Expr:
     """One matrix entry: never a string (strings are not parsed), always finite."""
+    if isinstance(value, sp.Rational):             # SymPy's integers and rationals (most entries): as they are
+        return value
     if isinstance(value, (str, bytes)):
         raise TypeError(f"{where}: expected a number or SymPy expression, got the string {value!r}; strings are "
                         "never parsed or evaluated: use sympy.Symbol, sympy.Rational or sympy.sqrt")
@@ -95,7 +97,7 @@ class NotConvertible(ValueError):
 
 def has_floats(M) -> bool:
     """Does any entry of ``M`` hold a floating-point number?"""
-    return any(e.has(sp.Float) for e in M)
+    return any(not e.is_Rational and e.has(sp.Float) for e in M)
 
 
 _INVERSE_TRIG = (sp.atan, sp.asin, sp.acos, sp.atan2, sp.acot)
@@ -115,8 +117,11 @@ def _inverse_trig_expanded(e):
 
 def _split(e):
     """``(num, den)``: one fraction when ``e`` has negative powers, else ``(e, 1)``."""
-    e = _inverse_trig_expanded(e)
-    if any(p.exp.is_negative for p in e.atoms(sp.Pow)):
+    found = e.atoms(sp.Pow, *_INVERSE_TRIG)              # one traversal for both questions
+    if any(not isinstance(a, sp.Pow) for a in found):
+        e = _inverse_trig_expanded(e)
+        found = e.atoms(sp.Pow)
+    if any(isinstance(p, sp.Pow) and p.exp.is_negative for p in found):
         return sp.fraction(sp.together(e))
     return e, sp.Integer(1)
 
