@@ -6,7 +6,8 @@ subexpressions shared (``sympy.cse``), are printed as C99 by SymPy's code
 printer inside a generated extension module (its function reads the float
 arguments directly and returns a new NumPy array), built by the system's C
 compiler (``$CC``, else ``cc``) against Python's and NumPy's headers.  One
-configuration costs a microsecond or two; ``eval_many`` in the same library,
+configuration costs 0.5–3.5 µs for the benchmark bases (9 µs for the largest, 10,000
+operations after cse); ``eval_many`` in the same library,
 called through ctypes, loops over a batch in C.  Modules are cached by the
 hash of their source and the Python/NumPy/SymPy versions (``$GRASPSYM_CACHE``,
 else a folder in the temporary directory), so a closed form is compiled once
