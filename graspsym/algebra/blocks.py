@@ -19,7 +19,7 @@ from .kernel import Kernel, kernel, spot_check
 from .minors import Unexpanded
 from .polymatrix import PolyMatrix
 from .rank import generic_rank
-from .solve import CRAMER_MAX, solve, solve_in
+from .solve import solve_in
 
 __all__ = ["block_kernel"]
 
@@ -64,11 +64,7 @@ def _solve_block(pm: PolyMatrix, rows_k, priv, shared, trials, seed) -> tuple:
         if (i, j) not in conv:
             conv[(i, j)] = F.to(pm.rows[i][j])
         return conv[(i, j)]
-    if len(Ck) <= CRAMER_MAX and ctx.gens:
-        X, d = solve_in(F, [[at(i, j) for j in Ck] for i in Ik], [[-at(i, j) for j in rhs_cols] for i in Ik])
-    else:                                              # elimination, in SymPy's ring
-        X, d = solve([[pm.rows[i][j] for j in Ck] for i in Ik], [[-pm.rows[i][j] for j in rhs_cols] for i in Ik], ctx)
-        X, d = [[F.to(x) for x in row] for row in X], F.to(d)
+    X, d = solve_in(F, [[at(i, j) for j in Ck] for i in Ik], [[-at(i, j) for j in rhs_cols] for i in Ik], ctx)
     coupling = []
     for i in (i for i in rows_k if i not in Ik):       # residual of a dependent row after substituting the pivots
         res = []

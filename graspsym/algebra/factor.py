@@ -89,8 +89,6 @@ def gcd(a, b):
 def _full_factor(p):
     """``p.factor_list()`` computed in the small ZZ ring of the variables p uses."""
     P = p.ring
-    if P.domain == sp.QQ and flintring.enabled():
-        return flintring.FlintRing.of(P).factor_list(p)
     S, idx = subring((p,), P, sp.ZZ)
     den, pz = p.clear_denoms()
     coeff, factors = to_subring(pz, idx, S, _zz_coeff).factor_list()

@@ -80,12 +80,15 @@ def memo():
         _SCOPES.pop()
 
 
-def _forms(p):
-    """The FLINT forms ``{ring key: (ring, f)}`` of ring element p in the current scope (None outside one)."""
+def _forms(p, create: bool = True):
+    """The FLINT forms ``{ring key: (ring, f)}`` of ring element p in the current scope (None outside one;
+    without ``create``, None also when p has none)."""
     if not _SCOPES:
         return None
     hit = _SCOPES[-1].get(id(p))
     if hit is None or hit[0] is not p:
+        if not create:
+            return None
         hit = (p, {})
         _SCOPES[-1][id(p)] = hit              # p is kept alive, so its id is not reused meanwhile
     return hit[1]
@@ -99,12 +102,10 @@ def value_at(p, point):
     """
     if isinstance(p, Pending):
         return p.f(*point.restricted(p.arith.gens_idx))
-    if not _SCOPES:
+    forms = _forms(p, create=False)
+    if not forms:
         return None
-    hit = _SCOPES[-1].get(id(p))
-    if hit is None or hit[0] is not p or not hit[1]:
-        return None
-    ring, f = min(hit[1].values(), key=lambda t: len(t[0].gens_idx))
+    ring, f = min(forms.values(), key=lambda t: len(t[0].gens_idx))
     return f(*point.restricted(ring.gens_idx))
 
 
@@ -311,24 +312,23 @@ class SubRing(FlintRing):
     """
 
     def __init__(self, full: FlintRing, idx):
-        self.full, self.idx, self.P = full, list(idx), full.P
-        self.gens_idx = tuple(self.idx)
-        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(f"x{i}" for i in range(len(self.idx))), "lex")
-        self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * len(self.idx): 1})
-        pos = {g: k for k, g in enumerate(self.idx)}
+        self.full, self.gens_idx, self.P = full, tuple(idx), full.P
+        self.ctx = flint.fmpq_mpoly_ctx.get(tuple(f"x{i}" for i in range(len(self.gens_idx))), "lex")
+        self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * len(self.gens_idx): 1})
+        pos = {g: k for k, g in enumerate(self.gens_idx)}
         kept = []
         for r in full._relation_dicts:
             used = {i for m in r for i, e in enumerate(m) if e}
             if used <= pos.keys():
-                kept.append({tuple(m[i] for i in self.idx): c for m, c in r.items()})
+                kept.append({tuple(m[i] for i in self.gens_idx): c for m, c in r.items()})
         self.set_relations(kept)
 
     def _convert(self, p):
-        idx = self.idx
+        idx = self.gens_idx
         return self.ctx.from_dict({tuple(m[i] for i in idx): c for m, c in p.items()})
 
     def _unconvert(self, f):
-        n, idx = self.P.ngens, self.idx
+        n, idx = self.P.ngens, self.gens_idx
         out = {}
         for m, c in zip(f.monoms(), f.coeffs()):
             full = [0] * n

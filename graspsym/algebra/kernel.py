@@ -161,31 +161,14 @@ def verify(pm: PolyMatrix, vectors, only=None) -> bool:
     the context's arithmetic (FLINT when it is on).  ``only``: the row indices
     to check (default all).
     """
-    R, ctx = pm.ring, pm.ctx
-    F = ctx.arith() if ctx.gens else None
+    R, F = pm.ring, pm.ctx.arith()
     check = range(pm.shape[0]) if only is None else only
-    if F is not None:
-        rows = {i: [F.to(a) if a else None for a in pm.rows[i]] for i in check}
+    rows = {i: [F.to(a) if a else None for a in pm.rows[i]] for i in check}
     for vec in vectors:
         memo = {}                         # unexpanded entries are expanded once per vector
         vec = [(num.to_ring(R, memo) if isinstance(num, Unexpanded) else num, den) for num, den in vec]
-        if F is not None:
-            if not _verify_in(F, rows, vec, R):
-                return False
-            continue
-        for i in check:
-            row = pm.rows[i]
-            dens = {vec[j][1] for j, a in enumerate(row) if a != R.zero and vec[j][0] != R.zero} - {R.one}
-            common = R.one
-            for dd in dens:
-                common *= dd
-            acc = R.zero
-            for j, a in enumerate(row):
-                num, den = vec[j]
-                if a != R.zero and num != R.zero:
-                    acc += a * num * (common if den == R.one else R.exquo(common, den))
-            if acc != R.zero:
-                return False
+        if not _verify_in(F, rows, vec, R):
+            return False
     return True
 
 

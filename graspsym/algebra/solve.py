@@ -71,10 +71,20 @@ def _check(p, limit):
     return p
 
 
-def solve_in(F, A_rows, B_rows, limit: int | None = None) -> tuple:
-    """:func:`solve` by Cramer's rule on elements already in the arithmetic ``F`` (``TrigContext.arith()``), reduced."""
-    X, den = _cramer(A_rows, B_rows, F, limit)
-    return [[F.normal(x) for x in row] for row in X], F.normal(den)
+def solve_in(F, A_rows, B_rows, ctx, limit: int | None = None) -> tuple:
+    """:func:`solve` on elements already in the arithmetic ``F`` (``ctx.arith(...)``), results in F.
+
+    Small blocks by Cramer's rule in F; larger ones by elimination in SymPy's ring
+    (converted there and back).
+    """
+    if len(A_rows) <= CRAMER_MAX and ctx.gens:
+        X, den = _cramer(A_rows, B_rows, F, limit)
+        return [[F.normal(x) for x in row] for row in X], F.normal(den)
+    if limit is not None:
+        raise minors.TooBig
+    X, den = _elimination([[F.back(x) for x in row] for row in A_rows], [[F.back(x) for x in row] for row in B_rows],
+                          ctx.ring())
+    return [[F.to(ctx.reduce(x)) for x in row] for row in X], F.to(ctx.reduce(den))
 
 
 def solve(A_rows, B_rows, ctx, limit: int | None = None) -> tuple:
@@ -86,15 +96,10 @@ def solve(A_rows, B_rows, ctx, limit: int | None = None) -> tuple:
     a minor past ``limit`` terms) raises ``TooBig``: its minors are to be kept
     unexpanded.
     """
-    if len(A_rows) <= CRAMER_MAX and ctx.gens:
-        F = ctx.arith()
-        X, den = solve_in(F, [[F.to(x) for x in row] for row in A_rows], [[F.to(x) for x in row] for row in B_rows],
-                          limit)
-        return [[F.back(x) for x in row] for row in X], F.back(den)
-    if limit is not None:
-        raise minors.TooBig
-    X, den = _elimination(A_rows, B_rows, ctx.ring())
-    return [[ctx.reduce(x) for x in row] for row in X], ctx.reduce(den)
+    F = ctx.arith()
+    X, den = solve_in(F, [[F.to(x) for x in row] for row in A_rows], [[F.to(x) for x in row] for row in B_rows],
+                      ctx, limit)
+    return [[F.back(x) for x in row] for row in X], F.back(den)
 
 
 def _elimination(A_rows, B_rows, R) -> tuple:
