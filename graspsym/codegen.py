@@ -114,11 +114,14 @@ def _cache_dir() -> Path:
     return d
 
 
+_MARK = "graspsym_module_name_"      # stands for the module's name in a source before it is hashed
+
+
 def _build(M, symbols) -> tuple:
     """``(module, library)``: build once (cached by the hash of the source and the ABI) and load."""
     abi = f"{sys.version}|{np.__version__}|{sp.__version__}"
-    probe = c_source(M, symbols, "closed")
-    key = hashlib.sha256((abi + probe).encode()).hexdigest()[:20]
+    template = c_source(M, symbols, _MARK)           # cse and printing once; the name goes in after hashing
+    key = hashlib.sha256((abi + template).encode()).hexdigest()[:20]
     name = f"closed_{key}"
     path = _cache_dir() / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
     if not path.exists():
@@ -127,7 +130,7 @@ def _build(M, symbols) -> tuple:
             raise CompilerMissing('backend="c": no C compiler found (set $CC, or install gcc); '
                                   'backend="math" evaluates in Python')
         src = path.with_name(name + ".c")
-        src.write_text(c_source(M, symbols, name))
+        src.write_text(template.replace(_MARK, name))
         tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
         cmd = [cc, "-O2", "-shared", "-fPIC", f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}",
                "-o", str(tmp), str(src), "-lm"]
