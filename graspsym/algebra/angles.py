@@ -30,6 +30,7 @@ from fractions import Fraction
 from math import gcd
 
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
 
 __all__ = ["AngleBasis", "Direction", "AngleError", "MAX_MULTIPLE"]
 
@@ -140,6 +141,7 @@ class AngleBasis:
         self.directions = sorted(directions, key=lambda d: sp.default_sort_key(d.angle))
         self._index = {(d.b, d.m): k for k, d in enumerate(self.directions)}
         self.pi_parts = sorted({r for _, r in self._parts.values() if r != 0}, key=sp.default_sort_key)
+        self._args = list(args)
         for arg in args:
             self.express(arg)                 # check every multiple against the budget now
 
@@ -148,16 +150,224 @@ class AngleBasis:
         """Is any basis angle a number (an algebraic angle such as 1/3 rad)?"""
         return any(d.numeric for d in self.directions)
 
-    def express(self, arg) -> tuple:
+    @property
+    def angles(self) -> list:
+        """The basis angles as expressions: the directions' angles, or the sums :meth:`rebase` chose."""
+        if self._U is None:
+            return [d.angle for d in self.directions]
+        return [sp.Add(*[c * d.angle for c, d in zip(row, self.directions) if c]) for row in self._U]
+
+    def _direction_parts(self, arg) -> tuple:
         """``({direction index: integer multiple}, r_π)`` for an argument met at construction."""
         terms, r_pi = self._parts[arg]
         out = {}
         for key, r in terms.items():
             k = self._index[key]
-            n = r / self.directions[k].rho
+            out[k] = r / self.directions[k].rho
+        return {k: int(n) for k, n in out.items()}, r_pi
+
+    def express(self, arg) -> tuple:
+        """``({basis index: integer multiple}, r_π)`` for an argument met at construction."""
+        mult, r_pi = self._direction_parts(arg)
+        if self._U is not None:
+            mult = self._new_coordinates(mult)
+        for k, n in mult.items():
             if abs(n) > MAX_MULTIPLE:
                 raise AngleError(f"sin/cos argument {arg}: it is {n} times the basis angle "
-                                 f"{self.directions[k].angle} shared with the other arguments; expanding more "
+                                 f"{self.angles[k]} shared with the other arguments; expanding more "
                                  f"than {MAX_MULTIPLE} multiples is refused (use a symbol for this angle)")
-            out[k] = int(n)
-        return out, r_pi
+        return mult, r_pi
+
+    _U = None
+
+    def rebase(self, vectors) -> list:
+        """Take integer combinations of the directions as basis angles, keeping the basis unimodular.
+
+        ``vectors`` (integer tuples over :attr:`directions`, in order of preference) are taken
+        greedily: each is reduced against those already taken at their pivot entries (each ±1);
+        it is taken when what remains has an entry ±1 off every pivot, which becomes its pivot.  The
+        taken vectors, completed by the unit vectors of the columns without a pivot, form a matrix
+        whose reduced form is triangular with ±1 on its diagonal (determinant ±1): an angle basis of
+        the same lattice.  Basis angle ``j`` is the vector whose pivot is direction ``j`` (or that
+        direction itself).  Returns the vectors taken.
+        """
+        n = len(self.directions)
+        reduced, pivots, taken = [], [], []
+        for v in vectors:
+            if len(v) != n:
+                raise ValueError(f"vectors: expected {n} integers per vector (one per direction), got {v!r}")
+            r = list(v)
+            for w, p in zip(reduced, pivots):
+                if r[p]:
+                    f = r[p] * w[p]                     # w[p] = ±1, so f·w[p] = r[p]
+                    r = [a - f * b for a, b in zip(r, w)]
+            free = [j for j in range(n) if abs(r[j]) == 1 and j not in pivots]
+            if not free:
+                continue
+            reduced.append(r)
+            pivots.append(free[-1])
+            taken.append(tuple(v))
+        if not taken:
+            return []
+        rows = [[int(j == i) for j in range(n)] for i in range(n)]
+        for v, p in zip(taken, pivots):
+            rows[p] = list(v)
+        U = DomainMatrix([[sp.QQ(x) for x in r] for r in rows], (n, n), sp.QQ)
+        if abs(U.det()) != 1:                   # pragma: no cover - guaranteed by the construction above
+            raise AssertionError(f"rebase: the basis change {rows} is not unimodular")
+        inv = U.inv().to_list()
+        self._U = [tuple(r) for r in rows]
+        self._Uinv = [tuple(int(x) for x in row) for row in inv]     # integral: det U = ±1
+        for arg in self._args:
+            self.express(arg)                 # the budget of multiples, over the new basis
+        return taken
+
+    def _new_coordinates(self, mult) -> dict:
+        """Direction multiples ``v`` as multiples ``w`` of the basis angles: ``v = w U``, so ``w = v U⁻¹``."""
+        n = len(self.directions)
+        w = [0] * n
+        for k, m in mult.items():
+            row = self._Uinv[k]
+            for j in range(n):
+                if row[j]:
+                    w[j] += m * row[j]
+        return {j: x for j, x in enumerate(w) if x}
+
+
+# -- compound angles: the basis a kinematic chain calls for ---------------------------------------
+#
+# A chain of parallel joints turns its links by θ2, θ2 + θ3, θ2 + θ3 + θ4, …; over the joint angles
+# themselves, cos(θ2 + … + θk) is a polynomial of 2^(k−2) terms, and every product the kernel forms
+# multiplies them.  Taking those sums as basis angles instead makes each one a single generator.
+# Any integer change of basis with determinant ±1 (unimodular) is as good a basis as the joint angles:
+# the new angles are QQ-linearly independent again, every old angle is an integer combination of them
+# (so sin/cos of every argument are still polynomials in the new generators, by angle addition), and
+# the ring ℚ[sin, cos of the new angles]/(s² + c² − 1) is the same ring of functions.  The choice of
+# which sums to take is a heuristic (it decides speed, never a result): they are the angles n·θ of the
+# subexpressions that are a single harmonic, A cos(n·θ) + B sin(n·θ), found by Fourier coefficients
+# computed modulo a prime with random values for everything else.
+
+_P = (1 << 61) - 1
+_HARMONICS_MAX = 8          # a subexpression with more harmonics than this is not followed further up
+
+
+class _Spectrum:
+    """Fourier coefficients ``{n: (re, im)}`` (mod ``_P``) of subexpressions, memoised; ``None`` past the cap."""
+
+    def __init__(self, basis: "AngleBasis", rng):
+        self.basis, self.rng = basis, rng
+        self.zero = ()                       # harmonic vectors are sparse: sorted ((direction, multiple), …)
+        self.memo, self.values = {}, {}
+        self.half = pow(2, -1, _P)
+
+    def _random(self, e):
+        if e not in self.values:
+            self.values[e] = {self.zero: (self.rng.randrange(1, _P), 0)}
+        return self.values[e]
+
+    def __call__(self, e):
+        if e in self.memo:
+            return self.memo[e]
+        if e.is_Rational:
+            out = {self.zero: (int(e.p) * pow(int(e.q), -1, _P) % _P, 0)} if e else {}
+        elif e.is_Add:
+            out = {}
+            for a in e.args:
+                f = self(a)
+                if f is None:
+                    out = None
+                    break
+                for k, (re, im) in f.items():
+                    o = out.get(k, (0, 0))
+                    out[k] = ((o[0] + re) % _P, (o[1] + im) % _P)
+            if out is not None:
+                out = {k: v for k, v in out.items() if v != (0, 0)}
+        elif e.is_Mul or (e.is_Pow and e.exp.is_Integer and 0 <= e.exp <= _HARMONICS_MAX):
+            factors = e.args if e.is_Mul else [e.base] * int(e.exp)
+            out = {self.zero: (1, 0)}
+            for a in factors:
+                f = self(a)
+                out = None if f is None else _convolve(out, f)
+                if out is None or len(out) > 2 * _HARMONICS_MAX:
+                    out = None
+                    break
+        elif isinstance(e, (sp.sin, sp.cos)):
+            out = self._trig(e)
+        else:                        # symbols, π, constants: a random value (only the angles' harmonics matter)
+            out = self._random(e)
+        if out is not None and len(out) > 2 * _HARMONICS_MAX:
+            out = None
+        self.memo[e] = out
+        return out
+
+    def _trig(self, e):
+        mult, r_pi = self.basis._direction_parts(e.args[0])
+        v = tuple(sorted((k, m) for k, m in mult.items() if m))
+        neg = tuple((k, -m) for k, m in v)
+        h = self.half
+        # e^{iα} for the π part: a random unit (a, b) stands for it (only which harmonics occur matters)
+        a, b = (1, 0) if not r_pi else (self.rng.randrange(1, _P), self.rng.randrange(1, _P))
+        if isinstance(e, sp.cos):                 # (e^{i(x+α)} + e^{−i(x+α)}) / 2
+            pos, negc = (a * h % _P, b * h % _P), (a * h % _P, -b * h % _P)
+        else:                                      # (e^{i(x+α)} − e^{−i(x+α)}) / 2i
+            pos, negc = (b * h % _P, -a * h % _P), (b * h % _P, a * h % _P)
+        if v == self.zero:
+            return {v: ((pos[0] + negc[0]) % _P, (pos[1] + negc[1]) % _P)}
+        return {v: pos, neg: negc}
+
+
+def _convolve(f, g):
+    out = {}
+    for n, (a, b) in f.items():
+        for m, (c, d) in g.items():
+            k = _add(n, m)
+            o = out.get(k, (0, 0))
+            out[k] = ((o[0] + a * c - b * d) % _P, (o[1] + a * d + b * c) % _P)
+    return {k: v for k, v in out.items() if v != (0, 0)}
+
+
+def _add(n, m) -> tuple:
+    """The sum of two sparse harmonic vectors."""
+    if not n:
+        return m
+    if not m:
+        return n
+    out = dict(n)
+    for k, x in m:
+        y = out.get(k, 0) + x
+        if y:
+            out[k] = y
+        else:
+            del out[k]
+    return tuple(sorted(out.items()))
+
+
+def compound_angles(exprs, basis: "AngleBasis", seed: int = 0) -> list:
+    """Integer vectors over ``basis.directions``: the angles ``n·θ`` of subexpressions that are one harmonic.
+
+    Ordered for :meth:`AngleBasis.rebase`: more angles summed first (those save the most terms),
+    then the more often met.  Vectors with one entry (the directions themselves) are left out.
+    """
+    import random
+    spec = _Spectrum(basis, random.Random(seed))
+    count = {}
+    for e in exprs:
+        stack = [e]
+        seen = set()
+        while stack:
+            x = stack.pop()
+            if x in seen or x.is_Atom:
+                continue
+            seen.add(x)
+            f = spec(x)
+            if f is not None and len(f) == 2 and spec.zero not in f:
+                v = next(iter(f))
+                if len(v) > 1:
+                    v = v if v[0][1] > 0 else tuple((k, -m) for k, m in v)
+                    count[v] = count.get(v, 0) + 1
+            if isinstance(x, (sp.sin, sp.cos)):
+                continue
+            stack.extend(x.args)
+    n = len(basis.directions)
+    dense = lambda v: tuple(dict(v).get(k, 0) for k in range(n))
+    return [dense(v) for v in sorted(count, key=lambda v: (-len(v), -count[v], v))]

@@ -29,7 +29,7 @@ from math import gcd
 import sympy as sp
 from sympy.polys.polyerrors import PolynomialError
 
-from .angles import AngleBasis, AngleError
+from .angles import AngleBasis, AngleError, compound_angles
 from .constants import ConstantError, cos_table, degree_bound, gauss_sum, minimal_poly, recognize_cos
 from .trig import TrigContext, sqrt_parts
 
@@ -50,7 +50,7 @@ def _entry(value, where: str) -> sp.Expr:
     except (sp.SympifyError, TypeError) as exc:
         raise TypeError(f"{where}: expected a number or SymPy expression, got {value!r} "
                         f"({type(value).__name__})") from exc
-    if isinstance(e, sp.Basic) and e.has(*_NON_FINITE):
+    if isinstance(e, sp.Basic) and _any_node(e, lambda x: x.is_Atom and any(x is y for y in _NON_FINITE)):
         raise ValueError(f"{where}: expected a finite value, got {e}")
     return e
 
@@ -97,7 +97,22 @@ class NotConvertible(ValueError):
 
 def has_floats(M) -> bool:
     """Does any entry of ``M`` hold a floating-point number?"""
-    return any(not e.is_Rational and e.has(sp.Float) for e in M)
+    return any(not e.is_Rational and _any_node(e, lambda x: isinstance(x, sp.Float)) for e in M)
+
+
+def _any_node(e, test) -> bool:
+    """Does any node of ``e`` pass ``test``?  Each distinct subtree is visited once (``Basic.has`` walks the
+    tree, which repeats the shared subtrees of a chain's kinematics exponentially often)."""
+    seen, stack = set(), [e]
+    while stack:
+        x = stack.pop()
+        if test(x):
+            return True
+        if x.is_Atom or x in seen:
+            continue
+        seen.add(x)
+        stack.extend(x.args)
+    return False
 
 
 _INVERSE_TRIG = (sp.atan, sp.asin, sp.acos, sp.atan2, sp.acot)
@@ -117,11 +132,9 @@ def _inverse_trig_expanded(e):
 
 def _split(e):
     """``(num, den)``: one fraction when ``e`` has negative powers, else ``(e, 1)``."""
-    found = e.atoms(sp.Pow, *_INVERSE_TRIG)              # one traversal for both questions
-    if any(not isinstance(a, sp.Pow) for a in found):
+    if _any_node(e, lambda x: isinstance(x, _INVERSE_TRIG)):
         e = _inverse_trig_expanded(e)
-        found = e.atoms(sp.Pow)
-    if any(isinstance(p, sp.Pow) and p.exp.is_negative for p in found):
+    if _any_node(e, lambda x: x.is_Pow and x.exp.is_negative):
         return sp.fraction(sp.together(e))
     return e, sp.Integer(1)
 
@@ -209,9 +222,14 @@ def _classify_atoms(atoms, primes) -> tuple:
     return denested, cosines, general
 
 
-def _context(scan: _Scan) -> tuple:
-    """The ring's TrigContext from a scan, and the conversion tables: ``(ctx, basis, tables)``."""
+def _context(scan: _Scan, exprs=()) -> tuple:
+    """The ring's TrigContext from a scan, and the conversion tables: ``(ctx, basis, tables)``.
+
+    The angle basis takes the compound angles of ``exprs`` (:func:`.angles.compound_angles`).
+    """
     basis = AngleBasis(sorted(scan.args, key=sp.default_sort_key))
+    if len(basis.directions) > 1 and exprs:
+        basis.rebase(compound_angles(exprs, basis))
     if scan.pi and basis.has_numeric:
         raise _Refused("π enters polynomially beside numeric angles such as sin(1/3): their algebraic independence "
                        "is not a theorem; use symbols for the lengths or the angles")
@@ -244,8 +262,7 @@ def _context(scan: _Scan) -> tuple:
                            "of the other constants' field: graspsym cannot prove the relations between them "
                            "complete; use a symbol or rational geometry for it")
     others = sorted(scan.symbols, key=sp.default_sort_key) + ([sp.pi] if scan.pi else [])
-    ctx = TrigContext([d.angle for d in basis.directions],
-                      [(sp.Dummy(f"s_{d.angle}"), sp.Dummy(f"c_{d.angle}")) for d in basis.directions],
+    ctx = TrigContext(basis.angles, [(sp.Dummy(f"s_{a}"), sp.Dummy(f"c_{a}")) for a in basis.angles],
                       others, radicals, cyc if u is not None else None, u, algebraics)
     tables = {"M": M, "cyc": cyc, "inside": inside, "denested": denested, "cosines": cosines,
               "rational": rational_atoms}
@@ -277,6 +294,9 @@ class _Builder:
         self.alg = {a: gen[b] for a, b, _ in ctx.algebraics}
         self.u = gen.get(ctx.u) if ctx.u is not None else None
         self.memo, self.multiple, self.cyc = {}, {}, {}
+        # over compound angles an old angle is a difference (θ3 = φ3 − φ2): products are reduced as they
+        # are formed, so that c2·c3 − s2·s3 is c_φ3 at once rather than a pile of unreduced s² + c² factors
+        self.fold = ctx.reduce if basis._U is not None else None
 
     def _in_u(self, coeffs):
         out = self.R.zero
@@ -345,8 +365,12 @@ class _Builder:
             out = R.one
             for a in e.args:
                 out *= self(a)
+            if self.fold is not None:
+                out = self.fold(out)
         elif e.is_Pow:
             out = self._power(e)
+            if self.fold is not None:
+                out = self.fold(out)
         elif isinstance(e, sp.sin):
             out = self.sin_cos(e.args[0])[0]
         elif isinstance(e, sp.cos):
@@ -369,8 +393,13 @@ class _Builder:
         return self._atom(sp.Pow(b, sp.Rational(1, x.q))) ** int(x.p)
 
 
-def from_exprs(exprs) -> tuple:
+def from_exprs(exprs, compound: bool = False) -> tuple:
     """``(ctx, fractions)``: the context of ``exprs`` and each one as a ring fraction.
+
+    With ``compound=True`` the angle basis may take sums of angles the expressions are built
+    from (a chain's θ2 + θ3 + θ4: :func:`.angles.compound_angles`), which keeps a long chain's
+    entries a few generators each; the kernel engine asks for it.  Without it, the basis angles
+    are the arguments' own directions (so :func:`reduce_trig` writes in the joint angles).
 
     Every fraction is a pair ``(num, den)`` of ring elements in normal form
     (:meth:`TrigContext.reduce`); ``den`` is 1 for every polynomial entry.
@@ -392,7 +421,7 @@ def from_exprs(exprs) -> tuple:
             raise NotConvertible(k, e, exc.reason) from None
         split.append((num, den))
     try:
-        ctx, basis, tables = _context(scan)
+        ctx, basis, tables = _context(scan, [x for pair in split for x in pair] if compound else ())
     except (_Refused, AngleError, ConstantError) as exc:
         raise NotConvertible(_culprit(exprs, exc), _culprit_expr(exprs, exc), getattr(exc, "reason", str(exc))) from None
     build = _Builder(ctx, basis, tables)

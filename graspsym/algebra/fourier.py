@@ -27,7 +27,7 @@ from .convert import NotConvertible, from_exprs
 from .factor import trig_factors
 from .trig import TrigContext
 
-__all__ = ["readable", "sum_of_angles", "readable_matrix", "MAX_OPS"]
+__all__ = ["readable", "sum_of_angles", "readable_matrix", "shown", "MAX_OPS", "MAX_TERMS"]
 
 #: expressions larger than this are shown as they are (rewriting them would cost more than it shows)
 MAX_OPS = 300
@@ -66,14 +66,19 @@ class _Harmonics:
         return self.cache[(a, b)]
 
 
-def _fourier(p, ctx: TrigContext) -> dict:
-    """``{(n, rest monomial): (re, im)}``: p as Σ c·e^{i n·θ}·(monomial in the other generators)."""
+def _fourier(p, ctx: TrigContext) -> tuple:
+    """``(used, {(n, rest monomial): (re, im)})``: p as Σ c·e^{i n·θ}·(monomial in the other generators).
+
+    ``n`` runs over the basis angles ``used`` (those p has: a factor of one finger's minor uses
+    its own few of a hand's angles).
+    """
     k = len(ctx.pairs)
+    used = [j for j in range(k) if any(m[j] or m[k + j] for m in p.itermonoms())]
     harm = _Harmonics()
     out = {}
     for monom, coeff in p.iterterms():
         spectrum = {(): (coeff, sp.QQ(0))}
-        for j in range(k):
+        for j in used:
             h = harm(monom[j], monom[k + j])
             spectrum = {n + (m,): _cmul(c, d) for n, c in spectrum.items() for m, d in h.items()}
         rest = monom[2 * k:]
@@ -81,7 +86,7 @@ def _fourier(p, ctx: TrigContext) -> dict:
             key = (n, rest)
             o = out.get(key, (0, 0))
             out[key] = (o[0] + c[0], o[1] + c[1])
-    return {key: v for key, v in out.items() if v[0] or v[1]}
+    return used, {key: v for key, v in out.items() if v[0] or v[1]}
 
 
 def _positive(n) -> bool:
@@ -97,7 +102,8 @@ def _to_sum_of_angles(p, ctx: TrigContext) -> sp.Expr:
         return ctx.to_expr(p)
     rest_atoms = ctx._atoms[2 * k:]
     groups = {}
-    for (n, rest), (re, im) in _fourier(p, ctx).items():
+    used, spectrum = _fourier(p, ctx)
+    for (n, rest), (re, im) in spectrum.items():
         if not _positive(n):
             continue
         factor = sp.Mul(*[a**e for a, e in zip(rest_atoms, rest) if e])
@@ -110,9 +116,29 @@ def _to_sum_of_angles(p, ctx: TrigContext) -> sp.Expr:
         if not any(n):
             terms.append(cos_c)
             continue
-        angle = sp.Add(*[c * a for c, a in zip(n, ctx.angles)])
+        angle = sp.Add(*[c * ctx.angles[j] for c, j in zip(n, used) if c])
         terms.append(_coefficient(cos_c) * sp.cos(angle) + _coefficient(sin_c) * sp.sin(angle))
     return sp.Add(*terms)
+
+
+#: ring elements with more terms than this are shown over the basis as they are (the transform would cost more)
+MAX_TERMS = 64
+
+
+def shown(p, ctx: TrigContext) -> sp.Expr:
+    """A reduced ring element as an expression: over the basis angles, or in sums of angles when shorter.
+
+    Over a basis of compound angles (θ2 and θ2 + θ3, :mod:`.angles`) an old angle is a difference:
+    ``sin θ3`` is ``sin(θ2 + θ3) cos θ2 − cos(θ2 + θ3) sin θ2``, which the sum-of-angles form (unique)
+    writes back as ``sin θ3``.  Over the arguments' own angles the basis form is returned.
+    """
+    if not ctx.compound or len(p) > MAX_TERMS:
+        return ctx.to_expr(p)
+    # the sum-of-angles form has a cosine and a sine term per harmonic n > 0 (per monomial of the rest):
+    # built only when it has fewer terms than the polynomial
+    _, spectrum = _fourier(p, ctx)
+    terms = sum((re != 0) + (im != 0) if any(n) else 1 for (n, _), (re, im) in spectrum.items() if _positive(n))
+    return _to_sum_of_angles(p, ctx) if terms < len(p) else ctx.to_expr(p)
 
 
 def _coefficient(c):

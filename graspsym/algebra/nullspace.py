@@ -17,6 +17,7 @@ from . import flintring
 from .blocks import block_kernel
 from .convert import matrix_of
 from .factor import trig_factors
+from .fourier import shown as _short
 from .kernel import VERIFIED, Kernel, kernel
 from .minors import Unexpanded
 from .polymatrix import PolyMatrix
@@ -157,7 +158,12 @@ class _Shown:
             return pm.to_sympy(p)
         # factor in the ring (no round trip through expressions), then rebuild
         coeff, factors = trig_factors(p, pm.ctx)
-        return sp.Mul(pm.ring.domain.to_sympy(coeff), *[pm.ctx.to_expr(f) ** e for f, e in factors])
+        sign, shown = 1, []
+        for f, e in factors:
+            g, s = _unsigned(_short(f, pm.ctx))
+            shown.append(g ** e)
+            sign *= s ** e
+        return sp.Mul(sign * pm.ring.domain.to_sympy(coeff), *shown)
 
     def __call__(self, p):
         if isinstance(p, Unexpanded):            # unexpanded minors: leaves shown (factored) once each
@@ -182,9 +188,14 @@ def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
             factors[key] = factors.get(key, 0) + 1
             continue
         for f, e in trig_factors(d, pm.ctx)[1]:
-            key = pm.ctx.to_expr(f)
+            key = _unsigned(_short(f, pm.ctx))[0]      # a factor's sign is no part of where it vanishes
             factors[key] = factors.get(key, 0) + e
     return sp.Mul(*[f**e for f, e in factors.items()]), list(factors.items())
+
+
+def _unsigned(g) -> tuple:
+    """``(g, 1)``, or ``(−g, −1)`` when g reads with a leading minus (−sin θ3 is shown as sin θ3)."""
+    return (-g, -1) if g.could_extract_minus_sign() else (g, 1)
 
 
 def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:

@@ -72,9 +72,15 @@ class TrigContext:
         return [r for _, r, _ in self.radicals] + ([self.u] if self.u is not None else []) \
             + [b for _, b, _ in self.algebraics]
 
-    @property
+    @cached_property
     def gens(self) -> list:
         return ([s for s, _ in self.pairs] + [c for _, c in self.pairs] + list(self.others) + self.constants)
+
+    @cached_property
+    def compound(self) -> bool:
+        """Are some basis angles sums of angles (θ2 + θ3)?  Then a factor such as sin θ3 is
+        two terms over the basis, and is shown in sums of angles (:func:`.fourier.shown`)."""
+        return any(a.is_Add for a in self.angles)
 
     def ring(self) -> Domain:
         """Polynomial ring over QQ in ``gens`` (QQ itself when there are none)."""
@@ -209,9 +215,10 @@ class TrigContext:
         k = len(self.pairs)
         circle = list(range(k, 2 * k) if fold_cos else range(k))
         limits = [(i, 2) for i in circle] + [(i, d) for i, (d, _) in self._relations.items()]
-        if all(m[i] < d for m in p.itermonoms() for i, d in limits):
+        top = list(map(max, zip(*p.itermonoms())))        # the largest exponent of each generator
+        if all(top[i] < d for i, d in limits):
             return p
-        if flintring.enabled():
+        if flintring.enabled() and len(p) > _SMALL:
             F = self.flint()
             if not fold_cos:
                 return F.back(F.normal(F.to(p)))
@@ -288,6 +295,11 @@ class TrigContext:
         return modular_primes(self.cyclotomic.M if self.u is not None else 0,
                               tuple(int(p) for _, _, p in self.radicals),
                               tuple(tuple(f) for _, _, f in self.algebraics))
+
+
+#: fewer terms than this are reduced in Python: FLINT's conversion, per exponent of every generator, would
+#: cost more than the fold (a product of two chain entries over a hand's hundred generators)
+_SMALL = 16
 
 
 def _class_key(cls) -> tuple:

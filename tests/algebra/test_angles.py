@@ -34,3 +34,64 @@ def test_multiples_beyond_the_budget_are_refused():
     with pytest.raises(AngleError, match="more than 64 multiples"):
         AngleBasis([sp.Rational(37, 100), sp.Rational(1, 3)])
     AngleBasis([sp.Rational(37, 100)])                        # alone it is its own basis angle
+
+
+# -- compound angles -------------------------------------------------------------------------------
+from graspsym.algebra.angles import compound_angles          # noqa: E402
+from graspsym.algebra.convert import from_exprs, is_zero     # noqa: E402
+
+t1, t2, t3, t4 = sp.symbols("theta1:5", real=True)
+
+
+def _planar_chain(angles, lengths):
+    """Forward kinematics of a planar chain as SymPy's matrix products give it (expanded products)."""
+    T = sp.eye(3)
+    for a, l_ in zip(angles, lengths):
+        T = T * sp.Matrix([[sp.cos(a), -sp.sin(a), l_ * sp.cos(a)], [sp.sin(a), sp.cos(a), l_ * sp.sin(a)], [0, 0, 1]])
+    return T
+
+
+def test_a_chain_of_parallel_joints_takes_its_sums_as_basis_angles():
+    T = _planar_chain([t2, t3, t4], [1, 1, 1])
+    exprs = list(T[:2, :])
+    basis = AngleBasis(sorted({f.args[0] for e in exprs for f in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key))
+    taken = basis.rebase(compound_angles(exprs, basis))
+    assert set(basis.angles) == {t2, t2 + t3, t2 + t3 + t4}
+    assert len(taken) == 2
+    # every old angle is an integer combination of the new ones, and the coordinates say which
+    for arg in (t2, t3, t4):
+        mult, _ = basis.express(arg)
+        assert sp.expand(sum(m * basis.angles[k] for k, m in mult.items()) - arg) == 0
+    # in the ring, cos(θ2 + θ3 + θ4) (8 products of sines and cosines as given) is one generator
+    ctx, [(x, _)] = from_exprs([T[0, 0]], compound=True)
+    assert len(x) == 1 and ctx.to_expr(x) == sp.cos(t2 + t3 + t4)
+    # unless asked, the basis is the joint angles (reduce_trig writes in them): four products
+    ctx, [(x, _)] = from_exprs([T[0, 0]])
+    assert len(x) == 4 and ctx.angles == [t2, t3, t4]
+
+
+def test_rebase_keeps_the_basis_unimodular():
+    basis = AngleBasis([t1, t2, t3, 2 * t1 - t3, t1 + t2 + t3])
+    # (1, 1, 0) is taken; (1, -1, 0) would need 2·θ2 = (θ1 + θ2) − (θ1 − θ2): refused; (0, 2, 1) reduces
+    # to (−2, 0, 1), its ±1 entry θ3 becomes a pivot
+    taken = basis.rebase([(1, 1, 0), (1, -1, 0), (0, 2, 1)])
+    assert taken == [(1, 1, 0), (0, 2, 1)]
+    U = sp.Matrix([[int(sp.expand(a).coeff(t)) for t in (t1, t2, t3)] for a in basis.angles])
+    assert abs(U.det()) == 1
+    for arg in (t1, t2, t3, 2 * t1 - t3, t1 + t2 + t3):
+        mult, _ = basis.express(arg)
+        assert all(isinstance(m, int) for m in mult.values())
+        assert sp.expand(sum(m * basis.angles[k] for k, m in mult.items()) - arg) == 0
+
+
+def test_conversion_over_compound_angles_is_exact():
+    # identities hold and non-identities are not reported as zero, whichever basis the expressions choose
+    T = _planar_chain([t1, t2, t3], [l, 2, 1])
+    x = T[0, 2]
+    ctx, pairs = from_exprs([x - (l * sp.cos(t1) + 2 * sp.cos(t1 + t2) + sp.cos(t1 + t2 + t3)),
+                             T[0, 0] ** 2 + T[1, 0] ** 2 - 1, x], compound=True)
+    assert ctx.compound and not pairs[0][0] and not pairs[1][0] and len(pairs[2][0]) == 3
+    assert is_zero(x - (l * sp.cos(t1) + 2 * sp.cos(t1 + t2) + sp.cos(t1 + t2 + t3)))
+    assert not is_zero(x - (l * sp.cos(t1) + 2 * sp.cos(t1 + t2) + sp.cos(t1 + t2 - t3)))
+    assert is_zero(T[0, 0] ** 2 + T[1, 0] ** 2 - 1)
+    assert not is_zero(T[0, 0] * T[1, 1] - T[0, 1] * T[1, 0] - 1 + sp.sin(t3) ** 2)

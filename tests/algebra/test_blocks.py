@@ -14,19 +14,21 @@ from graspsym.numeric import svd_crosscheck
 def _exact_point_check(A, basis, seed=0):
     """A·v at an exact rational point of the circles, evaluated through cse (exact numbers)."""
     rng = random.Random(seed)
-    angles = sorted({f.args[0] for e in list(A) + [x for v in basis for x in v] for f in e.atoms(sp.sin, sp.cos)},
-                    key=sp.default_sort_key)
-    rep = {}
+    atoms = {f for e in list(A) + [x for v in basis for x in v] for f in e.atoms(sp.sin, sp.cos)}
+    angles = sorted({s for f in atoms for s in f.args[0].free_symbols}, key=sp.default_sort_key)
+    base = {}
     for ang in angles:
         t = sp.Rational(rng.randint(1, 9), rng.randint(1, 9))
-        rep[sp.sin(ang)] = 2 * t / (1 + t**2)
-        rep[sp.cos(ang)] = (1 - t**2) / (1 + t**2)
-    B = sp.Matrix.hstack(*basis)
+        base[sp.sin(ang)] = 2 * t / (1 + t**2)
+        base[sp.cos(ang)] = (1 - t**2) / (1 + t**2)
+    # sums of angles (the basis may be written over θ2 + θ3): by the addition formulas at the same point
+    rep = {f: sp.expand_trig(f).xreplace(base) for f in atoms}
+    B = sp.Matrix.hstack(*basis).xreplace(rep)          # the point first: cse would take sums of angles apart
     subs, (Bc,) = sp.cse([B])
     values = {}
     for sym, e in subs:
-        values[sym] = sp.expand(e.xreplace(rep).xreplace(values))
-    Bx = Bc.xreplace(rep).xreplace(values).applyfunc(sp.expand)
+        values[sym] = sp.expand(e.xreplace(values))
+    Bx = Bc.xreplace(values).applyfunc(sp.expand)
     return (A.xreplace(rep) * Bx).applyfunc(lambda e: sp.expand(sp.radsimp(e)))
 
 
