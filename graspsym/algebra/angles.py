@@ -13,6 +13,10 @@ and ``sin(1/3)`` and ``sin(2/3)`` share ``θ = 1/3``.  The part ``r_π·π``
 (rational multiples of π) is a root of unity: it becomes a multiple of 2π/M
 (:mod:`.constants`).
 
+For the kernel engine the basis may then take integer combinations of the directions
+(:meth:`AngleBasis.rebase`, :func:`compound_angles`): a chain's θ2 + θ3 + θ4 as one basis angle,
+with determinant ±1 so that it is the same ring of functions (see the section at the end).
+
 Why sin and cos of different basis angles are independent variables (no
 relation but ``s² + c² = 1`` each): for symbol directions, the exponentials
 ``e^{iθ}`` of QQ-linearly independent polynomial functions are algebraically

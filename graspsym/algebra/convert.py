@@ -24,6 +24,7 @@ False
 """
 from __future__ import annotations
 
+from functools import lru_cache
 from math import gcd
 
 import sympy as sp
@@ -50,7 +51,7 @@ def _entry(value, where: str) -> sp.Expr:
     except (sp.SympifyError, TypeError) as exc:
         raise TypeError(f"{where}: expected a number or SymPy expression, got {value!r} "
                         f"({type(value).__name__})") from exc
-    if isinstance(e, sp.Basic) and _any_node(e, lambda x: x.is_Atom and any(x is y for y in _NON_FINITE)):
+    if isinstance(e, sp.Basic) and "non-finite" in _survey(e):
         raise ValueError(f"{where}: expected a finite value, got {e}")
     return e
 
@@ -97,22 +98,33 @@ class NotConvertible(ValueError):
 
 def has_floats(M) -> bool:
     """Does any entry of ``M`` hold a floating-point number?"""
-    return any(not e.is_Rational and _any_node(e, lambda x: isinstance(x, sp.Float)) for e in M)
+    return any(not e.is_Rational and "float" in _survey(e) for e in M)
 
 
-def _any_node(e, test) -> bool:
-    """Does any node of ``e`` pass ``test``?  Each distinct subtree is visited once (``Basic.has`` walks the
-    tree, which repeats the shared subtrees of a chain's kinematics exponentially often)."""
-    seen, stack = set(), [e]
+@lru_cache(maxsize=4096)
+def _survey(e) -> frozenset:
+    """What an expression holds that the converter must know first: ``"float"``, ``"non-finite"``,
+    ``"inverse trig"``, ``"negative power"``.  One walk, each distinct subtree visited once (``Basic.has``
+    and ``atoms`` walk the tree, which repeats the shared subtrees of a chain's kinematics exponentially
+    often); remembered per expression (they are immutable), as a matrix is checked, then read."""
+    found, seen, stack = set(), set(), [e]
     while stack:
         x = stack.pop()
-        if test(x):
-            return True
-        if x.is_Atom or x in seen:
+        if x.is_Atom:
+            if isinstance(x, sp.Float):
+                found.add("float")
+            elif any(x is y for y in _NON_FINITE):
+                found.add("non-finite")
+            continue
+        if x in seen:
             continue
         seen.add(x)
+        if isinstance(x, _INVERSE_TRIG):
+            found.add("inverse trig")
+        elif x.is_Pow and x.exp.is_negative:
+            found.add("negative power")
         stack.extend(x.args)
-    return False
+    return frozenset(found)
 
 
 _INVERSE_TRIG = (sp.atan, sp.asin, sp.acos, sp.atan2, sp.acot)
@@ -132,9 +144,9 @@ def _inverse_trig_expanded(e):
 
 def _split(e):
     """``(num, den)``: one fraction when ``e`` has negative powers, else ``(e, 1)``."""
-    if _any_node(e, lambda x: isinstance(x, _INVERSE_TRIG)):
+    if "inverse trig" in _survey(e):
         e = _inverse_trig_expanded(e)
-    if _any_node(e, lambda x: x.is_Pow and x.exp.is_negative):
+    if "negative power" in _survey(e):
         return sp.fraction(sp.together(e))
     return e, sp.Integer(1)
 
@@ -297,6 +309,7 @@ class _Builder:
         # over compound angles an old angle is a difference (θ3 = φ3 − φ2): products are reduced as they
         # are formed, so that c2·c3 − s2·s3 is c_φ3 at once rather than a pile of unreduced s² + c² factors
         self.fold = ctx.reduce if basis._U is not None else None
+        self.supports = {}
 
     def _in_u(self, coeffs):
         out = self.R.zero
@@ -365,11 +378,11 @@ class _Builder:
             out = R.one
             for a in e.args:
                 out *= self(a)
-            if self.fold is not None:
+            if self.fold is not None and self._overlap(e.args):
                 out = self.fold(out)
         elif e.is_Pow:
             out = self._power(e)
-            if self.fold is not None:
+            if self.fold is not None and self._support(e):
                 out = self.fold(out)
         elif isinstance(e, sp.sin):
             out = self.sin_cos(e.args[0])[0]
@@ -378,6 +391,32 @@ class _Builder:
         else:
             out = self._atom(e)
         self.memo[e] = out
+        return out
+
+    def _overlap(self, factors) -> bool:
+        """Do two factors share an angle (or a constant)?  Only then can their product leave the normal form."""
+        seen, total = set(), 0
+        for a in factors:
+            sa = self._support(a)
+            seen |= sa
+            total += len(sa)
+        return total > len(seen)
+
+    def _support(self, e) -> frozenset:
+        """The basis angles (and ``"c"`` for any constant) whose generators ``e`` converts into, memoised."""
+        hit = self.supports.get(e)
+        if hit is not None:
+            return hit
+        if e.is_Symbol or e.is_Rational or e is sp.pi:
+            out = frozenset()
+        elif isinstance(e, (sp.sin, sp.cos)):
+            mult, r_pi = self.basis.express(e.args[0])
+            out = frozenset(mult) | (frozenset("c") if r_pi else frozenset())
+        elif e.is_Add or e.is_Mul or (e.is_Pow and e.exp.is_Integer):
+            out = frozenset().union(*[self._support(a) for a in e.args])
+        else:
+            out = frozenset("c")
+        self.supports[e] = out
         return out
 
     def _power(self, e):
