@@ -95,14 +95,15 @@ def _positive(n) -> bool:
     return plus > minus if plus != minus else next((x > 0 for x in n if x), True)
 
 
-def _to_sum_of_angles(p, ctx: TrigContext) -> sp.Expr:
-    """The unique Σ A_n cos(n·θ) + B_n sin(n·θ) form of a reduced ring element."""
+def _to_sum_of_angles(p, ctx: TrigContext, fourier=None) -> sp.Expr:
+    """The unique Σ A_n cos(n·θ) + B_n sin(n·θ) form of a reduced ring element (``fourier``: its
+    :func:`_fourier`, when already at hand)."""
     k = len(ctx.pairs)
     if not k:
         return ctx.to_expr(p)
     rest_atoms = ctx._atoms[2 * k:]
     groups = {}
-    used, spectrum = _fourier(p, ctx)
+    used, spectrum = fourier or _fourier(p, ctx)
     for (n, rest), (re, im) in spectrum.items():
         if not _positive(n):
             continue
@@ -136,9 +137,9 @@ def shown(p, ctx: TrigContext) -> sp.Expr:
         return ctx.to_expr(p)
     # the sum-of-angles form has a cosine and a sine term per harmonic n > 0 (per monomial of the rest):
     # built only when it has fewer terms than the polynomial
-    _, spectrum = _fourier(p, ctx)
-    terms = sum((re != 0) + (im != 0) if any(n) else 1 for (n, _), (re, im) in spectrum.items() if _positive(n))
-    return _to_sum_of_angles(p, ctx) if terms < len(p) else ctx.to_expr(p)
+    fourier = _fourier(p, ctx)
+    terms = sum((re != 0) + (im != 0) if any(n) else 1 for (n, _), (re, im) in fourier[1].items() if _positive(n))
+    return _to_sum_of_angles(p, ctx, fourier) if terms < len(p) else ctx.to_expr(p)
 
 
 def _coefficient(c):
