@@ -146,6 +146,8 @@ class AngleBasis:
         self._index = {(d.b, d.m): k for k, d in enumerate(self.directions)}
         self.pi_parts = sorted({r for _, r in self._parts.values() if r != 0}, key=sp.default_sort_key)
         self._args = list(args)
+        self._U = self._Uinv = None           # the change of basis rebase() may choose (rows over directions)
+        self._expressed = {}
         for arg in args:
             self.express(arg)                 # check every multiple against the budget now
 
@@ -164,14 +166,14 @@ class AngleBasis:
     def _direction_parts(self, arg) -> tuple:
         """``({direction index: integer multiple}, r_π)`` for an argument met at construction."""
         terms, r_pi = self._parts[arg]
-        out = {}
-        for key, r in terms.items():
-            k = self._index[key]
-            out[k] = r / self.directions[k].rho
-        return {k: int(n) for k, n in out.items()}, r_pi
+        index = self._index
+        return {index[key]: int(r / self.directions[index[key]].rho) for key, r in terms.items()}, r_pi
 
     def express(self, arg) -> tuple:
-        """``({basis index: integer multiple}, r_π)`` for an argument met at construction."""
+        """``({basis index: integer multiple}, r_π)`` for an argument met at construction (computed once)."""
+        hit = self._expressed.get(arg)
+        if hit is not None:
+            return hit
         mult, r_pi = self._direction_parts(arg)
         if self._U is not None:
             mult = self._new_coordinates(mult)
@@ -180,9 +182,8 @@ class AngleBasis:
                 raise AngleError(f"sin/cos argument {arg}: it is {n} times the basis angle "
                                  f"{self.angles[k]} shared with the other arguments; expanding more "
                                  f"than {MAX_MULTIPLE} multiples is refused (use a symbol for this angle)")
+        self._expressed[arg] = (mult, r_pi)
         return mult, r_pi
-
-    _U = None
 
     def rebase(self, vectors) -> list:
         """Take integer combinations of the directions as basis angles, keeping the basis unimodular.
@@ -222,6 +223,7 @@ class AngleBasis:
         inv = U.inv().to_list()
         self._U = [tuple(r) for r in rows]
         self._Uinv = [tuple(int(x) for x in row) for row in inv]     # integral: det U = ±1
+        self._expressed = {}
         for arg in self._args:
             self.express(arg)                 # the budget of multiples, over the new basis
         return taken
@@ -252,7 +254,7 @@ class AngleBasis:
 # computed modulo a prime with random values for everything else.
 
 _P = (1 << 61) - 1
-_HARMONICS_MAX = 8          # a subexpression with more harmonics than this is not followed further up
+_HARMONICS_MAX = 8          # a subexpression with more than this many pairs ±n of harmonics is not followed up
 
 
 class _Spectrum:

@@ -308,7 +308,7 @@ class _Builder:
         self.memo, self.multiple, self.cyc = {}, {}, {}
         # over compound angles an old angle is a difference (θ3 = φ3 − φ2): products are reduced as they
         # are formed, so that c2·c3 − s2·s3 is c_φ3 at once rather than a pile of unreduced s² + c² factors
-        self.fold = ctx.reduce if basis._U is not None else None
+        self.fold = ctx.reduce if ctx.compound else None
         self.supports = {}
 
     def _in_u(self, coeffs):
@@ -449,7 +449,7 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     exprs = [_entry(e, f"exprs[{k}]") for k, e in enumerate(exprs)]
     split, scan = [], _Scan()
     for k, e in enumerate(exprs):
-        if e.is_Integer or e.is_Rational:                # numbers (most entries of a grasp's matrix are 0)
+        if e.is_Rational:                                # numbers (most entries of a grasp's matrix are 0)
             split.append((e, sp.Integer(1)))
             continue
         try:

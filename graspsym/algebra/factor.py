@@ -16,7 +16,7 @@ from sympy.polys.rings import PolyRing
 from . import flintring
 
 __all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "trig_factors", "content_free", "cancel",
-           "content_free_in", "cancel_in"]
+           "content_free_in", "cancel_in", "RingArith"]
 
 _SUBRINGS: dict = {}
 
@@ -193,39 +193,54 @@ def trig_factors(p, ctx) -> tuple:
     return best[1]
 
 
+class RingArith:
+    """A SymPy polynomial ring's own arithmetic, in the interface of ``TrigContext.arith()``: elements stay
+    PolyElements; gcds and exact quotients as :func:`gcd` and :func:`exquo` give them."""
+
+    def __init__(self, R):
+        self.zero, self.one = R.zero, R.one
+
+    @staticmethod
+    def to(p):
+        return p
+
+    @staticmethod
+    def back(p):
+        return p
+
+    @staticmethod
+    def gcd_in(a, b):
+        return gcd(a, b)
+
+    @staticmethod
+    def div_exact(a, b):
+        return exquo(a, b)
+
+    @staticmethod
+    def lead_negative(p) -> bool:
+        return p.ring.domain in (sp.QQ, sp.ZZ) and p.LC < 0
+
+    @staticmethod
+    def is_constant(p) -> bool:
+        return p.is_ground if hasattr(p, "is_ground") else True
+
+
 def content_free(vec, R) -> list:
-    """Divide a ring vector by the gcd of its entries and fix the sign."""
-    g = R.zero
-    for p in vec:
-        if p != R.zero:
-            try:
-                g = p if g == R.zero else gcd(g, p)
-            except (NotImplementedError, DomainError):
-                return vec
-    if g == R.zero or g.is_ground:
+    """Divide a ring vector by the gcd of its entries and fix the sign (unchanged where no gcd is defined)."""
+    try:
+        return content_free_in(RingArith(R), vec)
+    except (NotImplementedError, DomainError):
         return vec
-    out = [exquo(p, g) if p != R.zero else p for p in vec]
-    lead = next((p for p in out if p != R.zero), None)
-    if lead is not None and R.domain in (sp.QQ, sp.ZZ) and lead.LC < 0:
-        out = [-p for p in out]
-    return out
 
 
 def cancel(nums, den, R) -> tuple:
     """Divide ``nums`` and ``den`` by their common polynomial factor: ``(nums, den)``."""
-    g = den
-    for p in nums:
-        if g == R.one:
-            break
-        if p != R.zero:
-            g = gcd(g, p)
-    if g.is_ground:
-        return nums, den
-    return [exquo(p, g) if p != R.zero else p for p in nums], exquo(den, g)
+    return cancel_in(RingArith(R), nums, den)
 
 
 def content_free_in(F, vec) -> list:
-    """:func:`content_free` of a vector of elements of the arithmetic F (``TrigContext.arith``), in F."""
+    """A vector of elements of the arithmetic F (``TrigContext.arith``, :class:`RingArith`) divided by the gcd
+    of its entries, the first non-zero entry's leading coefficient made positive; in F."""
     g = None
     for p in vec:
         if p:
@@ -238,7 +253,7 @@ def content_free_in(F, vec) -> list:
 
 
 def cancel_in(F, nums, den) -> tuple:
-    """:func:`cancel` of elements of the arithmetic F, in F."""
+    """``nums`` and ``den`` (elements of the arithmetic F) divided by their common factor, in F."""
     g = den
     for p in nums:
         if F.is_constant(g):

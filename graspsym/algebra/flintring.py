@@ -131,7 +131,6 @@ class Pending:
         return self._p
 
 
-
 def pending(F, f):
     """f (an element of the arithmetic F) as a kernel entry: :class:`Pending` for FLINT, itself otherwise."""
     return Pending(F, f) if isinstance(F, FlintRing) else f

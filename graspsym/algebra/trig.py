@@ -31,6 +31,7 @@ from sympy.polys.domains.domain import Domain
 
 from . import flintring
 from .constants import Cyclotomic, modular_primes
+from .factor import RingArith
 
 __all__ = ["TrigContext", "PlainArith", "sqrt_parts"]
 
@@ -315,33 +316,14 @@ def _class_key(cls) -> tuple:
 _MUL_KEY = _class_key(sp.Mul)
 
 
-class PlainArith:
-    """The pure-SymPy twin of :class:`~graspsym.algebra.flintring.FlintRing`: elements stay PolyElements."""
+class PlainArith(RingArith):
+    """The pure-SymPy twin of :class:`~graspsym.algebra.flintring.FlintRing`: elements stay PolyElements,
+    the normal form is :meth:`TrigContext.reduce`."""
 
     def __init__(self, ctx: TrigContext):
         R = ctx.ring()
-        self.zero, self.one, self.normal, self.div_exact = R.zero, R.one, ctx.reduce, R.exquo
-
-    @staticmethod
-    def to(p):
-        return p
-
-    @staticmethod
-    def back(p):
-        return p
-
-    @staticmethod
-    def gcd_in(a, b):
-        from .factor import gcd
-        return gcd(a, b)
-
-    @staticmethod
-    def lead_negative(p) -> bool:
-        return p.ring.domain in (sp.QQ, sp.ZZ) and p.LC < 0
-
-    @staticmethod
-    def is_constant(p) -> bool:
-        return p.is_ground if hasattr(p, "is_ground") else True
+        super().__init__(R)
+        self.normal, self.div_exact = ctx.reduce, R.exquo
 
 
 def _fold_circle(monom, coeff, circle, k) -> list:
