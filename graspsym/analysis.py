@@ -68,6 +68,31 @@ def world_constraints(grasp: Grasp) -> tuple:
     PwoF rows are unchanged.  ``blocks`` pairs each finger's contact rows with
     its joint columns (palm contacts have none).
     """
+    Qs = _rotations(grasp)
+    A = grasp.A
+    nonzero = {}                   # row -> {column: entry}
+    for (i, j), x in A.todok().items():
+        nonzero.setdefault(i, {})[j] = x
+    out = {}                       # Q A contact by contact, over the columns its rows touch (Q is block diagonal)
+    r = 0
+    for Q in Qs:
+        cols = sorted({j for i in range(r, r + Q.rows) for j in nonzero.get(i, ())})
+        for a in range(Q.rows):
+            for j in cols:
+                x = sp.Add(*[Q[a, b] * nonzero[r + b][j] for b in range(Q.rows)
+                             if Q[a, b] and j in nonzero.get(r + b, ())])
+                if x:
+                    out[(r + a, j)] = x
+        r += Q.rows
+    flat = [sp.S.Zero] * (A.rows * A.cols)
+    for (i, j), x in out.items():
+        flat[i * A.cols + j] = x
+    A_w = sp.Matrix(A.rows, A.cols, flat)
+    return A_w, _finger_blocks(grasp)
+
+
+def _rotations(grasp: Grasp) -> list:
+    """Q_i for each contact (see :func:`world_constraints`): the rotation of its rows into its finger's frame."""
     Qs = []
     for c in grasp.contacts:
         if grasp.planar:
@@ -79,8 +104,7 @@ def world_constraints(grasp: Grasp) -> tuple:
             R = c.R if c.on == "palm" else \
                 (grasp.hand.fingers[grasp.hand.finger_index(c.on[0])].base[:3, :3].T * c.R).applyfunc(_tidy)
             Qs.append(sp.diag(R, *([1] if c.model is ContactModel.SF else [R] if c.model is ContactModel.CC else [])))
-    A_w = sp.diag(*Qs) * grasp.A
-    return A_w, _finger_blocks(grasp)
+    return Qs
 
 
 def _tidy(e):

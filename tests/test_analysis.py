@@ -4,7 +4,7 @@ import sympy as sp
 from hypothesis import given, settings, strategies as st, HealthCheck
 
 from graspsym import Contact, Finger, Grasp, Hand, MotionKind, analyze, is_zero, models, nullspace, numeric_rank, rank
-from graspsym.analysis import world_constraints
+from graspsym.analysis import _rotations, world_constraints
 from graspsym.numeric import svd_crosscheck
 
 
@@ -67,6 +67,21 @@ def test_world_rotation_keeps_nullspace():
     assert rank(Aw) == rank(g.A)
     for v in nullspace(Aw, blocks=blocks).basis:
         assert _kills(g.A, v)
+
+
+@pytest.mark.parametrize("grasp", [
+    lambda: models.fingers_on_sphere(3, ["HF", "SF", "PwoF"]),
+    lambda: models.fingers_on_sphere(5, "SF", True, joints=2),
+    lambda: models.two_finger_disk("HF", symbolic=True),
+    lambda: models.palm_two_fingers(4, "HF"),
+])
+def test_world_constraints_is_block_diagonal_rotation_of_A(grasp):
+    """A_w, computed contact by contact over the nonzero columns, is exactly diag(Q_i) A."""
+    g = grasp()
+    Aw, _ = world_constraints(g)
+    dense = sp.diag(*_rotations(g)) * g.A
+    assert Aw.shape == g.A.shape
+    assert all(is_zero(x) for x in Aw - dense)
 
 
 def test_symbolic_basis_matches_numeric_svd():

@@ -30,6 +30,7 @@ decides them.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from fractions import Fraction
 from math import gcd
 
@@ -332,8 +333,9 @@ def _convolve(f, g):
     return {k: v for k, v in out.items() if v != (0, 0)}
 
 
+@lru_cache(maxsize=65536)
 def _add(n, m) -> tuple:
-    """The sum of two sparse harmonic vectors."""
+    """The sum of two sparse harmonic vectors (few distinct pairs recur: remembered)."""
     if not n:
         return m
     if not m:

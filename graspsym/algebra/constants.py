@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
+from functools import lru_cache
 from math import gcd
 
 import sympy as sp
@@ -136,14 +137,23 @@ def degree_bound(expr) -> int:
 
 
 def minimal_poly(expr) -> list:
-    """Rational coefficients (low to high, monic) of the minimal polynomial of an algebraic number."""
+    """Rational coefficients (low to high, monic) of the minimal polynomial of an algebraic number.
+
+    Remembered per expression (a pure function of an immutable expression; a grasp's constants
+    are asked for again by every matrix of one analysis).
+    """
+    return list(_minimal_poly(expr))
+
+
+@lru_cache(maxsize=1024)
+def _minimal_poly(expr) -> tuple:
     bound = degree_bound(expr)
     if bound > MAX_ALGEBRAIC_DEGREE:
         raise ConstantError(f"the constant {expr} may have degree up to {bound} over QQ (more than "
                             f"{MAX_ALGEBRAIC_DEGREE}); graspsym does not compute its minimal polynomial")
     f = sp.Poly(sp.minimal_polynomial(expr, _x), _x)
     lc = f.LC()
-    return [sp.Rational(c) / lc for c in reversed(f.all_coeffs())]
+    return tuple(sp.Rational(c) / lc for c in reversed(f.all_coeffs()))
 
 
 def _same_root(f: list, a, b) -> bool:
@@ -156,8 +166,9 @@ def _same_root(f: list, a, b) -> bool:
     return False
 
 
+@lru_cache(maxsize=1024)
 def recognize_cos(expr):
-    """The rational r with ``expr == cos(rπ)`` exactly, or None (denominator of r at most 360)."""
+    """The rational r with ``expr == cos(rπ)`` exactly, or None (denominator of r at most 360); remembered."""
     v = sp.N(expr, 60)
     if not v.is_real or abs(v) > 1:
         return None
@@ -167,11 +178,12 @@ def recognize_cos(expr):
         return None
     cand = sp.cos(r * sp.pi)
     try:
-        if minimal_poly(expr) != minimal_poly(cand):
+        f = _minimal_poly(expr)
+        if f != _minimal_poly(cand):
             return None
     except ConstantError:
         return None
-    return r if _same_root(minimal_poly(expr), expr, cand) else None
+    return r if _same_root(list(f), expr, cand) else None
 
 
 # -- primes for modular evaluation ------------------------------------------------------------

@@ -296,19 +296,22 @@ def _prime_not_normal(f) -> bool:
 class _Builder:
     """Ring elements from expression trees, memoised per subtree."""
 
-    def __init__(self, ctx: TrigContext, basis: AngleBasis, tables: dict):
+    def __init__(self, ctx: TrigContext, basis: AngleBasis, tables: dict, angles=None, compound=None):
+        """``angles``: the basis angles' indices of ``ctx.pairs`` when ``ctx`` is a restricted context
+        (:meth:`TrigContext.restricted`); ``compound``: whether the full basis has sums of angles."""
         self.ctx, self.basis, self.t = ctx, basis, tables
         self.R = R = ctx.ring()
         gen = dict(zip(ctx.gens, R.gens)) if ctx.gens else {}
         self.sym = {x: gen[x] for x in ctx.others}
-        self.sc = [(gen[s], gen[c]) for s, c in ctx.pairs]
+        self.sc = dict(zip(range(len(ctx.pairs)) if angles is None else angles,
+                           [(gen[s], gen[c]) for s, c in ctx.pairs]))
         self.root = {int(n): gen[r] for _, r, n in ctx.radicals}
         self.alg = {a: gen[b] for a, b, _ in ctx.algebraics}
         self.u = gen.get(ctx.u) if ctx.u is not None else None
         self.memo, self.multiple, self.cyc = {}, {}, {}
         # over compound angles an old angle is a difference (θ3 = φ3 − φ2): products are reduced as they
         # are formed, so that c2·c3 − s2·s3 is c_φ3 at once rather than a pile of unreduced s² + c² factors
-        self.fold = ctx.reduce if ctx.compound else None
+        self.fold = ctx.reduce if (ctx.compound if compound is None else compound) else None
         self.supports = {}
 
     def _in_u(self, coeffs):
@@ -466,20 +469,69 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     build = _Builder(ctx, basis, tables)
     R = ctx.ring()
     out = []
-    norm = ctx.reduce if ctx.gens else (lambda p: p)
+    builders = _by_angles(ctx, basis, tables, build, split)
     for k, (num, den) in enumerate(split):
         if num.is_Rational and den == 1:
             out.append((R(sp.QQ(int(num.p), int(num.q))), R.one) if ctx.gens else (sp.QQ(int(num.p), int(num.q)), R.one))
             continue
-        n = norm(build(num))
-        if den == 1:
-            out.append((n, R.one))
-            continue
-        d = norm(build(den))
+        b, norm, embed = builders[k] if builders else (build, ctx.reduce if ctx.gens else None, None)
+        n = b(num) if norm is None else norm(b(num))
+        d = R.one if den == 1 else (b(den) if norm is None else norm(b(den)))
+        if embed is not None:
+            n, d = embed(n), (R.one if den == 1 else embed(d))
         if not d:
             raise NotConvertible(k, exprs[k], f"its denominator {den} is identically zero")
         out.append((n, d))
     return ctx, out
+
+
+#: a ring with fewer generators than this builds every entry in it (a restricted ring saves little)
+_GROUP_MIN = 24
+
+
+def _by_angles(ctx, basis, tables, build, split):
+    """Per expression, ``(builder, normal form, embedding)`` in the ring of its group of angles; or None.
+
+    Expressions are grouped by the basis angles they share (connected components: a finger's
+    rows are one group, unless a shared angle ties fingers together); each group is built in
+    its restricted ring (:meth:`TrigContext.restricted`) and embedded.  Only for a large ring
+    with at least two groups; otherwise None (everything built in the full ring).
+    """
+    if len(ctx.gens) < _GROUP_MIN:
+        return None
+    parent = {}
+
+    def find(a):
+        while parent.setdefault(a, a) != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+    supports = []
+    for num, den in split:
+        angles = sorted(j for j in build._support(num) | build._support(den) if j != "c")
+        supports.append(angles)
+        for j in angles[1:]:
+            ra, rb = find(angles[0]), find(j)
+            if ra != rb:
+                parent[rb] = ra
+    roots = {}
+    for a in parent:
+        roots.setdefault(find(a), []).append(a)
+    if len(roots) < 2:
+        return None
+    made = {}
+    out = []
+    for angles in supports:
+        if not angles:
+            out.append((build, ctx.reduce, None))
+            continue
+        r = find(angles[0])
+        if r not in made:
+            idx = sorted(roots[r])
+            sub, embed = ctx.restricted(idx)
+            made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound), sub.reduce, embed)
+        out.append(made[r])
+    return out
 
 
 def _culprit(exprs, exc) -> int:

@@ -228,6 +228,8 @@ class FlintRing:
         dividing by each in turn leaves the unique normal form.
         """
         self._relation_dicts = list(relations)
+        # the generators each relation involves (a block's subring keeps those inside it)
+        self._relation_gens = [frozenset(i for m in r for i, e in enumerate(m) if e) for r in self._relation_dicts]
         self._relations = []
         for r in relations:
             lead = max(r)                                     # lex: the power of one generator
@@ -316,8 +318,7 @@ class SubRing(FlintRing):
         self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * len(self.gens_idx): 1})
         pos = {g: k for k, g in enumerate(self.gens_idx)}
         kept = []
-        for r in full._relation_dicts:
-            used = {i for m in r for i, e in enumerate(m) if e}
+        for r, used in zip(full._relation_dicts, full._relation_gens):
             if used <= pos.keys():
                 kept.append({tuple(m[i] for i in self.gens_idx): c for m, c in r.items()})
         self.set_relations(kept)

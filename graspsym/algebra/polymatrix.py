@@ -49,7 +49,7 @@ class PolyMatrix:
         """Convert a SymPy matrix; ``ValueError`` names an entry outside the ring."""
         M = sp.Matrix(M)
         try:
-            ctx, fractions = from_exprs(list(M), compound=True)
+            ctx, fractions = from_exprs(M.flat(), compound=True)
         except NotConvertible as exc:
             i, j = divmod(exc.index, M.cols)
             raise ValueError(f"M[{i}, {j}]: expected a polynomial (or ratio of polynomials) in sin/cos of the "

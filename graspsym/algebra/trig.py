@@ -84,8 +84,39 @@ class TrigContext:
         return any(a.is_Add for a in self.angles)
 
     def ring(self) -> Domain:
-        """Polynomial ring over QQ in ``gens`` (QQ itself when there are none)."""
-        return sp.QQ[tuple(self.gens)] if self.gens else sp.QQ
+        """Polynomial ring over QQ in ``gens`` (QQ itself when there are none); built once."""
+        if "_ring" not in self.__dict__:       # SymPy's own ring cache hashes every generator on each lookup
+            self.__dict__["_ring"] = sp.QQ[tuple(self.gens)] if self.gens else sp.QQ
+        return self.__dict__["_ring"]
+
+    def restricted(self, idx) -> tuple:
+        """``(sub, embed)``: the context of the basis angles ``idx`` only, and the map of its ring into this one.
+
+        ``sub`` keeps every symbol and constant and the angles ``idx`` (in that order); its ring is
+        the subring of elements using no other angle, with the same relations, so a normal form
+        there is one here.  ``embed`` puts a ``sub`` ring element in this ring (exponents moved to
+        their generators' places).  A grasp's entries each use one finger's angles: built in the
+        finger's ring, every product pays for a dozen exponents rather than every finger's.
+        """
+        idx = list(idx)
+        sub = TrigContext([self.angles[i] for i in idx], [self.pairs[i] for i in idx], self.others,
+                          self.radicals, self.cyclotomic, self.u, self.algebraics)
+        k, ks = len(self.pairs), len(idx)
+        shift = 2 * (k - ks)
+        sub.__dict__["_relations"] = {i - shift: rule for i, rule in self._relations.items()}
+        pos = idx + [k + i for i in idx] + list(range(2 * k, len(self.gens)))
+        R, n = self.ring(), len(self.gens)
+
+        def embed(p):
+            out = {}
+            for m, c in p.iterterms():
+                full = [0] * n
+                for i, e in zip(pos, m):
+                    if e:
+                        full[i] = e
+                out[tuple(full)] = c
+            return R.dtype(out)
+        return sub, embed
 
     @cached_property
     def _atoms(self) -> list:

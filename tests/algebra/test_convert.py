@@ -93,3 +93,26 @@ def test_reduce_trig_folds_sines_and_leaves_other_input():
 
 def test_has_floats():
     assert has_floats(sp.Matrix([[1, sp.Float(0.5)]])) and not has_floats(sp.Matrix([[1, sp.Rational(1, 2)]]))
+
+
+def test_entries_built_in_their_fingers_ring_equal_the_full_rings(monkeypatch):
+    """Grouped by the angles they share, entries are built in a restricted ring and embedded:
+    the same ring elements as built in the full ring, denominators included."""
+    from graspsym import models
+    from graspsym.algebra import convert
+    from graspsym.algebra.trig import TrigContext
+    from graspsym.analysis import world_constraints
+    Aw, _ = world_constraints(models.fingers_on_sphere(6, "SF", True, joints=3))
+    q = sp.Symbol("theta2_2", real=True)
+    exprs = list(Aw) + [sp.sin(q) / (2 + sp.cos(q))]
+    made = []
+    restricted = TrigContext.restricted
+    monkeypatch.setattr(TrigContext, "restricted", lambda self, idx: made.append(idx) or restricted(self, idx))
+    ctx, grouped = from_exprs(exprs, compound=True)
+    assert len(ctx.gens) >= convert._GROUP_MIN and len(made) == 6          # a ring per finger
+    assert all(len(idx) == 3 for idx in made)                                # its three (compound) angles
+    monkeypatch.setattr(convert, "_GROUP_MIN", 10 ** 6)
+    ctx2, full = from_exprs(exprs, compound=True)
+    as_dicts = lambda fractions: [(dict(n), dict(d)) for n, d in fractions]
+    assert [str(g) for g in ctx2.gens] == [str(g) for g in ctx.gens] and as_dicts(grouped) == as_dicts(full)
+    assert grouped[-1][1] != ctx.ring().one                                  # the denominator went through
