@@ -157,13 +157,30 @@ def _minimal_poly(expr) -> tuple:
 
 
 def _same_root(f: list, a, b) -> bool:
-    """Are the real numbers a and b the same root of the irreducible polynomial f (exact root isolation)?"""
+    """Are the real numbers a and b the same root of the irreducible polynomial f (exact root isolation)?
+
+    f's real roots are isolated in disjoint rational intervals, one root each; a and b, known
+    to 60 digits, are the same root when both lie inside one interval with a margin far above
+    that error.  The coarse isolation usually separates them; when a value lies near an interval's
+    end the intervals are refined (to 10⁻²⁰), and a value still not inside one counts as "not the same".
+    """
     poly = sp.Poly(list(reversed(f)), _x)
     va, vb = sp.N(a, 60), sp.N(b, 60)
-    for (lo, hi), _ in poly.intervals(eps=sp.Rational(1, 10**20)):
-        if lo <= va <= hi:
-            return bool(lo <= vb <= hi)
+    for eps in (None, sp.Rational(1, 10**20)):
+        intervals = [iv for iv, _ in (poly.intervals() if eps is None else poly.intervals(eps=eps))]
+        where = [_inside(intervals, v) for v in (va, vb)]
+        if None not in where:
+            return where[0] == where[1]
     return False
+
+
+def _inside(intervals, v):
+    """Index of the interval holding v with a margin of 10⁻⁵⁰·max(1, |v|), or None."""
+    margin = sp.Float("1e-50", 60) * max(1, abs(v))
+    for k, (lo, hi) in enumerate(intervals):
+        if lo + margin < v < hi - margin:
+            return k
+    return None
 
 
 @lru_cache(maxsize=1024)

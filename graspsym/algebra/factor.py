@@ -132,7 +132,7 @@ def factor(p) -> tuple:
     if P.domain not in (sp.QQ, sp.ZZ):
         return p.factor_list()
     if P.domain == sp.QQ and flintring.enabled():           # FLINT factors the whole at once, normalised alike
-        coeff, fs = flintring.FlintRing.of(P).factor_list(p)
+        coeff, fs = flintring.FlintRing.of(P).used_by([p]).factor_list(p)
         return coeff, sorted(fs, key=lambda t: (len(t[0]), t[0].sort_key()))
     coeff, q = p.primitive()
     found = {}
@@ -186,6 +186,8 @@ def trig_factors(p, ctx) -> tuple:
     best = None
     for fold_cos in ((False, True) if ctx.pairs else (False,)):
         q = ctx.reduce(p, fold_cos=True) if fold_cos else p
+        if fold_cos and q == p:                  # no c² to fold: the same polynomial, factored already
+            break
         coeff, fs = factor(q)
         key = (-sum(e for f, e in fs if not f.is_ground), sum(len(f) for f, _ in fs))
         if best is None or key < best[0]:

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import os
 from contextlib import contextmanager
+from operator import itemgetter
 from math import gcd, lcm
 
 try:                                  # optional: the pure-SymPy path runs without it
@@ -206,9 +207,12 @@ class FlintRing:
         Each generator of ``ring`` becomes the same generator here; the element must use
         only generators this ring has (an unused one is sent anywhere).
         """
-        gens = self.ctx.gens()
-        pos = {g: k for k, g in enumerate(self.gens_idx)}
-        images = [gens[pos[i]] if i in pos else gens[0] for i in ring.gens_idx]
+        cache = self.__dict__.setdefault("_images", {})
+        images = cache.get(ring.gens_idx)
+        if images is None:                      # the generators' images, made once per pair of rings
+            gens = self.ctx.gens()
+            pos = {g: k for k, g in enumerate(self.gens_idx)}
+            images = cache[ring.gens_idx] = [gens[pos[i]] if i in pos else gens[0] for i in ring.gens_idx]
         return f.compose(*images, ctx=self.ctx) if images else self.ctx.from_dict(f.to_dict())
 
     def exquo(self, a, b):
@@ -250,6 +254,25 @@ class FlintRing:
             if degrees[i] >= d:
                 f = divmod(f, r)[1]
         return f
+
+    def used_by(self, polys, together=None) -> "FlintRing":
+        """The ring cut to the generators ``polys`` use (:class:`SubRing`, cached per set), or this ring
+        when they use more than half of them.  FLINT pays per generator in every term, and a hand's
+        element uses one or two fingers' of them.  ``together(used)``: generators that must come along
+        (an angle's ``s`` with its ``c``, for its relation)."""
+        used = set()
+        for p in polys:
+            for m in p.itermonoms():
+                used.update(i for i, e in enumerate(m) if e)
+        if together is not None:
+            used |= together(used)
+        if 2 * len(used) > len(self.gens_idx) or not used:
+            return self
+        key = tuple(sorted(used))
+        subs = self.__dict__.setdefault("_subs", {})
+        if key not in subs:
+            subs[key] = self.sub(key)
+        return subs[key]
 
     def sub(self, idx) -> "SubRing":
         """The ring of the generators ``idx`` only (with the relations among them): see :class:`SubRing`."""
@@ -318,21 +341,17 @@ class SubRing(FlintRing):
         self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * len(self.gens_idx): 1})
         pos = {g: k for k, g in enumerate(self.gens_idx)}
         kept = []
-        for r, used in zip(full._relation_dicts, full._relation_gens):
+        for r, used in zip(getattr(full, "_relation_dicts", ()), getattr(full, "_relation_gens", ())):
             if used <= pos.keys():
                 kept.append({tuple(m[i] for i in self.gens_idx): c for m, c in r.items()})
         self.set_relations(kept)
 
     def _convert(self, p):
-        idx = self.gens_idx
-        return self.ctx.from_dict({tuple(m[i] for i in idx): c for m, c in p.items()})
+        pick = self.__dict__.get("_pick")
+        if pick is None:                        # the exponents at idx, read in C (a 1-tuple needs a wrapper)
+            get = itemgetter(*self.gens_idx)
+            pick = self._pick = get if len(self.gens_idx) > 1 else (lambda m: (get(m),))
+        return self.ctx.from_dict({pick(m): c for m, c in p.items()})
 
     def _unconvert(self, f):
-        n, idx = self.P.ngens, self.gens_idx
-        out = {}
-        for m, c in zip(f.monoms(), f.coeffs()):
-            full = [0] * n
-            for i, e in zip(idx, m):
-                full[i] = e
-            out[tuple(full)] = c
-        return self.P.dtype(out)
+        return self.full._unconvert(self.full.relabel(self, f))     # the exponents put back in place, in C

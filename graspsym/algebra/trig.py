@@ -251,7 +251,7 @@ class TrigContext:
         if all(top[i] < d for i, d in limits):
             return p
         if flintring.enabled() and len(p) > _SMALL:
-            F = self.flint()
+            F = self._flint_for([p])
             if not fold_cos:
                 return F.back(F.normal(F.to(p)))
             # c² → 1 − s² is s² → 1 − c² with every s and c swapped (the relation is symmetric)
@@ -285,9 +285,11 @@ class TrigContext:
         return self.__dict__["_flint"]
 
     def _swap_gens(self, F) -> list:
-        """FLINT's generators with each angle's s and c exchanged (an involution)."""
+        """FLINT's generators with each angle's s and c exchanged (an involution; in a ring cut to some
+        angles, their s come first and their c next in the same order, as in the full ring)."""
         gens, k = list(F.ctx.gens()), len(self.pairs)
-        return gens[k:2 * k] + gens[:k] + gens[2 * k:]
+        m = sum(1 for i in F.gens_idx if i < k)
+        return gens[m:2 * m] + gens[:m] + gens[2 * m:]
 
     def arith(self, polys=None):
         """Where products and normal forms run: :meth:`flint` when FLINT is on, else :class:`PlainArith`.
@@ -300,13 +302,13 @@ class TrigContext:
             return PlainArith(self)
         if polys is None:
             return self.flint()
-        used = set()
-        for p in polys:
-            for m in p.itermonoms():
-                used.update(i for i, e in enumerate(m) if e)
+        return self._flint_for(polys)
+
+    def _flint_for(self, polys):
+        """FLINT's ring cut to the generators ``polys`` use, each angle's ``s`` and ``c`` together."""
         k = len(self.pairs)
-        used |= {i + k for i in used if i < k} | {i - k for i in used if k <= i < 2 * k}
-        return self.flint().sub(sorted(used) or [0])
+        partners = lambda used: {i + k for i in used if i < k} | {i - k for i in used if k <= i < 2 * k}
+        return self.flint().used_by(polys, together=partners)
 
     def _fold_constants(self, monom, coeff) -> list:
         terms = [(monom, coeff)]

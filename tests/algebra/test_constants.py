@@ -50,3 +50,14 @@ def test_primes_carry_every_constant():
         assert (P - 1) % 120 == 0                          # lcm(M = 20, 8, 4·3)
         assert all((v * v - p) % P == 0 for p, v in roots.items()) and (others[0] ** 3 - 2) % P == 0
         assert sum(c * pow(2 * u, j, P) for j, c in enumerate(real_cyclotomic(20))) % P == 0      # Ψ(2w) = 0
+
+
+def test_same_root_tells_conjugates_apart_even_when_close():
+    from graspsym.algebra.constants import _same_root
+    c1, c3 = sp.cos(sp.pi / 5), sp.cos(3 * sp.pi / 5)
+    f = minimal_poly(c1)
+    assert _same_root(f, c1, sp.Rational(1, 4) + sp.sqrt(5) / 4) and not _same_root(f, c1, c3)
+    # the two roots 1 ± √2·10⁻³⁰ of x² − 2x + 1 − 2·10⁻⁶⁰ lie in different isolating intervals
+    d = sp.sqrt(2) / 10**30
+    g = [1 - sp.Rational(2, 10**60), sp.Integer(-2), sp.Integer(1)]           # low to high
+    assert _same_root(g, 1 + d, 1 + d) and _same_root(g, 1 - d, 1 - d) and not _same_root(g, 1 + d, 1 - d)
