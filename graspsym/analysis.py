@@ -79,7 +79,7 @@ def world_constraints(grasp: Grasp) -> tuple:
         cols = sorted({j for i in range(r, r + Q.rows) for j in nonzero.get(i, ())})
         for a in range(Q.rows):
             for j in cols:
-                x = sp.Add(*[Q[a, b] * nonzero[r + b][j] for b in range(Q.rows)
+                x = sp.Add(*[_scaled(Q[a, b], nonzero[r + b][j]) for b in range(Q.rows)
                              if Q[a, b] and j in nonzero.get(r + b, ())])
                 if x:
                     out[(r + a, j)] = x
@@ -89,6 +89,16 @@ def world_constraints(grasp: Grasp) -> tuple:
         flat[i * A.cols + j] = x
     A_w = sp.Matrix(A.rows, A.cols, flat)
     return A_w, _finger_blocks(grasp)
+
+
+def _scaled(q, x):
+    """q·x, kept as a product when q is a number and x a sum (SymPy would distribute q over every term
+    of a long Jacobian entry; the converter reads the product as it is)."""
+    if q == 1:
+        return x
+    if q.is_Number and x.is_Add:
+        return sp.Mul(q, x, evaluate=False)
+    return q * x
 
 
 def _rotations(grasp: Grasp) -> list:

@@ -69,11 +69,19 @@ def test_world_rotation_keeps_nullspace():
         assert _kills(g.A, v)
 
 
+def _hand_grasp():
+    """A catalogue hand at its closed posture, rational contact frames (sums times rationals in Q·A)."""
+    from graspsym import catalogue, shapes
+    h = catalogue.three_fingered_hand()
+    return shapes.grasp_at_tips(h, shapes.Sphere((0, 0, -120)), "SF", posture="closed", rational=1e-6)
+
+
 @pytest.mark.parametrize("grasp", [
     lambda: models.fingers_on_sphere(3, ["HF", "SF", "PwoF"]),
     lambda: models.fingers_on_sphere(5, "SF", True, joints=2),
     lambda: models.two_finger_disk("HF", symbolic=True),
     lambda: models.palm_two_fingers(4, "HF"),
+    lambda: _hand_grasp(),
 ])
 def test_world_constraints_is_block_diagonal_rotation_of_A(grasp):
     """A_w, computed contact by contact over the nonzero columns, is exactly diag(Q_i) A."""
