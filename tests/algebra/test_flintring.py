@@ -43,6 +43,33 @@ def test_normal_forms_agree():
         assert ctx.reduce(p, fold_cos=True) == plain_cos         # the other representative, c² → 1 − s²
 
 
+def test_normal_forms_and_factors_in_the_ring_of_the_generators_used_agree():
+    """Elements using a few of many generators are folded and factored in FLINT's ring of those
+    (each angle's s with its c): the same elements as the pure-SymPy path in the full ring."""
+    th = sp.symbols("t1:9", real=True)
+    ctx, _ = from_exprs([sp.sin(t) for t in th] + [sp.sqrt(2) * sp.cos(th[0])])
+    R = ctx.ring()
+    k = len(ctx.pairs)
+    rng = random.Random(5)
+    cut = 0
+    for _ in range(60):
+        angles = rng.sample(range(k), 2)
+        gens = [R.gens[j] for j in angles] + [R.gens[k + j] for j in angles[:1]] + [R.gens[-1]]
+        p = R.zero
+        for _ in range(20):                           # more than trig._SMALL terms: FLINT folds them
+            m = R.one * sp.QQ(rng.randint(-9, 9), rng.randint(1, 5))
+            for g in gens:
+                m *= g ** rng.randint(0, 3)
+            p += m
+        q = p * (R.gens[angles[0]] + R.gens[k + angles[1]])
+        with flintring.disabled():
+            plain, plain_cos, f0 = ctx.reduce(q), ctx.reduce(q, fold_cos=True), factor(ctx.reduce(q))
+        assert ctx.reduce(q) == plain and ctx.reduce(q, fold_cos=True) == plain_cos
+        assert factor(ctx.reduce(q)) == f0
+        cut += ctx._flint_for([q]) is not ctx.flint()
+    assert cut == 60                                  # each went through a cut ring
+
+
 def test_gcd_and_factor_agree():
     R, x, y, z = sp.ring("x y z", sp.QQ)
     rng = random.Random(1)
