@@ -33,6 +33,7 @@ import numpy as np
 
 from .algebra import Nullspace, nullspace, rank
 from .algebra.convert import has_floats
+from .algebra.nullspace import nullspace_of_transpose
 from .contacts import ContactModel
 from .display import show, wrap
 from .grasp import Grasp
@@ -176,9 +177,11 @@ class GraspAnalysis(Printable):
         # J is block-diagonal by finger (rows: that finger's contacts, columns: its joints)
         fingers = [(rows, cols) for rows, cols in blocks if cols]
         self.N_J = _null_or_empty(grasp.J, nq, trials, fingers)
-        self.N_GT = nullspace(grasp.G.T, trials)
         self.N_G = nullspace(grasp.G, trials)
-        self.N_JT = _null_or_empty(grasp.J.T, grasp.J.rows, trials, [(cols, rows) for rows, cols in fingers])
+        self.N_GT = nullspace_of_transpose(grasp.G, self.N_G, trials)          # G read into the ring once
+        JT_blocks = [(cols, rows) for rows, cols in fingers] or None
+        self.N_JT = _null_or_empty(grasp.J.T, grasp.J.rows, trials, JT_blocks) if not (grasp.J.rows and grasp.J.cols) \
+            else nullspace_of_transpose(grasp.J, self.N_J, trials, blocks=JT_blocks)
 
     def _measured(self, grasp: Grasp, rtol: float) -> None:
         """SVD nullspaces; N(A)'s basis is hand-only motions, object-only motions, then coupled ones."""

@@ -114,9 +114,29 @@ def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=Non
     [1],
     [0]])]
     """
+    given = M
     M = matrix_of(M)
     refuse_floats(M)
     pm = PolyMatrix.from_matrix(M)
+    with flintring.memo():
+        k = block_kernel(pm, blocks, trials, seed) if blocks else kernel(pm, trials, seed)
+    out = _Deferred(pm, k, factor)
+    out._matrix = given                      # for nullspace_of_transpose: which matrix this is the nullspace of
+    return out
+
+
+def nullspace_of_transpose(M, of: Nullspace, trials: int = 3, seed: int = 0, factor: bool = True,
+                           blocks=None) -> Nullspace:
+    """``nullspace(M.T)``, reusing the ring matrix of ``of`` when it is ``nullspace(M)`` (the same M).
+
+    Reading expressions into the ring is most of a nullspace's time, and an analysis asks for N(J)
+    and N(Jᵀ), N(Gᵀ) and N(G).  The transpose of M's ring matrix is Mᵀ's (same elements, same
+    context); when M's rows were scaled by denominators, or ``of`` is not M's, Mᵀ is read afresh.
+    The result is verified as :func:`nullspace`'s is.
+    """
+    pm = of._source[0].T if isinstance(of, _Deferred) and of._matrix is M else None
+    if pm is None:
+        return nullspace(M.T, trials, seed, factor, blocks)
     with flintring.memo():
         k = block_kernel(pm, blocks, trials, seed) if blocks else kernel(pm, trials, seed)
     return _Deferred(pm, k, factor)
@@ -128,7 +148,7 @@ class _Deferred(Nullspace):
     unexpanded minors into expressions — most of the time of a research hand — is paid only when shown."""
 
     def __init__(self, pm: PolyMatrix, k: Kernel, factor: bool):      # noqa: D107 - fields as in Nullspace
-        self._source, self._shown = (pm, k, factor), None
+        self._source, self._shown, self._matrix = (pm, k, factor), None, None
         self.rank, self.ncols = k.rank, pm.shape[1]
         self.pivot_rows, self.pivot_cols = k.pivot_rows, k.pivot_cols
         self.verified, self.row_denominators = _how(pm), _denominators(pm)

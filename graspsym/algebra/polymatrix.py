@@ -67,6 +67,14 @@ class PolyMatrix:
             dens.append(lcm)
         return cls(rows, ctx, dens, ncols=M.cols)
 
+    @property
+    def T(self) -> "PolyMatrix | None":
+        """The transpose (same ring elements), or None when rows were scaled by denominators (scaling
+        rows of M is not scaling rows of Mᵀ: that matrix is converted afresh)."""
+        if any(d != self.ring.one for d in self.row_denominators):
+            return None
+        return PolyMatrix([list(col) for col in zip(*self.rows)], self.ctx, ncols=self.shape[0])
+
     def at(self) -> DomainMatrix:
         """The matrix over QQ, when it has no generators (entries rational)."""
         if self.ctx.gens:

@@ -38,3 +38,30 @@ def test_row_denominators_are_reported():
 def test_floats_refused():
     with pytest.raises(TypeError, match="use numeric_rank"):
         nullspace(sp.Matrix([[0.5, 1]]))
+
+
+@pytest.mark.parametrize("which", ["J", "G"])
+def test_nullspace_of_transpose_reuses_the_ring_matrix_and_equals_a_fresh_one(which, monkeypatch):
+    from graspsym import models
+    from graspsym.algebra import polymatrix
+    from graspsym.algebra.nullspace import nullspace_of_transpose
+    g = models.fingers_on_sphere(3, ["HF", "SF", "PwoF"], symbolic=True)
+    M = getattr(g, which)
+    N = nullspace(M)
+    fresh = nullspace(M.T)
+    reads = []
+    read = polymatrix.PolyMatrix.from_matrix.__func__
+    monkeypatch.setattr(polymatrix.PolyMatrix, "from_matrix", classmethod(lambda cls, A: reads.append(A) or read(cls, A)))
+    T = nullspace_of_transpose(M, N)
+    assert reads == []                                            # M's ring matrix, transposed
+    assert T.rank == fresh.rank and T.basis == fresh.basis and T.minor_factors == fresh.minor_factors
+    other = nullspace_of_transpose(M.T * 1, N)                    # N is not this matrix's nullspace: read afresh
+    assert len(reads) == 1 and other.nullity == N.nullity         # N((Mᵀ)ᵀ) = N(M)
+
+
+def test_nullspace_of_transpose_reads_afresh_when_rows_had_denominators():
+    from graspsym.algebra.nullspace import nullspace_of_transpose
+    q = sp.Symbol("q")
+    M = sp.Matrix([[1 / (1 + sp.cos(q) ** 2), 1], [2 / (1 + sp.cos(q) ** 2), 2]])
+    T = nullspace_of_transpose(M, nullspace(M))
+    assert T.basis == nullspace(M.T).basis and T.nullity == 1
