@@ -80,8 +80,12 @@ def world_constraints(grasp: Grasp) -> tuple:
         cols = sorted({j for i in range(r, r + Q.rows) for j in nonzero.get(i, ())})
         for a in range(Q.rows):
             for j in cols:
-                x = sp.Add(*[_scaled(Q[a, b], nonzero[r + b][j]) for b in range(Q.rows)
-                             if Q[a, b] and j in nonzero.get(r + b, ())])
+                terms = [_scaled(Q[a, b], nonzero[r + b][j]) for b in range(Q.rows)
+                         if Q[a, b] and j in nonzero.get(r + b, ())]
+                if not terms:
+                    continue
+                x = terms[0] if len(terms) == 1 else \
+                    sum(terms, sp.S.Zero) if all(t.is_Rational for t in terms) else sp.Add(*terms)
                 if x:
                     out[(r + a, j)] = x
         r += Q.rows
@@ -273,6 +277,9 @@ class GraspAnalysis(Printable):
 
     #: bases whose shown form (entries and shared sub-expressions) passes this many operations are summarised
     DISPLAY_OPS = 400
+    #: bases whose ring trees hold more sums and products than this (about 5x as many operations shown) are
+    #: summarised before their expressions are built or counted: a research hand's internal forces
+    DISPLAY_TREE = 20000
 
     def _basis_lines(self, printer) -> list:
         """Each non-zero subspace: its meaning and its basis as matrix columns (fitted, long ones summarised)."""
@@ -280,9 +287,15 @@ class GraspAnalysis(Printable):
         for meaning, ns, sym, attr in (("internal forces", self.N_G, "N(G)", "N_G"),
                                        ("object motions, hand locked", self.N_GT, "N(G^T)", "N_GT"),
                                        ("hand motions, object still", self.N_J, "N(J)", "N_J")):
-            if not ns.basis:
+            if not ns.nullity:
                 continue
             out.append(r"&\text{%s: a basis of } %s" % (meaning, sym))
+            tree = getattr(ns, "tree_size", 0)
+            if tree > self.DISPLAY_TREE:          # far past what is shown: not built, not counted (seconds)
+                out.append(r"&\quad\text{%d vectors whose entries, as trees of shared minors, hold %d sums and "
+                           r"products: see }\texttt{.%s.basis}" % (ns.nullity, tree,
+                                                                  attr.replace("_", r"\_")))
+                continue
             tree_ops = sum(sp.count_ops(v) for v in ns.basis)
             shown = show(ns.matrix(), sym, cse=True, common_factor=True) if tree_ops <= 20 * self.DISPLAY_OPS else None
             if shown is None or shown.ops > self.DISPLAY_OPS:

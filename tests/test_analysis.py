@@ -197,3 +197,16 @@ def test_mixed_floats_and_symbols_say_how_to_proceed():
     g = Grasp(Hand([f]), [Contact(f.tip()[:2, :], (1.0, 0.0), "HF", finger=1, link=1)])
     with pytest.raises(ValueError, match=r"grasp: mixes floating-point numbers with the symbols \['q'\].*grasp.at"):
         analyze(g)
+
+
+def test_a_basis_far_past_what_is_shown_is_summarised_without_being_built(monkeypatch):
+    from graspsym.analysis import GraspAnalysis
+    a = analyze(models.three_finger_sphere("HF", symbolic=True))
+    tree = a.N_G.tree_size
+    assert tree > 1000                                    # three fingers' coupled minors, as ring trees
+    monkeypatch.setattr(GraspAnalysis, "DISPLAY_TREE", 1000)
+    text = a._repr_latex_()
+    assert f"hold {tree} sums and products" in text and r"\texttt{.N\_G.basis}" in text
+    assert a.N_G._shown is None                            # its expressions were never built
+    monkeypatch.setattr(GraspAnalysis, "DISPLAY_TREE", 10 ** 9)
+    assert "operations: see" in a._repr_latex_() and a.N_G._shown is not None     # counted as before

@@ -154,6 +154,22 @@ class _Deferred(Nullspace):
         self.verified, self.row_denominators = _how(pm), _denominators(pm)
         self.singular_values, self.threshold = (), None
 
+    @property
+    def tree_size(self) -> int:
+        """Sums and products in the basis as trees (a shared minor counted wherever it occurs), read from
+        the ring kernel without building an expression: each ring element counts one.  The SymPy
+        trees of the shown basis take about five times as many operations (``count_ops``)."""
+        memo = {}
+
+        def size(x):
+            if not isinstance(x, Unexpanded):
+                return 1
+            if id(x) not in memo:
+                memo[id(x)] = sum(1 + sum(size(f) for f in fs) for _, fs in x.terms)
+            return memo[id(x)]
+        k = self._source[1]
+        return sum(size(flintring.force(num)) + size(d) for vec in k.vectors for num, d in vec)
+
     def _full(self) -> Nullspace:
         if self._shown is None:
             self._shown = _present(*self._source)
