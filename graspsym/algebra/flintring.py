@@ -260,10 +260,9 @@ class FlintRing:
         when they use more than half of them.  FLINT pays per generator in every term, and a hand's
         element uses one or two fingers' of them.  ``together(used)``: generators that must come along
         (an angle's ``s`` with its ``c``, for its relation)."""
-        used = set()
-        for p in polys:
-            for m in p.itermonoms():
-                used.update(i for i, e in enumerate(m) if e)
+        monoms = [m for p in polys for m in p.itermonoms()]
+        # each generator's top exponent over all the monomials, read in one C-level pass
+        used = {i for i, e in enumerate(map(max, zip(*monoms))) if e} if monoms else set()
         if together is not None:
             used |= together(used)
         if 2 * len(used) > len(self.gens_idx) or not used:

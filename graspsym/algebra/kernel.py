@@ -209,12 +209,13 @@ def _values_at(point, vectors, cache, memo):
             if not lazy and not num:
                 v.append(0)
                 continue
-            if den not in cache:
-                cache[den] = point.value(den)
-            if cache[den] == 0:
+            if den not in cache:                 # the inverse of its value (None where it vanishes)
+                d = point.value(den)
+                cache[den] = pow(d, -1, P) if d else None
+            if cache[den] is None:
                 return None
             x = num.value(point.value, P, memo) if lazy else point.value(num)
-            v.append(x * pow(cache[den], -1, P) % P)
+            v.append(x * cache[den] % P)
         vals.append(v)
     return vals
 
