@@ -74,7 +74,7 @@ def world_constraints(grasp: Grasp) -> tuple:
     nonzero = {}                   # row -> {column: entry}
     for (i, j), x in A.todok().items():
         nonzero.setdefault(i, {})[j] = x
-    out = {}                       # Q A contact by contact, over the columns its rows touch (Q is block diagonal)
+    flat = [sp.S.Zero] * (A.rows * A.cols)   # Q A contact by contact, over the columns its rows touch
     r = 0
     for Q in Qs:
         cols = sorted({j for i in range(r, r + Q.rows) for j in nonzero.get(i, ())})
@@ -86,12 +86,8 @@ def world_constraints(grasp: Grasp) -> tuple:
                     continue
                 x = terms[0] if len(terms) == 1 else \
                     sum(terms, sp.S.Zero) if all(t.is_Rational for t in terms) else sp.Add(*terms)
-                if x:
-                    out[(r + a, j)] = x
+                flat[(r + a) * A.cols + j] = x
         r += Q.rows
-    flat = [sp.S.Zero] * (A.rows * A.cols)
-    for (i, j), x in out.items():
-        flat[i * A.cols + j] = x
     A_w = sp.Matrix(A.rows, A.cols, flat)
     return A_w, _finger_blocks(grasp)
 
@@ -183,9 +179,8 @@ class GraspAnalysis(Printable):
         self.N_J = _null_or_empty(grasp.J, nq, trials, fingers)
         self.N_G = nullspace(grasp.G, trials)
         self.N_GT = nullspace_of_transpose(grasp.G, self.N_G, trials)          # G read into the ring once
-        JT_blocks = [(cols, rows) for rows, cols in fingers] or None
-        self.N_JT = _null_or_empty(grasp.J.T, grasp.J.rows, trials, JT_blocks) if not (grasp.J.rows and grasp.J.cols) \
-            else nullspace_of_transpose(grasp.J, self.N_J, trials, blocks=JT_blocks)
+        self.N_JT = _null_or_empty(grasp.J.T, grasp.J.rows, trials, [(cols, rows) for rows, cols in fingers],
+                                   transpose_of=(grasp.J, self.N_J))                 # J read once
 
     def _measured(self, grasp: Grasp, rtol: float) -> None:
         """SVD nullspaces; N(A)'s basis is hand-only motions, object-only motions, then coupled ones."""
@@ -356,10 +351,15 @@ def _complement(basis, sub) -> list:
     return [sp.Matrix([sp.Float(x, 15) for x in U[:, j]]) for j in range(k)]
 
 
-def _null_or_empty(M, ncols, trials, blocks=None) -> Nullspace:
-    """N(M) for M with possibly no rows (everything) or no columns (nothing)."""
+def _null_or_empty(M, ncols, trials, blocks=None, transpose_of=None) -> Nullspace:
+    """N(M) for M with possibly no rows (everything) or no columns (nothing).
+
+    ``transpose_of=(B, N(B))`` when M = Bᵀ: B's ring matrix is reused (:func:`nullspace_of_transpose`).
+    """
     if M.rows == 0 or M.cols == 0:
         return Nullspace([sp.eye(ncols)[:, k] for k in range(ncols)] if M.rows == 0 else [], 0, ncols, [], [], sp.Integer(1))
+    if transpose_of is not None:
+        return nullspace_of_transpose(*transpose_of, trials, blocks=blocks or None)
     return nullspace(M, trials, blocks=blocks or None)
 
 

@@ -23,11 +23,7 @@ _SUBRINGS: dict = {}
 
 def subring(polys, P, domain=None) -> tuple:
     """``(S, idx)``: the ring on the generators ``idx`` of P that ``polys`` actually use."""
-    used = set()
-    for p in polys:
-        for m in p.itermonoms():
-            used.update(i for i, e in enumerate(m) if e)
-    idx = sorted(used) or [0]
+    idx = sorted(flintring.used_generators(polys)) or [0]
     syms = tuple(P.symbols[i] for i in idx)
     dom = domain or P.domain
     key = (syms, dom)

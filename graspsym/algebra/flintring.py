@@ -132,6 +132,13 @@ class Pending:
         return self._p
 
 
+def used_generators(polys) -> set:
+    """Indices of the generators the ring elements ``polys`` use (each generator's top exponent over all
+    their monomials, read in one C-level pass)."""
+    monoms = [m for p in polys for m in p.itermonoms()]
+    return {i for i, e in enumerate(map(max, zip(*monoms))) if e} if monoms else set()
+
+
 def pending(F, f):
     """f (an element of the arithmetic F) as a kernel entry: :class:`Pending` for FLINT, itself otherwise."""
     return Pending(F, f) if isinstance(F, FlintRing) else f
@@ -160,6 +167,7 @@ class FlintRing:
         self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * P.ngens: 1})
         self.gens_idx = tuple(range(P.ngens))       # the full ring's generators these are
         self._relations = None
+        self._relation_dicts, self._relation_gens = [], []     # none until set_relations
 
     @property
     def key(self) -> tuple:
@@ -260,9 +268,7 @@ class FlintRing:
         when they use more than half of them.  FLINT pays per generator in every term, and a hand's
         element uses one or two fingers' of them.  ``together(used)``: generators that must come along
         (an angle's ``s`` with its ``c``, for its relation)."""
-        monoms = [m for p in polys for m in p.itermonoms()]
-        # each generator's top exponent over all the monomials, read in one C-level pass
-        used = {i for i, e in enumerate(map(max, zip(*monoms))) if e} if monoms else set()
+        used = used_generators(polys)
         if together is not None:
             used |= together(used)
         if 2 * len(used) > len(self.gens_idx) or not used:
@@ -340,7 +346,7 @@ class SubRing(FlintRing):
         self.zero, self.one = self.ctx.from_dict({}), self.ctx.from_dict({(0,) * len(self.gens_idx): 1})
         pos = {g: k for k, g in enumerate(self.gens_idx)}
         kept = []
-        for r, used in zip(getattr(full, "_relation_dicts", ()), getattr(full, "_relation_gens", ())):
+        for r, used in zip(full._relation_dicts, full._relation_gens):
             if used <= pos.keys():
                 kept.append({tuple(m[i] for i in self.gens_idx): c for m, c in r.items()})
         self.set_relations(kept)

@@ -117,12 +117,14 @@ def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=Non
     given = M
     M = matrix_of(M)
     refuse_floats(M)
-    pm = PolyMatrix.from_matrix(M)
+    return _solved(PolyMatrix.from_matrix(M), trials, seed, factor, blocks, given)
+
+
+def _solved(pm: PolyMatrix, trials, seed, factor, blocks, matrix=None) -> "_Deferred":
+    """The verified kernel of a ring matrix, shown when read (``matrix``: the one it was read from)."""
     with flintring.memo():
         k = block_kernel(pm, blocks, trials, seed) if blocks else kernel(pm, trials, seed)
-    out = _Deferred(pm, k, factor)
-    out._matrix = given                      # for nullspace_of_transpose: which matrix this is the nullspace of
-    return out
+    return _Deferred(pm, k, factor, matrix)
 
 
 def nullspace_of_transpose(M, of: Nullspace, trials: int = 3, seed: int = 0, factor: bool = True,
@@ -137,9 +139,7 @@ def nullspace_of_transpose(M, of: Nullspace, trials: int = 3, seed: int = 0, fac
     pm = of._source[0].T if isinstance(of, _Deferred) and of._matrix is M else None
     if pm is None:
         return nullspace(M.T, trials, seed, factor, blocks)
-    with flintring.memo():
-        k = block_kernel(pm, blocks, trials, seed) if blocks else kernel(pm, trials, seed)
-    return _Deferred(pm, k, factor)
+    return _solved(pm, trials, seed, factor, blocks)
 
 
 class _Deferred(Nullspace):
@@ -147,8 +147,9 @@ class _Deferred(Nullspace):
     the ring kernel when first read: the rank, nullity and pivots are known at once, and converting large
     unexpanded minors into expressions — most of the time of a research hand — is paid only when shown."""
 
-    def __init__(self, pm: PolyMatrix, k: Kernel, factor: bool):      # noqa: D107 - fields as in Nullspace
-        self._source, self._shown, self._matrix = (pm, k, factor), None, None
+    def __init__(self, pm: PolyMatrix, k: Kernel, factor: bool, matrix=None):   # noqa: D107 - fields as in Nullspace
+        # matrix: the SymPy matrix pm was read from (nullspace_of_transpose reuses pm only for that one)
+        self._source, self._shown, self._matrix = (pm, k, factor), None, matrix
         self.rank, self.ncols = k.rank, pm.shape[1]
         self.pivot_rows, self.pivot_cols = k.pivot_rows, k.pivot_cols
         self.verified, self.row_denominators = _how(pm), _denominators(pm)

@@ -31,7 +31,7 @@ from sympy.polys.domains.domain import Domain
 
 from . import flintring
 from .constants import Cyclotomic, modular_primes
-from .factor import RingArith
+from .factor import RingArith, from_subring
 
 __all__ = ["TrigContext", "PlainArith", "sqrt_parts"]
 
@@ -104,19 +104,9 @@ class TrigContext:
         k, ks = len(self.pairs), len(idx)
         shift = 2 * (k - ks)
         sub.__dict__["_relations"] = {i - shift: rule for i, rule in self._relations.items()}
-        pos = idx + [k + i for i in idx] + list(range(2 * k, len(self.gens)))
-        R, n = self.ring(), len(self.gens)
-
-        def embed(p):
-            out = {}
-            for m, c in p.iterterms():
-                full = [0] * n
-                for i, e in zip(pos, m):
-                    if e:
-                        full[i] = e
-                out[tuple(full)] = c
-            return R.dtype(out)
-        return sub, embed
+        pos = idx + [k + i for i in idx] + list(range(2 * k, len(self.gens)))     # sub's generators, here
+        R = self.ring()
+        return sub, lambda p: from_subring(p, pos, R)
 
     @cached_property
     def _atoms(self) -> list:
