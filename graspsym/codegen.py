@@ -6,12 +6,18 @@ subexpressions shared (``sympy.cse``), are printed as C99 by SymPy's code
 printer inside a generated extension module (its function reads the float
 arguments directly and returns a new NumPy array), built by the system's C
 compiler (``$CC``, else ``cc``) against Python's and NumPy's headers.  One
-configuration costs 0.5–3.5 µs for the benchmark bases (9 µs for the largest, 10,000
-operations after cse); ``eval_many`` in the same library,
-called through ctypes, loops over a batch in C.  Modules are cached by the
-hash of their source and the Python/NumPy/SymPy versions (``$GRASPSYM_CACHE``,
-else a folder in the temporary directory), so a closed form is compiled once
-per machine.  Without a compiler the call raises :class:`CompilerMissing`;
+configuration costs 0.3–2.5 µs for the benchmark bases.  ``eval_many`` in the
+same library, called through ctypes, loops over a batch in C
+(``numeric.compile_batch(M, backend="c")``); built with ``lanes=True``, it
+evaluates four configurations at once in AVX2 lanes (GCC's vector extensions;
+sin and cos of lanes from glibc's vector math library, libmvec, documented to
+within 4 ulp where libm's scalar sin is within 1) on x86-64 Linux when the CPU
+has AVX2 — elsewhere, or for an entry it cannot print in lanes (any function
+but sin and cos of a configuration-dependent argument, a non-integer power),
+the same scalar loop.  Modules are cached by the hash of their source, the
+build flags and the Python/NumPy/SymPy versions (``$GRASPSYM_CACHE``, else a
+folder in the temporary directory), so a closed form is compiled once per
+machine.  Without a compiler the call raises :class:`CompilerMissing`;
 ``backend="math"`` is the pure-Python path.
 
 >>> import sympy as sp
@@ -27,6 +33,7 @@ import hashlib
 import importlib.machinery
 import importlib.util
 import os
+import platform
 import shutil
 import subprocess
 import sys
@@ -51,14 +58,85 @@ def compiler() -> str | None:
     return cc if cc and shutil.which(cc) else shutil.which("cc") or shutil.which("gcc")
 
 
-def c_source(M: sp.Matrix, symbols, module: str = "closed") -> str:
+#: configurations evaluated at once by the lane body (AVX2: four doubles)
+LANES = 4
+
+
+class _NotInLanes(Exception):
+    """An entry the lane body cannot print (the batch then runs the scalar loop)."""
+
+
+class _LanePrinter(C99CodePrinter):
+    """C over GCC vector types: a name in ``lanes`` holds :data:`LANES` configurations' values.
+
+    Expressions without such names print as plain C (a double, broadcast where it meets lanes).
+    With them, only sums, products, integer powers (repeated products) and sin/cos (libmvec's
+    ``_ZGVdN4v_sin``/``_cos``) are printed; anything else raises :class:`_NotInLanes`.
+    """
+
+    def __init__(self, lanes: set):
+        super().__init__()
+        self.lanes = lanes
+
+    def in_lanes(self, e) -> bool:
+        return bool(e.free_symbols & self.lanes)
+
+    def doprint(self, e, assign_to=None):
+        for x in sp.preorder_traversal(e):
+            if self.in_lanes(x) and not (x.is_Symbol or x.is_Add or x.is_Mul or isinstance(x, (sp.sin, sp.cos))
+                                         or (x.is_Pow and x.exp.is_Integer)):
+                raise _NotInLanes(x)
+        return super().doprint(e, assign_to)
+
+    def _print_sin(self, e):
+        return f"VSIN({self._print(e.args[0])})" if self.in_lanes(e) else super()._print_sin(e)
+
+    def _print_cos(self, e):
+        return f"VCOS({self._print(e.args[0])})" if self.in_lanes(e) else super()._print_cos(e)
+
+    def _print_Pow(self, e):
+        if not self.in_lanes(e):
+            return super()._print_Pow(e)
+        n = int(e.exp)
+        product = "*".join([f"({self._print(e.base)})"] * abs(n)) or "1.0"
+        return f"({product})" if n > 0 else f"(1.0/({product}))"
+
+
+def _lane_body(subs, reduced, n_in: int) -> list:
+    """The statements of ``eval_lanes(X, out)``: LANES configurations (X[l * n_in + k]) at once."""
+    names = {sp.Symbol(f"x[{k}]"): sp.Symbol(f"x{k}") for k in range(n_in)}
+    printer = _LanePrinter(set(names.values()))
+    n_out, L = len(reduced), LANES
+    body = [f"    const v4d x{k} = {{" + ", ".join(f"X[{l * n_in + k}]" for l in range(L)) + "};"
+            for k in range(n_in)]
+    for t, e in subs:
+        e = e.xreplace(names)
+        lanes = printer.in_lanes(e)
+        if lanes:
+            printer.lanes.add(t)
+        body.append(f"    const {'v4d' if lanes else 'double'} {t} = {printer.doprint(e)};")
+    for j, e in enumerate(reduced):
+        e = e.xreplace(names)
+        if e == 0:
+            body.append("    " + " ".join(f"out[{l * n_out + j}] = 0.0;" for l in range(L)))
+        else:
+            lanes = printer.in_lanes(e)
+            body.append(f"    {{ const {'v4d' if lanes else 'double'} r = {printer.doprint(e)}; "
+                        + " ".join(f"out[{l * n_out + j}] = r{f'[{l}]' if lanes else ''};" for l in range(L)) + " }")
+    return body
+
+
+def c_source(M: sp.Matrix, symbols, module: str = "closed", lanes: bool = False) -> str:
     """C99 source of a Python extension module ``module`` evaluating M.
 
     It holds ``eval_body(x, out)`` (``x[k]`` is ``symbols[k]``, out row-major), the
     module function ``one(*values)`` (a new array; arguments read with
     ``PyFloat_AsDouble``, so no Python-level packing), and the plain C function
     ``eval_many(X, n, out)`` for ``n`` configurations stored one after another
-    (called through ctypes).
+    (called through ctypes).  With ``lanes``, ``eval_many`` runs ``eval_lanes`` on
+    :data:`LANES` configurations at a time (the last ones padded with copies of the
+    last configuration) when the source is built with ``-DGRASPSYM_LANES`` and the
+    CPU has AVX2, and ``eval_body`` otherwise.
     """
     printer = C99CodePrinter()
     names = {s: sp.Symbol(f"x[{k}]") for k, s in enumerate(symbols)}
@@ -68,18 +146,74 @@ def c_source(M: sp.Matrix, symbols, module: str = "closed") -> str:
     body += [f"    out[{k}] = {printer.doprint(e) if e != 0 else '0.0'};" for k, e in enumerate(reduced)]
     n_in, n_out = len(symbols), len(entries)
     rows, cols = M.shape
+    try:
+        lane_body = _lane_body(subs, reduced, n_in) if lanes and n_in else None
+    except _NotInLanes:
+        lane_body = None
+    many = [f"    for (long i = 0; i < n; ++i) eval_body(X + i * {n_in}, out + i * {n_out});"]
+    if lane_body is not None:
+        L = LANES
+        lane_code = [
+            "#if defined(GRASPSYM_LANES)",
+            f"typedef double v4d __attribute__((vector_size({8 * L})));",
+            "extern v4d _ZGVdN4v_sin(v4d);",
+            "extern v4d _ZGVdN4v_cos(v4d);",
+            "#define VSIN(a) _ZGVdN4v_sin(a)",
+            "#define VCOS(a) _ZGVdN4v_cos(a)",
+            '__attribute__((target("avx2"))) static void eval_lanes(const double *X, double *out) {',
+            *lane_body,
+            "}",
+            '__attribute__((target("avx2"))) static void many_lanes(const double *X, long n, double *out) {',
+            "    long i = 0;",
+            "    double *buffer = malloc(sizeof(double) * %d);" % (L * n_out),
+            "    if (buffer == NULL) {",
+            f"        for (; i < n; ++i) eval_body(X + i * {n_in}, out + i * {n_out});",
+            "        return;",
+            "    }",
+            f"    for (; i + {L} <= n; i += {L}) {{          /* in cache, then one contiguous copy */",
+            f"        eval_lanes(X + i * {n_in}, buffer);",
+            f"        memcpy(out + i * {n_out}, buffer, sizeof(double) * {L * n_out});",
+            "    }",
+            "    if (i < n) {                            /* the last ones, padded with the last configuration */",
+            f"        double x[{L * n_in}];",
+            f"        for (long l = 0; l < {L}; ++l)",
+            f"            memcpy(x + l * {n_in}, X + (i + l < n ? i + l : n - 1) * {n_in}, sizeof(double) * {n_in});",
+            "        eval_lanes(x, buffer);",
+            f"        memcpy(out + i * {n_out}, buffer, sizeof(double) * {n_out} * (n - i));",
+            "    }",
+            "    free(buffer);",
+            "}",
+            "#endif"]
+        many = ["#if defined(GRASPSYM_LANES)",
+                '    if (__builtin_cpu_supports("avx2")) {',
+                "        many_lanes(X, n, out);",
+                "        return;",
+                "    }",
+                "#endif"] + many
+        lane_code += ["int lanes(void) {",
+                      "#if defined(GRASPSYM_LANES)",
+                      '    return __builtin_cpu_supports("avx2") ? 4 : 1;',
+                      "#else",
+                      "    return 1;",
+                      "#endif",
+                      "}"]
+    else:
+        lane_code = ["int lanes(void) { return 1; }"]
     return "\n".join([
         "#define PY_SSIZE_T_CLEAN",
         "#include <Python.h>",
         "#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION",
         "#include <numpy/arrayobject.h>",
         "#include <math.h>",
+        "#include <stdlib.h>",
+        "#include <string.h>",
         "static inline void eval_body(const double *x, double *out) {",
         "    (void)x;",
         *body,
         "}",
+        *lane_code,
         "void eval_many(const double *X, long n, double *out) {",
-        f"    for (long i = 0; i < n; ++i) eval_body(X + i * {n_in}, out + i * {n_out});",
+        *many,
         "}",
         "static PyObject *one(PyObject *self, PyObject *const *args, Py_ssize_t nargs) {",
         f"    double x[{max(n_in, 1)}];",
@@ -117,11 +251,19 @@ def _cache_dir() -> Path:
 _MARK = "graspsym_module_name_"      # stands for the module's name in a source before it is hashed
 
 
-def _build(M, symbols) -> tuple:
-    """``(module, library)``: build once (cached by the hash of the source and the ABI) and load."""
+def _lane_flags() -> list:
+    """Build flags for the lane body: x86-64 Linux with glibc's libmvec only (else none)."""
+    if sys.platform.startswith("linux") and platform.machine() in ("x86_64", "AMD64"):
+        return ["-DGRASPSYM_LANES", "-lmvec"]
+    return []
+
+
+def _build(M, symbols, lanes: bool = False) -> tuple:
+    """``(module, library)``: build once (cached by the hash of the source, flags and ABI) and load."""
     abi = f"{sys.version}|{np.__version__}|{sp.__version__}"
-    template = c_source(M, symbols, _MARK)           # cse and printing once; the name goes in after hashing
-    key = hashlib.sha256((abi + template).encode()).hexdigest()[:20]
+    template = c_source(M, symbols, _MARK, lanes)    # cse and printing once; the name goes in after hashing
+    extra = _lane_flags() if "GRASPSYM_LANES" in template else []
+    key = hashlib.sha256((abi + " ".join(extra) + template).encode()).hexdigest()[:20]
     name = f"closed_{key}"
     path = _cache_dir() / (name + importlib.machinery.EXTENSION_SUFFIXES[0])
     if not path.exists():
@@ -134,7 +276,9 @@ def _build(M, symbols) -> tuple:
         tmp = path.with_name(path.name + f".{os.getpid()}.tmp")
         cmd = [cc, "-O2", "-shared", "-fPIC", f"-I{sysconfig.get_paths()['include']}", f"-I{np.get_include()}",
                "-o", str(tmp), str(src), "-lm"]
-        done = subprocess.run(cmd, capture_output=True, text=True)
+        done = subprocess.run(cmd[:-1] + extra + cmd[-1:], capture_output=True, text=True)
+        if done.returncode != 0 and extra:           # no libmvec (musl, an old glibc): the scalar loop
+            done = subprocess.run(cmd, capture_output=True, text=True)
         if done.returncode != 0:
             raise CompilerMissing(f'backend="c": {cc} could not build the closed form (are the Python headers '
                                   f'installed?):\n{done.stderr[-1500:]}')
@@ -145,15 +289,18 @@ def _build(M, symbols) -> tuple:
     return module, ctypes.CDLL(str(path))
 
 
-def compile_c(M, symbols) -> tuple:
+def compile_c(M, symbols, lanes: bool = False) -> tuple:
     """``(one, many)`` for the matrix M of expressions in ``symbols``, compiled to C.
 
     ``one(*values)`` → (rows, cols) array at one configuration; ``many(V)`` → (N, rows,
-    cols) for V of shape (N, len(symbols)).
+    cols) for V of shape (N, len(symbols)).  ``lanes``: ``many`` evaluates :data:`LANES`
+    configurations at once where it can (see the module's text; ``many.lanes`` says how
+    many it does: 4, or 1 for the scalar loop); a larger source, which takes the compiler
+    about twice as long.
     """
     M = sp.Matrix(M)
     symbols = list(symbols)
-    module, lib = _build(M, symbols)
+    module, lib = _build(M, symbols, lanes)
     dbl = ctypes.POINTER(ctypes.c_double)
     lib.eval_many.argtypes, lib.eval_many.restype = [dbl, ctypes.c_long, dbl], None
     shape, n_in = M.shape, len(symbols)
@@ -170,4 +317,5 @@ def compile_c(M, symbols) -> tuple:
         return out
 
     many.lib = lib                        # keep the library loaded as long as the function lives
+    many.lanes = lib.lanes()              # configurations evaluated at once (1: the scalar loop)
     return module.one, many

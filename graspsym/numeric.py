@@ -140,7 +140,9 @@ def compile_batch(M, symbols=None, chunk: int = 2048, backend: str = "numpy") ->
     batch, not once per configuration.  Configurations are processed ``chunk``
     at a time, which bounds the memory of the intermediate arrays.
     ``backend="c"``: one compiled C loop over the configurations instead
-    (:mod:`graspsym.codegen`).
+    (:mod:`graspsym.codegen`), four configurations at once in AVX2 lanes where
+    the machine has them (x86-64 Linux; sin and cos then from libmvec, within
+    4 ulp).
 
     >>> import sympy as sp
     >>> q = sp.Symbol('q')
@@ -152,7 +154,7 @@ def compile_batch(M, symbols=None, chunk: int = 2048, backend: str = "numpy") ->
     syms = sorted(M.free_symbols, key=str) if symbols is None else list(symbols)
     if backend == "c":
         from .codegen import compile_c
-        return compile_c(M, syms)[1], syms
+        return compile_c(M, syms, lanes=True)[1], syms
     if backend != "numpy":
         raise ValueError(f"backend: expected 'numpy' or 'c', got {backend!r}")
     where = [(i, j) for i in range(M.rows) for j in range(M.cols) if M[i, j] != 0]

@@ -66,3 +66,48 @@ def test_no_compiler_is_said(monkeypatch):
     q = sp.Symbol("q")
     with pytest.raises(codegen.CompilerMissing, match="no C compiler"):
         compile_matrix(sp.Matrix([[sp.cos(q) + 7]]), [q], backend="c")
+
+
+def _hp(M, syms, row):
+    """M at one configuration to 40 digits, as floats."""
+    return np.array(M.evalf(40, subs={s: sp.Float(x, 40) for s, x in zip(syms, row)}), dtype=float)
+
+
+def test_batch_in_lanes_matches_40_digits_and_pads_the_last_configurations():
+    g, B, syms = _basis()
+    many, _ = compile_batch(B, syms, backend="c")
+    one, _ = compile_matrix(B, syms, backend="c")
+    if codegen._lane_flags() and "avx2" in open("/proc/cpuinfo").read():
+        assert many.lanes == codegen.LANES             # x86-64 Linux with AVX2: the lane body runs
+    V = np.array([[random_configuration(syms, 50 + k)[s] for s in syms] for k in range(11)])
+    batch = many(V)
+    for k in range(3):
+        exact = _hp(B, syms, V[k])
+        scale = np.max(np.abs(exact))
+        # libmvec's sin/cos are within 4 ulp, libm's within 1: both far inside 1e-13 of the entries' scale
+        assert np.max(np.abs(batch[k] - exact)) < 1e-13 * scale
+        assert np.max(np.abs(one(*V[k]) - exact)) < 1e-13 * scale
+    for n in range(1, 10):                               # every remainder of n mod 4: the same lane code
+        assert np.array_equal(many(V[:n]), batch[:n])
+    assert many(V[:0]).shape == (0,) + B.shape
+
+
+def test_entries_outside_the_lanes_take_the_scalar_loop():
+    q, r = sp.symbols("q r")
+    M = sp.Matrix([[sp.exp(q) * sp.cos(r), sp.sqrt(q)], [sp.sin(q) ** 2, sp.Rational(2, 7)]])
+    assert "eval_lanes" not in codegen.c_source(M, [q, r], lanes=True)
+    assert "eval_lanes" in codegen.c_source(M[1, :], [q, r], lanes=True)
+    many, _ = compile_batch(M, [q, r], backend="c")
+    assert many.lanes == 1
+    V = np.array([[0.3, 1.1], [2.0, -0.4]])
+    for k in range(2):
+        assert np.allclose(many(V)[k], _hp(M, [q, r], V[k]), rtol=1e-14, atol=1e-15)
+
+
+def test_no_vector_library_builds_the_scalar_loop(monkeypatch):
+    monkeypatch.setattr(codegen, "_lane_flags", lambda: ["-DGRASPSYM_LANES", "-lgraspsym_no_such_library"])
+    q = sp.Symbol("q")
+    M = sp.Matrix([[sp.cos(q) + 5, sp.sin(2 * q)]])
+    many, _ = compile_batch(M, [q], backend="c")
+    assert many.lanes == 1
+    assert np.allclose(many(np.array([[0.25]])), [[[np.cos(0.25) + 5, np.sin(0.5)]]], rtol=1e-15)
