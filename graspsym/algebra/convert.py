@@ -485,8 +485,9 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     return ctx, out
 
 
-#: a ring with fewer generators than this builds every entry in it (a restricted ring saves little)
-_GROUP_MIN = 24
+#: a ring with fewer angles than this builds every entry in it: a restricted ring saves little, and
+#: its making (a ring of its own, with every symbol of the lengths) costs more than it saves
+_GROUP_MIN = 12
 
 
 def _by_angles(ctx, basis, tables, build, split):
@@ -494,10 +495,10 @@ def _by_angles(ctx, basis, tables, build, split):
 
     Expressions are grouped by the basis angles they share (connected components: a finger's
     rows are one group, unless a shared angle ties fingers together); each group is built in
-    its restricted ring (:meth:`TrigContext.restricted`) and embedded.  Only for a large ring
-    with at least two groups; otherwise None (everything built in the full ring).
+    its restricted ring (:meth:`TrigContext.restricted`) and embedded.  Only for a ring of many
+    angles with at least two groups; otherwise None (everything built in the full ring).
     """
-    if len(ctx.gens) < _GROUP_MIN:
+    if len(ctx.pairs) < _GROUP_MIN:
         return None
     parent = {}
 

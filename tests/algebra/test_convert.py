@@ -109,7 +109,7 @@ def test_entries_built_in_their_fingers_ring_equal_the_full_rings(monkeypatch):
     restricted = TrigContext.restricted
     monkeypatch.setattr(TrigContext, "restricted", lambda self, idx: made.append(idx) or restricted(self, idx))
     ctx, grouped = from_exprs(exprs, compound=True)
-    assert len(ctx.gens) >= convert._GROUP_MIN and len(made) == 6          # a ring per finger
+    assert len(ctx.pairs) >= convert._GROUP_MIN and len(made) == 6          # a ring per finger
     assert all(len(idx) == 3 for idx in made)                                # its three (compound) angles
     monkeypatch.setattr(convert, "_GROUP_MIN", 10 ** 6)
     ctx2, full = from_exprs(exprs, compound=True)
