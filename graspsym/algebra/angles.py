@@ -254,29 +254,56 @@ class AngleBasis:
 # subexpressions that are a single harmonic, A cos(n·θ) + B sin(n·θ), found by Fourier coefficients
 # computed modulo a prime with random values for everything else.
 
-_P = (1 << 61) - 1
+_P = (1 << 61) - 31         # a prime ≡ 1 (mod 4), so −1 has a square root _I modulo it
+_I = next(t for t in (pow(a, (_P - 1) // 4, _P) for a in range(2, 64)) if t * t % _P == _P - 1)
 _HARMONICS_MAX = 8          # a subexpression with more than this many pairs ±n of harmonics is not followed up
+_BITS = 40                  # bits per direction of a packed harmonic vector
+
+
+def _packed(mult: dict) -> int:
+    """A harmonic vector {direction: multiple} as one integer Σ n_k 2^(40k) (signed digits): sums are sums."""
+    return sum(m << (_BITS * k) for k, m in mult.items())
+
+
+@lru_cache(maxsize=65536)
+def _unpacked(key: int) -> tuple:
+    """The sorted ((direction, multiple), …) of a packed harmonic vector."""
+    out, k, half, mask = [], 0, 1 << (_BITS - 1), (1 << _BITS) - 1
+    while key:
+        d = key & mask
+        if d >= half:
+            d -= 1 << _BITS
+        if d:
+            out.append((k, d))
+        key = (key - d) >> _BITS
+        k += 1
+    return tuple(out)
 
 
 class _Spectrum:
-    """Fourier coefficients ``{n: (re, im)}`` (mod ``_P``) of subexpressions, memoised; ``None`` past the cap."""
+    """Fourier coefficients ``{harmonic: c}`` of subexpressions, memoised; ``None`` past the cap.
+
+    A harmonic is a packed integer vector (:func:`_packed`); a coefficient is the image in GF(P)
+    of a complex number of GF(P)[i] under i ↦ _I (a ring map: sums and products of coefficients
+    are the images of theirs; a non-zero coefficient maps to zero with probability about 1/P).
+    """
 
     def __init__(self, basis: "AngleBasis", rng):
         self.basis, self.rng = basis, rng
-        self.zero = ()                       # harmonic vectors are sparse: sorted ((direction, multiple), …)
         self.memo, self.values = {}, {}
         self.half = pow(2, -1, _P)
 
     def _random(self, e):
         if e not in self.values:
-            self.values[e] = {self.zero: (self.rng.randrange(1, _P), 0)}
+            self.values[e] = {0: self.rng.randrange(1, _P)}
         return self.values[e]
 
     def __call__(self, e):
-        if e in self.memo:
-            return self.memo[e]
+        out = self.memo.get(e, False)
+        if out is not False:
+            return out
         if e.is_Rational:
-            out = {self.zero: (int(e.p) * pow(int(e.q), -1, _P) % _P, 0)} if e else {}
+            out = {0: int(e.p) * pow(int(e.q), -1, _P) % _P} if e else {}
         elif e.is_Add:
             out = {}
             for a in e.args:
@@ -284,14 +311,13 @@ class _Spectrum:
                 if f is None:
                     out = None
                     break
-                for k, (re, im) in f.items():
-                    o = out.get(k, (0, 0))
-                    out[k] = ((o[0] + re) % _P, (o[1] + im) % _P)
+                for k, c in f.items():
+                    out[k] = (out.get(k, 0) + c) % _P
             if out is not None:
-                out = {k: v for k, v in out.items() if v != (0, 0)}
+                out = {k: c for k, c in out.items() if c}
         elif e.is_Mul or (e.is_Pow and e.exp.is_Integer and 0 <= e.exp <= _HARMONICS_MAX):
             factors = e.args if e.is_Mul else [e.base] * int(e.exp)
-            out = {self.zero: (1, 0)}
+            out = {0: 1}
             for a in factors:
                 f = self(a)
                 out = None if f is None else _convolve(out, f)
@@ -309,45 +335,27 @@ class _Spectrum:
 
     def _trig(self, e):
         mult, r_pi = self.basis._direction_parts(e.args[0])
-        v = tuple(sorted((k, m) for k, m in mult.items() if m))
-        neg = tuple((k, -m) for k, m in v)
+        v = _packed(mult)
         h = self.half
-        # e^{iα} for the π part: a random unit (a, b) stands for it (only which harmonics occur matters)
+        # e^{iα} for the π part: a random a + ib (only which harmonics occur matters), e^{−iα} its conjugate
         a, b = (1, 0) if not r_pi else (self.rng.randrange(1, _P), self.rng.randrange(1, _P))
+        w, w_ = (a + b * _I) * h % _P, (a - b * _I) * h % _P
         if isinstance(e, sp.cos):                 # (e^{i(x+α)} + e^{−i(x+α)}) / 2
-            pos, negc = (a * h % _P, b * h % _P), (a * h % _P, -b * h % _P)
-        else:                                      # (e^{i(x+α)} − e^{−i(x+α)}) / 2i
-            pos, negc = (b * h % _P, -a * h % _P), (b * h % _P, a * h % _P)
-        if v == self.zero:
-            return {v: ((pos[0] + negc[0]) % _P, (pos[1] + negc[1]) % _P)}
-        return {v: pos, neg: negc}
+            pos, neg = w, w_
+        else:                                      # (e^{i(x+α)} − e^{−i(x+α)}) / 2i, and 1/i = −i
+            pos, neg = -w * _I % _P, w_ * _I % _P
+        if v == 0:
+            return {0: (pos + neg) % _P}
+        return {v: pos, -v: neg}
 
 
 def _convolve(f, g):
     out = {}
-    for n, (a, b) in f.items():
-        for m, (c, d) in g.items():
-            k = _add(n, m)
-            o = out.get(k, (0, 0))
-            out[k] = ((o[0] + a * c - b * d) % _P, (o[1] + a * d + b * c) % _P)
-    return {k: v for k, v in out.items() if v != (0, 0)}
-
-
-@lru_cache(maxsize=65536)
-def _add(n, m) -> tuple:
-    """The sum of two sparse harmonic vectors (few distinct pairs recur: remembered)."""
-    if not n:
-        return m
-    if not m:
-        return n
-    out = dict(n)
-    for k, x in m:
-        y = out.get(k, 0) + x
-        if y:
-            out[k] = y
-        else:
-            del out[k]
-    return tuple(sorted(out.items()))
+    for n, a in f.items():
+        for m, c in g.items():
+            k = n + m
+            out[k] = (out.get(k, 0) + a * c) % _P
+    return {k: c for k, c in out.items() if c}
 
 
 def compound_angles(exprs, basis: "AngleBasis", seed: int = 0) -> list:
@@ -368,8 +376,8 @@ def compound_angles(exprs, basis: "AngleBasis", seed: int = 0) -> list:
                 continue
             seen.add(x)
             f = spec(x)
-            if f is not None and len(f) == 2 and spec.zero not in f:
-                v = next(iter(f))
+            if f is not None and len(f) == 2 and 0 not in f:
+                v = _unpacked(next(iter(f)))
                 if len(v) > 1:
                     v = v if v[0][1] > 0 else tuple((k, -m) for k, m in v)
                     count[v] = count.get(v, 0) + 1

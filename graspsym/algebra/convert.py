@@ -470,15 +470,19 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     R = ctx.ring()
     out = []
     builders = _by_angles(ctx, basis, tables, build, split)
+    numbers, one = {}, R.one
     for k, (num, den) in enumerate(split):
-        if num.is_Rational and den == 1:
-            out.append((R(sp.QQ(int(num.p), int(num.q))), R.one) if ctx.gens else (sp.QQ(int(num.p), int(num.q)), R.one))
+        if num.is_Rational and den == 1:             # one ring element per number (elements are never mutated)
+            c = numbers.get(num)
+            if c is None:
+                c = numbers[num] = R(sp.QQ(int(num.p), int(num.q))) if ctx.gens else sp.QQ(int(num.p), int(num.q))
+            out.append((c, one))
             continue
         b, norm, embed = builders[k] if builders else (build, ctx.reduce if ctx.gens else None, None)
         n = b(num) if norm is None else norm(b(num))
-        d = R.one if den == 1 else (b(den) if norm is None else norm(b(den)))
+        d = one if den == 1 else (b(den) if norm is None else norm(b(den)))
         if embed is not None:
-            n, d = embed(n), (R.one if den == 1 else embed(d))
+            n, d = embed(n), (one if den == 1 else embed(d))
         if not d:
             raise NotConvertible(k, exprs[k], f"its denominator {den} is identically zero")
         out.append((n, d))

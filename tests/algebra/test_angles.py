@@ -95,3 +95,14 @@ def test_conversion_over_compound_angles_is_exact():
     assert not is_zero(x - (l * sp.cos(t1) + 2 * sp.cos(t1 + t2) + sp.cos(t1 + t2 - t3)))
     assert is_zero(T[0, 0] ** 2 + T[1, 0] ** 2 - 1)
     assert not is_zero(T[0, 0] * T[1, 1] - T[0, 1] * T[1, 0] - 1 + sp.sin(t3) ** 2)
+
+
+def test_spectrum_modulus_and_packed_harmonics():
+    """The spectrum's prime has a square root of −1 (coefficients of GF(P)[i] map into GF(P)), and a
+    packed harmonic vector adds as its integer and unpacks to its (direction, multiple) pairs."""
+    from graspsym.algebra import angles
+    assert sp.isprime(angles._P) and angles._P % 4 == 1 and angles._I ** 2 % angles._P == angles._P - 1
+    a, b = {0: 3, 2: -5, 7: 1}, {0: -3, 2: 2, 5: -(2 ** 30)}
+    assert angles._unpacked(angles._packed(a)) == ((0, 3), (2, -5), (7, 1))
+    assert angles._unpacked(angles._packed(a) + angles._packed(b)) == ((2, -3), (5, -(2 ** 30)), (7, 1))
+    assert angles._unpacked(-angles._packed(a)) == ((0, -3), (2, 5), (7, -1))
