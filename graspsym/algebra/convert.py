@@ -111,9 +111,9 @@ def _survey(e) -> frozenset:
     while stack:
         x = stack.pop()
         if x.is_Atom:
-            if isinstance(x, sp.Float):
+            if x.is_Float:
                 found.add("float")
-            elif any(x is y for y in _NON_FINITE):
+            elif x.__class__ in _NON_FINITE_TYPES:
                 found.add("non-finite")
             continue
         if x in seen:
@@ -125,6 +125,9 @@ def _survey(e) -> frozenset:
             found.add("negative power")
         stack.extend(x.args)
     return frozenset(found)
+
+
+_NON_FINITE_TYPES = frozenset(type(x) for x in _NON_FINITE)
 
 
 _INVERSE_TRIG = (sp.atan, sp.asin, sp.acos, sp.atan2, sp.acot)

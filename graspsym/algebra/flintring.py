@@ -187,9 +187,11 @@ class FlintRing:
             return self._convert(p)
         if self.key in forms:
             return forms[self.key][1]
-        if forms:                                  # another ring's form: relabel its generators (in C)
-            ring, f = next(iter(forms.values()))
-            g = self.relabel(ring, f)
+        # another ring's form: relabel its generators in C (FLINT's cost per term grows with the generators,
+        # so from the smallest ring's form, and a sub-ring reads a full-ring element's exponents instead)
+        small = min(forms.values(), key=lambda t: len(t[0].gens_idx)) if forms else None
+        if small is not None and not (isinstance(self, SubRing) and not isinstance(small[0], SubRing)):
+            g = self.relabel(*small)
         else:
             g = self._convert(p)
         forms[self.key] = (self, g)
@@ -359,4 +361,9 @@ class SubRing(FlintRing):
         return self.ctx.from_dict({pick(m): c for m, c in p.items()})
 
     def _unconvert(self, f):
-        return self.full._unconvert(self.full.relabel(self, f))     # the exponents put back in place, in C
+        place = self.__dict__.get("_place")
+        if place is None:                       # each full-ring exponent read from the sub-ring's (or a 0), in C
+            at = {g: k for k, g in enumerate(self.gens_idx)}
+            get = itemgetter(*[at.get(i, len(self.gens_idx)) for i in range(self.P.ngens)])
+            place = self._place = get if self.P.ngens > 1 else (lambda m: (get(m),))
+        return self.P.dtype({place(m + (0,)): c for m, c in zip(f.monoms(), f.coeffs())})

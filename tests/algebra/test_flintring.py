@@ -70,6 +70,33 @@ def test_normal_forms_and_factors_in_the_ring_of_the_generators_used_agree():
     assert cut == 60                                  # each went through a cut ring
 
 
+def test_sub_ring_conversions_round_trip_and_relabel_as_the_full_ring():
+    """A sub-ring's element goes back to the full ring with its exponents in place (read in C),
+    and a form met in one ring is relabelled into another (the smallest ring's form is used, a
+    sub-ring reading a full-ring element's own exponents): the same elements either way."""
+    th = sp.symbols("t1:7", real=True)
+    ctx, _ = from_exprs([sp.sin(t) for t in th] + [sp.sqrt(2) * sp.cos(th[0])])
+    R, full = ctx.ring(), ctx.flint()
+    k = len(ctx.pairs)
+    rng = random.Random(11)
+    for _ in range(30):
+        idx = sorted(rng.sample(range(k), 3))
+        idx = sorted(idx + [k + j for j in idx] + [len(R.gens) - 1])
+        sub = full.sub(tuple(idx))
+        p = R.zero
+        for _ in range(8):
+            m = R.one * sp.QQ(rng.randint(-9, 9), rng.randint(1, 5))
+            for i in idx:
+                m *= R.gens[i] ** rng.randint(0, 3)
+            p += m
+        assert sub.back(sub.to(p)) == p and full.back(full.to(p)) == p
+        with flintring.memo():
+            q = sub.back(sub.to(p) * 3)                # q's form is in the sub-ring
+            assert full.to(q) == full._convert(3 * p)  # relabelled from it
+            r = full.back(full.to(p) * 5)              # r's form is in the full ring
+            assert sub.to(r) == sub._convert(5 * p)
+
+
 def test_gcd_and_factor_agree():
     R, x, y, z = sp.ring("x y z", sp.QQ)
     rng = random.Random(1)
