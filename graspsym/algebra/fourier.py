@@ -33,31 +33,26 @@ __all__ = ["readable", "sum_of_angles", "readable_matrix", "shown", "MAX_OPS", "
 MAX_OPS = 300
 
 _HALF = sp.QQ(1, 2)
-# one harmonic of a single angle: {n: (re, im)} for cos θ and sin θ (e^{inθ} coefficients)
-_COS = {1: (_HALF, sp.QQ(0)), -1: (_HALF, sp.QQ(0))}
-_SIN = {1: (sp.QQ(0), -_HALF), -1: (sp.QQ(0), _HALF)}
-
-
-def _cmul(a, b):
-    return (a[0] * b[0] - a[1] * b[1], a[0] * b[1] + a[1] * b[0])
+# one harmonic of a single angle, e^{inθ} coefficients up to the phase: cos θ = (z + 1/z)/2, and
+# sin θ = −i (z − 1/z)/2, so s^a c^b is (−i)^a times the real spectrum of ((z − 1/z)/2)^a ((z + 1/z)/2)^b
+_COS = {1: _HALF, -1: _HALF}
+_SIN = {1: _HALF, -1: -_HALF}
 
 
 def _convolve(f, g) -> dict:
     out = {}
     for n, a in f.items():
         for m, b in g.items():
-            re, im = _cmul(a, b)
             k = n + m
-            o = out.get(k, (0, 0))
-            out[k] = (o[0] + re, o[1] + im)
-    return {k: v for k, v in out.items() if v[0] or v[1]}
+            out[k] = out.get(k, 0) + a * b
+    return {k: v for k, v in out.items() if v}
 
 
 class _Harmonics:
-    """s^a c^b of one angle as exponentials, cached."""
+    """The real spectrum of s^a c^b of one angle (its phase is (−i)^a), cached."""
 
     def __init__(self):
-        self.cache = {(0, 0): {0: (sp.QQ(1), sp.QQ(0))}}
+        self.cache = {(0, 0): {0: sp.QQ(1)}}
 
     def __call__(self, a: int, b: int) -> dict:
         if (a, b) not in self.cache:
@@ -70,22 +65,30 @@ def _fourier(p, ctx: TrigContext) -> tuple:
     """``(used, {(n, rest monomial): (re, im)})``: p as Σ c·e^{i n·θ}·(monomial in the other generators).
 
     ``n`` runs over the basis angles ``used`` (those p has: a factor of one finger's minor uses
-    its own few of a hand's angles).
+    its own few of a hand's angles).  A term's coefficients are real numbers times one phase,
+    (−i)^(its total degree in the sines): real arithmetic, the phase applied once.
     """
     k = len(ctx.pairs)
     used = [j for j in range(k) if any(m[j] or m[k + j] for m in p.itermonoms())]
     harm = _Harmonics()
-    out = {}
+    parts = ({}, {})                                   # real and imaginary parts
     for monom, coeff in p.iterterms():
-        spectrum = {(): (coeff, sp.QQ(0))}
+        spectrum = {(): coeff}
+        sines = 0
         for j in used:
+            sines += monom[j]
             h = harm(monom[j], monom[k + j])
-            spectrum = {n + (m,): _cmul(c, d) for n, c in spectrum.items() for m, d in h.items()}
+            spectrum = {n + (m,): c * d for n, c in spectrum.items() for m, d in h.items()}
         rest = monom[2 * k:]
+        part = parts[sines % 2]                        # (−i)^a: 1, −i, −1, i
+        sign = -1 if sines % 4 in (1, 2) else 1
         for n, c in spectrum.items():
             key = (n, rest)
-            o = out.get(key, (0, 0))
-            out[key] = (o[0] + c[0], o[1] + c[1])
+            part[key] = part.get(key, 0) + (c if sign > 0 else -c)
+    re, im = parts
+    zero = sp.QQ(0)
+    out = {key: (v, im.pop(key, zero)) for key, v in re.items()}
+    out.update((key, (zero, v)) for key, v in im.items())
     return used, {key: v for key, v in out.items() if v[0] or v[1]}
 
 
