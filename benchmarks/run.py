@@ -9,7 +9,8 @@ and for ours: basis size (count_ops of the factored basis), SVD agreement at ran
 and the time to evaluate the compiled basis vs a numpy SVD nullspace, in µs per configuration:
 at one configuration ("1 eval": ``compile_matrix(backend="math")``; "1 C": ``backend="c"``, generated C; vs "1 svd")
 and over N = 20000 configurations at once ("N eval": ``compile_batch`` on arrays; "N C": its C loop; vs "N svd":
-numpy's batched SVD of the stacked A).
+numpy's batched SVD of the stacked A; "N C" evaluates four configurations at once in AVX2 lanes where
+the machine has them). Each µs figure is the fastest of five timings (this machine's speed varies).
 "MB" is the peak resident memory of building the grasp and analysing it (the compiled
 evaluations and this script's own count_ops/cse come after; "peak_mb_all" in the JSON).
 Ratios are naive / ours.  Nothing here is asserted: this is a measurement.
@@ -97,6 +98,20 @@ def _naive(name, q):
            "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
 
 
+#: each microsecond column is the fastest of this many timings (this machine's speed varies by 1.5x)
+REPEATS = 5
+
+
+def _fastest(run, count) -> tuple:
+    """``(result, µs per item)``: ``run()`` timed REPEATS times (``count`` items each), the fastest kept."""
+    best, out = float("inf"), None
+    for _ in range(REPEATS):
+        t = time.perf_counter()
+        out = run()
+        best = min(best, time.perf_counter() - t)
+    return out, best / count * 1e6
+
+
 def _ours(name, q):
     import numpy as np
     import sympy as sp
@@ -124,28 +139,28 @@ def _ours(name, q):
 
     vals = config(3)
     reps = 2000
-    t = time.perf_counter()
-    for _ in range(reps):
-        fB(*vals)
-    eval_us = (time.perf_counter() - t) / reps * 1e6
+
+    def loop(f, *args, n=reps):
+        def run():
+            for _ in range(n):
+                f(*args)
+        return run
+    _, eval_us = _fastest(loop(fB, *vals), reps)
     try:                         # the closed form compiled to C (graspsym.codegen), where there is a compiler
         fC, _ = compile_matrix(B, syms, backend="c")
         fCb, _ = compile_batch(B, syms, backend="c")
         fC(*vals)
-        t = time.perf_counter()
-        for _ in range(20 * reps):
-            fC(*vals)
-        c_us = (time.perf_counter() - t) / (20 * reps) * 1e6
+        _, c_us = _fastest(loop(fC, *vals, n=20 * reps), 20 * reps)
         c_err = float(np.max(np.abs(fC(*vals) - np.asarray(fB(*vals), dtype=float)), initial=0.0))
     except Exception as exc:     # noqa: BLE001 - a measurement: say what happened
         fC = fCb = None
         c_us, c_err = None, repr(exc)
     An = np.asarray(fA(*vals), dtype=float)
-    t = time.perf_counter()
-    for _ in range(reps):
-        _, s, vt = np.linalg.svd(An)
-        vt[len(s[s > 1e-9 * s[0]]):]
-    svd_us = (time.perf_counter() - t) / reps * 1e6
+    def svd_nullspace():
+        for _ in range(reps):
+            _, s, vt = np.linalg.svd(An)
+            vt[len(s[s > 1e-9 * s[0]]):]
+    _, svd_us = _fastest(svd_nullspace, reps)
     # many configurations at once: the closed form compiled for arrays vs numpy's batched SVD
     N = 20000
     fBb, _ = compile_batch(B, syms)
@@ -153,19 +168,13 @@ def _ours(name, q):
     V = np.array([config(100 + k) for k in range(200)])
     V = np.tile(V, (N // 200, 1))
     fBb(V[:10])
-    t = time.perf_counter()
-    Bb = fBb(V)
-    batch_us = (time.perf_counter() - t) / N * 1e6
+    Bb, batch_us = _fastest(lambda: fBb(V), N)
     Ab = fAb(V)
-    t = time.perf_counter()
-    _, sb, vtb = np.linalg.svd(Ab)
-    batch_svd_us = (time.perf_counter() - t) / N * 1e6
+    _, batch_svd_us = _fastest(lambda: np.linalg.svd(Ab), N)
     c_batch_us = None
     if fCb is not None:
         fCb(V[:10])
-        t = time.perf_counter()
-        Bc = fCb(V)
-        c_batch_us = (time.perf_counter() - t) / N * 1e6
+        Bc, c_batch_us = _fastest(lambda: fCb(V), N)
         c_err = max(c_err, float(np.max(np.abs(Bc - Bb), initial=0.0)))
     batch_resid = float(np.max(np.linalg.norm(Ab @ Bb, axis=(1, 2))
                                / (np.linalg.norm(Ab, axis=(1, 2)) * np.linalg.norm(Bb, axis=(1, 2))))) if B.cols else 0.0
