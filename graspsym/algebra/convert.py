@@ -73,7 +73,12 @@ def matrix_of(M, name: str = "M") -> sp.Matrix:
     """
     if isinstance(M, (str, bytes)):
         _entry(M, name)
-    if isinstance(M, sp.MatrixBase):
+    if isinstance(M, sp.MatrixBase):             # SymPy entries: checked as they are, and the matrix copied
+        try:
+            if all(isinstance(x, sp.Rational) or _entry(x, name) is x for x in M.flat()):
+                return M.copy() if isinstance(M, sp.MutableDenseMatrix) else sp.Matrix(M)
+        except (TypeError, ValueError):
+            pass                                  # named with its index below
         rows = M.tolist()
     elif hasattr(M, "tolist") and hasattr(M, "shape"):          # numpy arrays
         rows = [_row(r) for r in M.tolist()]
@@ -98,7 +103,8 @@ class NotConvertible(ValueError):
 
 def has_floats(M) -> bool:
     """Does any entry of ``M`` hold a floating-point number?"""
-    return any(not e.is_Rational and "float" in _survey(e) for e in M)
+    entries = M.flat() if isinstance(M, sp.MatrixBase) else M      # (indexing a SymPy matrix entry by entry is slow)
+    return any(not e.is_Rational and "float" in _survey(e) for e in entries)
 
 
 @lru_cache(maxsize=4096)

@@ -116,3 +116,19 @@ def test_entries_built_in_their_fingers_ring_equal_the_full_rings(monkeypatch):
     as_dicts = lambda fractions: [(dict(n), dict(d)) for n, d in fractions]
     assert [str(g) for g in ctx2.gens] == [str(g) for g in ctx.gens] and as_dicts(grouped) == as_dicts(full)
     assert grouped[-1][1] != ctx.ring().one                                  # the denominator went through
+
+
+def test_matrix_of_a_sympy_matrix_is_a_checked_copy():
+    """A SymPy matrix is checked entry by entry without being rebuilt: the result is a mutable copy
+    (changing it leaves the input alone), and a bad entry is named by its index."""
+    from graspsym.algebra.convert import matrix_of
+    q = sp.Symbol("q")
+    for M in (sp.Matrix([[sp.sin(q), 0], [1, q]]), sp.ImmutableMatrix([[sp.sin(q), 0], [1, q]]),
+              sp.SparseMatrix([[sp.sin(q), 0], [1, q]])):
+        out = matrix_of(M, "A")
+        assert isinstance(out, sp.MutableDenseMatrix) and out == M and out is not M
+        out[0, 1] = 7
+        assert M[0, 1] == 0
+    for bad, why in ((sp.oo, "expected a finite value"), (sp.nan, "expected a finite value")):
+        with pytest.raises(ValueError, match=rf"A\[1, 0\]: {why}"):
+            matrix_of(sp.Matrix([[q, 1], [q + bad, 2]]), "A")
