@@ -25,6 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import cached_property
 from math import comb
+from operator import itemgetter
 
 import sympy as sp
 from sympy.polys.domains.domain import Domain
@@ -235,10 +236,9 @@ class TrigContext:
             return p
         R = p.ring
         k = len(self.pairs)
-        circle = list(range(k, 2 * k) if fold_cos else range(k))
-        limits = [(i, 2) for i in circle] + [(i, d) for i, (d, _) in self._relations.items()]
-        top = list(map(max, zip(*p.itermonoms())))        # the largest exponent of each generator
-        if all(top[i] < d for i, d in limits):
+        circle, pick, bounds = self._limits(fold_cos)
+        # the largest exponent of each generator a relation bounds (s, or c, and the constants)
+        if all(t < d for t, d in zip(map(max, zip(*map(pick, p.itermonoms()))), bounds)):
             return p
         if flintring.enabled() and len(p) > _SMALL:
             F = self._flint_for([p])
@@ -253,6 +253,20 @@ class TrigContext:
                 for key, cf in self._fold_constants(m1, c1):
                     out[key] = out.get(key, 0) + cf
         return R.dtype({m: c for m, c in out.items() if c})
+
+    def _limits(self, fold_cos: bool) -> tuple:
+        """``(circle, pick, bounds)``: the generators folded (each s, or each c), a reader of the exponents
+        the relations bound from a monomial, and those bounds (2 for a circle's, d for a constant's); once."""
+        key = "_limits_cos" if fold_cos else "_limits_sin"
+        hit = self.__dict__.get(key)
+        if hit is None:
+            k = len(self.pairs)
+            circle = list(range(k, 2 * k) if fold_cos else range(k))
+            limits = [(i, 2) for i in circle] + [(i, d) for i, (d, _) in self._relations.items()]
+            get = itemgetter(*[i for i, _ in limits])
+            pick = get if len(limits) > 1 else (lambda m: (get(m),))
+            hit = self.__dict__[key] = (circle, pick, tuple(d for _, d in limits))
+        return hit
 
     def relation_polys(self) -> list:
         """The relations as ``{exponents: coefficient}`` dicts: ``s² + c² − 1`` for each angle, then each constant's."""
