@@ -10,7 +10,8 @@ and the time to evaluate the compiled basis vs a numpy SVD nullspace, in µs per
 at one configuration ("1 eval": ``compile_matrix(backend="math")``; "1 C": ``backend="c"``, generated C; vs "1 svd")
 and over N = 20000 configurations at once ("N eval": ``compile_batch`` on arrays; "N C": its C loop; vs "N svd":
 numpy's batched SVD of the stacked A; "N C" evaluates four configurations at once in AVX2 lanes where
-the machine has them). Each µs figure is the fastest of five timings (this machine's speed varies).
+the machine has them). Each µs figure is the fastest of five timings, and "ours s" and "rank s" the
+fastest of ``--repeats`` fresh processes (default 3; this machine's speed varies by 1.5-2x).
 "MB" is the peak resident memory of building the grasp and analysing it (the compiled
 evaluations and this script's own count_ops/cse come after; "peak_mb_all" in the JSON).
 Ratios are naive / ours.  Nothing here is asserted: this is a measurement.
@@ -87,6 +88,20 @@ CASES = ["planar 2x2R", "planar 2x2R, lengths symbolic", "planar 3x3R", "planar 
          "spatial 3x3R HF", "spatial 3x3R SF", "spatial 3x3R mixed", "spatial 3x3R HF, lengths symbolic",
          "spatial 3x3R SF, lengths symbolic", "spatial 5x4R SF", "palm, 5 HF, rational normals",
          "3x3R + palm, 8 HF, rational normals", "spatial 5x3R HF, cos 2pi/5", "spatial 5x4R SF, cos 2pi/5"]
+
+
+def _ours_seconds(name, q):
+    """graspsym's analysis alone (nullspace and rank), timed in a fresh process: the repeats of ``_ours``."""
+    from graspsym.algebra import nullspace, rank
+    from graspsym.analysis import world_constraints
+    g = build(name)
+    t = time.perf_counter()
+    Aw, blocks = world_constraints(g)
+    nullspace(Aw, blocks=blocks)
+    seconds = time.perf_counter() - t
+    t = time.perf_counter()
+    rank(Aw)
+    q.put({"seconds": seconds, "rank_seconds": time.perf_counter() - t})
 
 
 def _naive(name, q):
@@ -210,6 +225,8 @@ def main(argv=None):
     ap.add_argument("--cap", type=float, default=120.0, help="cap for the naive SymPy run, seconds (default 120)")
     ap.add_argument("--ours-cap", type=float, default=120.0, help="cap for graspsym's run, seconds (default 120)")
     ap.add_argument("--only", nargs="*", default=None, help="case names to run")
+    ap.add_argument("--repeats", type=int, default=3,
+                    help="fresh processes timing graspsym's analysis; the fastest is reported (default 3)")
     args = ap.parse_args(argv)
     names = args.only or CASES
     rows = []
@@ -219,6 +236,12 @@ def main(argv=None):
     print("-" * len(head))
     for name in names:
         ours = run(_ours, name, args.ours_cap)
+        if ours and "seconds" in ours:          # one fresh-process timing varies 1.5-2x here: the fastest of several
+            again = [run(_ours_seconds, name, args.ours_cap) for _ in range(args.repeats - 1)]
+            times = [ours] + [r for r in again if r and "seconds" in r]
+            ours["seconds_all"] = [r["seconds"] for r in times]
+            ours["seconds"] = min(ours["seconds_all"])
+            ours["rank_seconds"] = min(r["rank_seconds"] for r in times)
         naive = run(_naive, name, args.cap)
         row = {"case": name, "naive": naive, "ours": ours}
         rows.append(row)
