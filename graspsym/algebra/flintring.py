@@ -36,7 +36,7 @@ except ImportError:                   # pragma: no cover - python-flint is a dep
 
 from sympy.external.gmpy import GROUND_TYPES
 
-__all__ = ["enabled", "disabled", "memo", "FlintRing", "SubRing", "Pending", "pending", "force"]
+__all__ = ["enabled", "disabled", "memo", "FlintRing", "SubRing", "Pending", "pending", "force", "tuple_getter"]
 
 _OFF = [os.environ.get("GRASPSYM_FLINT", "1") == "0"]
 
@@ -57,6 +57,12 @@ def disabled():
 
 
 _SCOPES: list = []
+
+
+def tuple_getter(indices):
+    """``m ↦ (m[i] for i in indices)`` as a tuple, in C (``itemgetter``, which returns a bare item for one index)."""
+    get = itemgetter(*indices)
+    return get if len(indices) > 1 else (lambda m: (get(m),))
 
 
 def _integer_content(f) -> tuple:
@@ -190,7 +196,7 @@ class FlintRing:
         # another ring's form: relabel its generators in C (FLINT's cost per term grows with the generators,
         # so from the smallest ring's form, and a sub-ring reads a full-ring element's exponents instead)
         small = min(forms.values(), key=lambda t: len(t[0].gens_idx)) if forms else None
-        if small is not None and not (isinstance(self, SubRing) and not isinstance(small[0], SubRing)):
+        if small is not None and (isinstance(small[0], SubRing) or not isinstance(self, SubRing)):
             g = self.relabel(*small)
         else:
             g = self._convert(p)
@@ -355,15 +361,13 @@ class SubRing(FlintRing):
 
     def _convert(self, p):
         pick = self.__dict__.get("_pick")
-        if pick is None:                        # the exponents at idx, read in C (a 1-tuple needs a wrapper)
-            get = itemgetter(*self.gens_idx)
-            pick = self._pick = get if len(self.gens_idx) > 1 else (lambda m: (get(m),))
+        if pick is None:                        # the exponents at idx, read in C
+            pick = self._pick = tuple_getter(self.gens_idx)
         return self.ctx.from_dict({pick(m): c for m, c in p.items()})
 
     def _unconvert(self, f):
         place = self.__dict__.get("_place")
         if place is None:                       # each full-ring exponent read from the sub-ring's (or a 0), in C
             at = {g: k for k, g in enumerate(self.gens_idx)}
-            get = itemgetter(*[at.get(i, len(self.gens_idx)) for i in range(self.P.ngens)])
-            place = self._place = get if self.P.ngens > 1 else (lambda m: (get(m),))
+            place = self._place = tuple_getter([at.get(i, len(self.gens_idx)) for i in range(self.P.ngens)])
         return self.P.dtype({place(m + (0,)): c for m, c in zip(f.monoms(), f.coeffs())})

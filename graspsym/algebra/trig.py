@@ -25,7 +25,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import cached_property
 from math import comb
-from operator import itemgetter
 
 import sympy as sp
 from sympy.polys.domains.domain import Domain
@@ -263,9 +262,8 @@ class TrigContext:
             k = len(self.pairs)
             circle = list(range(k, 2 * k) if fold_cos else range(k))
             limits = [(i, 2) for i in circle] + [(i, d) for i, (d, _) in self._relations.items()]
-            get = itemgetter(*[i for i, _ in limits])
-            pick = get if len(limits) > 1 else (lambda m: (get(m),))
-            hit = self.__dict__[key] = (circle, pick, tuple(d for _, d in limits))
+            hit = self.__dict__[key] = (circle, flintring.tuple_getter([i for i, _ in limits]),
+                                        tuple(d for _, d in limits))
         return hit
 
     def relation_polys(self) -> list:
