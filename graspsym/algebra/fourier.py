@@ -73,22 +73,19 @@ def _fourier(p, ctx: TrigContext) -> tuple:
     harm = _Harmonics()
     parts = ({}, {})                                   # real and imaginary parts
     for monom, coeff in p.iterterms():
-        spectrum = {(): coeff}
-        sines = 0
+        sines = sum(monom[j] for j in used)
+        spectrum = {(): -coeff if sines % 4 in (1, 2) else coeff}     # (−i)^sines is 1, −i, −1 or i
         for j in used:
-            sines += monom[j]
             h = harm(monom[j], monom[k + j])
             spectrum = {n + (m,): c * d for n, c in spectrum.items() for m, d in h.items()}
-        rest = monom[2 * k:]
-        part = parts[sines % 2]                        # (−i)^a: 1, −i, −1, i
-        sign = -1 if sines % 4 in (1, 2) else 1
+        rest, part = monom[2 * k:], parts[sines % 2]
         for n, c in spectrum.items():
             key = (n, rest)
-            part[key] = part.get(key, 0) + (c if sign > 0 else -c)
+            part[key] = part.get(key, 0) + c
     re, im = parts
     zero = sp.QQ(0)
-    out = {key: (v, im.pop(key, zero)) for key, v in re.items()}
-    out.update((key, (zero, v)) for key, v in im.items())
+    out = {key: (v, im.get(key, zero)) for key, v in re.items()}
+    out.update((key, (zero, v)) for key, v in im.items() if key not in re)
     return used, {key: v for key, v in out.items() if v[0] or v[1]}
 
 
