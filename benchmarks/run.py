@@ -90,18 +90,23 @@ CASES = ["planar 2x2R", "planar 2x2R, lengths symbolic", "planar 3x3R", "planar 
          "3x3R + palm, 8 HF, rational normals", "spatial 5x3R HF, cos 2pi/5", "spatial 5x4R SF, cos 2pi/5"]
 
 
-def _ours_seconds(name, q):
-    """graspsym's analysis alone (nullspace and rank), timed in a fresh process: the repeats of ``_ours``."""
+def _analysis(g) -> tuple:
+    """``(ns, r, seconds, rank_seconds)``: graspsym's verified nullspace of A_w and its rank alone, timed."""
     from graspsym.algebra import nullspace, rank
     from graspsym.analysis import world_constraints
-    g = build(name)
     t = time.perf_counter()
     Aw, blocks = world_constraints(g)
-    nullspace(Aw, blocks=blocks)
+    ns = nullspace(Aw, blocks=blocks)
     seconds = time.perf_counter() - t
     t = time.perf_counter()
-    rank(Aw)
-    q.put({"seconds": seconds, "rank_seconds": time.perf_counter() - t})
+    r = rank(Aw)
+    return ns, r, seconds, time.perf_counter() - t
+
+
+def _ours_seconds(name, q):
+    """graspsym's analysis alone, timed in a fresh process: the repeats of ``_ours``."""
+    _, _, seconds, rank_seconds = _analysis(build(name))
+    q.put({"seconds": seconds, "rank_seconds": rank_seconds})
 
 
 def _naive(name, q):
@@ -130,17 +135,9 @@ def _fastest(run, count) -> tuple:
 def _ours(name, q):
     import numpy as np
     import sympy as sp
-    from graspsym.algebra import nullspace, rank
-    from graspsym.analysis import world_constraints
     from graspsym.numeric import compile_batch, compile_matrix, random_configuration, svd_crosscheck
     g = build(name)
-    t = time.perf_counter()
-    Aw, blocks = world_constraints(g)
-    ns = nullspace(Aw, blocks=blocks)
-    seconds = time.perf_counter() - t
-    t = time.perf_counter()
-    r = rank(Aw)
-    rank_seconds = time.perf_counter() - t
+    ns, r, seconds, rank_seconds = _analysis(g)
     analysis_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024     # peak so far: build + analysis
     check = svd_crosscheck(g.A, ns, samples=5)
     B = ns.matrix()
