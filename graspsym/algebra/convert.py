@@ -522,6 +522,9 @@ def _by_angles(ctx, basis, tables, build, split):
         return a
     supports = []
     for num, den in split:
+        if num.is_Rational and den == 1:         # a number: from_exprs takes it as it is, in no group
+            supports.append(())
+            continue
         angles = sorted(j for j in build._support(num) | build._support(den) if j != "c")
         supports.append(angles)
         for j in angles[1:]:
