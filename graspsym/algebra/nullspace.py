@@ -197,7 +197,7 @@ class _Shown:
         coeff, factors = trig_factors(p, pm.ctx)
         sign, shown = 1, []
         for f, e in factors:
-            g, s = _unsigned(_short(f, pm.ctx))
+            g, s = _unsigned(_short(f, pm.ctx), f)
             shown.append(g ** e)
             sign *= s ** e
         return sp.Mul(sign * pm.ring.domain.to_sympy(coeff), *shown)
@@ -225,14 +225,28 @@ def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
             factors[key] = factors.get(key, 0) + 1
             continue
         for f, e in trig_factors(d, pm.ctx)[1]:
-            key = _unsigned(_short(f, pm.ctx))[0]      # a factor's sign is no part of where it vanishes
+            key = _unsigned(_short(f, pm.ctx), f)[0]   # a factor's sign is no part of where it vanishes
             factors[key] = factors.get(key, 0) + e
     return sp.Mul(*[f**e for f, e in factors.items()]), list(factors.items())
 
 
-def _unsigned(g) -> tuple:
-    """``(g, 1)``, or ``(−g, −1)`` when g reads with a leading minus (−sin θ3 is shown as sin θ3)."""
-    return (-g, -1) if g.could_extract_minus_sign() else (g, 1)
+def _unsigned(g, f) -> tuple:
+    """``(g, 1)``, or ``(−g, −1)`` when g, the shown form of the ring element f, reads with a minus.
+
+    A sum reads with a minus when more of its terms are negative than positive (−sin θ3 is shown as
+    sin θ3, c2 − c3 − 1 as c3 − c2 + 1); when as many are, when f's leading coefficient (in the
+    ring's order) is negative — factors come with a positive one, so a tie keeps the factor as
+    factored —: g and −g always get one shown form.  (SymPy's
+    ``could_extract_minus_sign`` counts the same way, but breaks the tie by comparing the sort keys
+    of g and −g, which evaluates every numeric coefficient such as cos(π/10)³ to floats: a fifth of
+    the time of showing a twenty-finger basis.)
+    """
+    if g.is_Add:
+        negative = sum(1 for a in g.args if a.could_extract_minus_sign())
+        minus = 2 * negative > len(g.args) or (2 * negative == len(g.args) and f.LC < 0)
+    else:
+        minus = g.could_extract_minus_sign()
+    return (-g, -1) if minus else (g, 1)
 
 
 def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:

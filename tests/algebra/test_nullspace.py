@@ -65,3 +65,24 @@ def test_nullspace_of_transpose_reads_afresh_when_rows_had_denominators():
     M = sp.Matrix([[1 / (1 + sp.cos(q) ** 2), 1], [2 / (1 + sp.cos(q) ** 2), 2]])
     T = nullspace_of_transpose(M, nullspace(M))
     assert T.basis == nullspace(M.T).basis and T.nullity == 1
+
+
+def test_a_shown_factor_reads_without_a_leading_minus_and_one_way_for_either_sign():
+    from graspsym.algebra.convert import from_exprs
+    from graspsym.algebra.fourier import shown
+    from graspsym.algebra.nullspace import _unsigned
+    t1, t2 = sp.symbols("t1 t2", real=True)
+    exprs = [-sp.sin(t1), sp.cos(t1) - sp.cos(t2) - 1, sp.cos(t1) - sp.sin(t2), sp.sin(t2) - sp.cos(t1)]
+    ctx, fractions = from_exprs(exprs)
+    (f_sin, _), (f_maj, _), (f_tie, _), (f_tie_neg, _) = fractions
+    g, s = _unsigned(shown(f_sin, ctx), f_sin)
+    assert (g, s) == (sp.sin(t1), -1)
+    g, s = _unsigned(shown(f_maj, ctx), f_maj)                 # two of three terms negative: flipped
+    assert s == -1 and sp.expand(g - (-sp.cos(t1) + sp.cos(t2) + 1)) == 0
+    # a tie (one term of each sign): f and -f are shown as one expression, by f's leading coefficient
+    assert f_tie_neg == -f_tie
+    (g1, s1), (g2, s2) = _unsigned(shown(f_tie, ctx), f_tie), _unsigned(shown(f_tie_neg, ctx), f_tie_neg)
+    assert g1 == g2 and s1 == -s2
+    assert (s1 == -1) == (f_tie.LC < 0)
+    for g, s, f in ((g1, s1, f_tie), (g2, s2, f_tie_neg), (sp.sin(t1), -1, f_sin)):
+        assert sp.expand(s * g - ctx.to_expr(f)) == 0             # the sign taken out is the one put back
