@@ -7,7 +7,8 @@ fingertip with the normal of a sphere centred near the fingertips of a named pos
 normals within 1e-6 rad, ``shapes.grasp_at_tips``), the contacts at the symbolic fingertips.
 Measured: ``analyze(grasp)`` (every nullspace of the lecture, verified) — time and the peak
 resident memory of a fresh process (Python, SymPy and graspsym loaded: about 150 MB of it) — against ``A.nullspace()`` of SymPy on the same
-A = [J −Gᵀ], run in a subprocess and stopped at the timeout.  The issue's targets: the 20-joint
+A = [J −Gᵀ], run in a subprocess and stopped at the timeout.  graspsym's time is the fastest of
+``--repeats`` fresh processes (default 3; one timing varies 1.5-2x on this machine), its memory the first's.  The issue's targets: the 20-joint
 hand with five HF contacts under 5 s, with SF under 10 s.
 """
 from __future__ import annotations
@@ -18,7 +19,7 @@ import resource
 import time
 
 import sympy as sp
-from run import run          # benchmarks/run.py: one case in a fresh process, with a time cap
+from run import fastest, run     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
 
 CASES = [("paradigmatic_hand", "curled"), ("dlr_hit_ii_hand", "curled"), ("barrett_hand", "cylinder"),
          ("three_fingered_hand", "closed")]
@@ -61,13 +62,15 @@ def main():
     ap.add_argument("--json")
     ap.add_argument("--timeout", type=float, default=60)
     ap.add_argument("--skip-sympy", action="store_true")
+    ap.add_argument("--repeats", type=int, default=3,
+                    help="fresh processes timing analyze(); the fastest is reported (default 3)")
     opts = ap.parse_args()
     rows = []
     print(f"{'hand':22s} {'model':5s} {'A':>7s} {'graspsym s':>10s} {'peak MB':>8s} {'SymPy s':>9s} {'ratio':>7s}  dims")
     for hand, posture in CASES:
         for model in ("HF", "SF"):
             args = (hand, posture, model)
-            ours = _run(_ours, args, 600)
+            ours = fastest(_run(_ours, args, 600), _ours, args, 600, opts.repeats)
             theirs = None if opts.skip_sympy else _run(_sympy, args, opts.timeout)
             ts = f"{theirs['seconds']:.2f}" if theirs else (f"> {opts.timeout:.0f}" if not opts.skip_sympy else "-")
             ratio = (f"{theirs['seconds'] / ours['seconds']:.0f}x" if theirs else

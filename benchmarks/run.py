@@ -213,6 +213,22 @@ def run(target, name, cap):
     return q.get() if not q.empty() else {"error": f"exit code {p.exitcode}"}
 
 
+def fastest(first, target, case, cap, repeats, also=()) -> dict:
+    """``first`` (a fresh process's result) with its "seconds" the fastest of ``repeats`` fresh processes.
+
+    The others run ``target`` (timing the same thing alone); one fresh-process timing varies 1.5-2x on
+    this machine.  "seconds_all" keeps every timing; each key in ``also`` is made the fastest likewise.
+    """
+    if not first or "seconds" not in first:
+        return first
+    again = [run(target, case, cap) for _ in range(repeats - 1)]
+    times = [first] + [r for r in again if r and "seconds" in r]
+    first["seconds_all"] = [r["seconds"] for r in times]
+    for key in ("seconds",) + tuple(also):
+        first[key] = min(r[key] for r in times)
+    return first
+
+
 def _us(x):
     return "-" if x is None else f"{x:.2f}"
 
@@ -232,13 +248,8 @@ def main(argv=None):
     print(head)
     print("-" * len(head))
     for name in names:
-        ours = run(_ours, name, args.ours_cap)
-        if ours and "seconds" in ours:          # one fresh-process timing varies 1.5-2x here: the fastest of several
-            again = [run(_ours_seconds, name, args.ours_cap) for _ in range(args.repeats - 1)]
-            times = [ours] + [r for r in again if r and "seconds" in r]
-            ours["seconds_all"] = [r["seconds"] for r in times]
-            ours["seconds"] = min(ours["seconds_all"])
-            ours["rank_seconds"] = min(r["rank_seconds"] for r in times)
+        ours = fastest(run(_ours, name, args.ours_cap), _ours_seconds, name, args.ours_cap, args.repeats,
+                       also=("rank_seconds",))
         naive = run(_naive, name, args.cap)
         row = {"case": name, "naive": naive, "ours": ours}
         rows.append(row)

@@ -9,7 +9,8 @@ then 2…20 fingers of 3R, HF), solved in a fresh process per route:
   ring   — the best plain-SymPy route: ``DomainMatrix.from_Matrix(A, composite=True)``, its fraction-free
            ``nullspace()`` (no trigonometric reduction: its kernel is not proven for the circle relations)
   naive  — ``A.nullspace()`` of SymPy
-"show s" is the time to then build the shown basis (SymPy expressions, factored) — paid only when the basis
+"flint s" is the fastest of ``--repeats`` fresh processes (default 3; one timing varies 1.5-2x on this
+machine), every other route one run. "show s" is the time to then build the shown basis (SymPy expressions, factored) — paid only when the basis
 is read (the nullspace defers it; capped by --show-cap); "x/joint" the growth of the flint time per added joint; "MB" the peak
 resident memory of the flint process (Python, SymPy and graspsym loaded: about 150 MB of it).
 Routes past their cap print "> cap".  Nothing here is asserted: this is a measurement.
@@ -25,7 +26,7 @@ import time
 import multiprocessing as mp
 import queue
 
-from run import run          # benchmarks/run.py: one case in a fresh process, with a time cap
+from run import fastest, run     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
 
 
 def run_two(target, case, cap, show_cap):
@@ -70,6 +71,17 @@ def _ours(case, out, flint=True):
         out.put({"show_seconds": time.perf_counter() - t})     # a second message: the shown forms
 
 
+def _ours_seconds(case, out):
+    """graspsym's analysis alone, timed in a fresh process: the repeats of ``_ours``."""
+    from graspsym.algebra import nullspace
+    from graspsym.analysis import world_constraints
+    g = _grasp(case)
+    t = time.perf_counter()
+    Aw, blocks = world_constraints(g)
+    nullspace(Aw, blocks=blocks)
+    out.put({"seconds": time.perf_counter() - t})
+
+
 def _plain(case, out):
     _ours(case, out, flint=False)
 
@@ -109,6 +121,8 @@ def main(argv=None):
     ap.add_argument("--joints", type=int, nargs="*", default=[2, 3, 4, 5, 6, 7, 8])
     ap.add_argument("--fingers", type=int, nargs="*", default=[2, 5, 10, 20])
     ap.add_argument("--skip-sympy", action="store_true", help="only graspsym's two paths")
+    ap.add_argument("--repeats", type=int, default=3,
+                    help="fresh processes timing graspsym's analysis (flint); the fastest is reported (default 3)")
     opts = ap.parse_args(argv)
     cases = [(3, j, m) for m in ("HF", "SF") for j in opts.joints] + [(n, 3, "HF") for n in opts.fingers]
     rows, prev = [], {}
@@ -116,7 +130,8 @@ def main(argv=None):
           f"{'ring s':>7s} {'naive s':>8s}  plain/flint  ring/flint")
     for case in cases:
         fingers, joints, model = case
-        flint = run_two(_ours, case, opts.ours_cap, opts.show_cap)
+        flint = fastest(run_two(_ours, case, opts.ours_cap, opts.show_cap), _ours_seconds, case, opts.ours_cap,
+                        opts.repeats)
         plain = run_two(_plain, case, opts.ours_cap, 0.001)
         ring = None if opts.skip_sympy else run(_ring, case, opts.cap)
         naive = None if opts.skip_sympy else run(_naive, case, opts.cap)
