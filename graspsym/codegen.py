@@ -61,6 +61,11 @@ def compiler() -> str | None:
 #: configurations evaluated at once by the lane body (AVX2: four doubles)
 LANES = 4
 
+#: a lane batch whose output is larger than this (bytes) is written with non-temporal stores: past
+#: the caches, an ordinary store first reads the line it writes (5-20 % of a 20,000-configuration
+#: batch of the benchmark bases); a smaller output stays in cache for what reads it next
+STREAM_BYTES = 4 << 20
+
 
 class _NotInLanes(Exception):
     """An entry the lane body cannot print (the batch then runs the scalar loop)."""
@@ -155,6 +160,8 @@ def c_source(M: sp.Matrix, symbols, module: str = "closed", lanes: bool = False)
         L = LANES
         lane_code = [
             "#if defined(GRASPSYM_LANES)",
+            "#include <emmintrin.h>",
+            "#include <stdint.h>",
             f"typedef double v4d __attribute__((vector_size({8 * L})));",
             "extern v4d _ZGVdN4v_sin(v4d);",
             "extern v4d _ZGVdN4v_cos(v4d);",
@@ -165,15 +172,24 @@ def c_source(M: sp.Matrix, symbols, module: str = "closed", lanes: bool = False)
             "}",
             "static int use_lanes(void) { return __builtin_cpu_supports(\"avx2\"); }",
             "/* 0 when it could not run (no memory for its buffer): the scalar loop then does the batch */",
+            f"#define STREAM_BYTES {STREAM_BYTES}",
             '__attribute__((target("avx2"))) static int many_lanes(const double *X, long n, double *out) {',
             "    long i = 0;",
             f"    double *buffer = malloc(sizeof(double) * {L * n_out});",
             "    if (buffer == NULL)",
             "        return 0;",
+            "    /* an output past the caches is written around them (non-temporal stores: no line read first) */",
+            f"    const int stream = n * {n_out} * sizeof(double) > STREAM_BYTES && (uintptr_t)out % 16 == 0;",
             f"    for (; i + {L} <= n; i += {L}) {{          /* in cache, then one contiguous copy */",
             f"        eval_lanes(X + i * {n_in}, buffer);",
-            f"        memcpy(out + i * {n_out}, buffer, sizeof(double) * {L * n_out});",
+            "        if (stream)",
+            f"            for (long k = 0; k < {L * n_out}; k += 2)",
+            f"                _mm_stream_pd(out + i * {n_out} + k, _mm_load_pd(buffer + k));",
+            "        else",
+            f"            memcpy(out + i * {n_out}, buffer, sizeof(double) * {L * n_out});",
             "    }",
+            "    if (stream)",
+            "        _mm_sfence();",
             "    if (i < n) {                            /* the last ones, padded with the last configuration */",
             f"        double x[{L * n_in}];",
             f"        for (long l = 0; l < {L}; ++l)",

@@ -111,3 +111,17 @@ def test_no_vector_library_builds_the_scalar_loop(monkeypatch):
     many, _ = compile_batch(M, [q], backend="c")
     assert many.lanes == 1
     assert np.allclose(many(np.array([[0.25]])), [[[np.cos(0.25) + 5, np.sin(0.5)]]], rtol=1e-15)
+
+
+def test_a_batch_past_the_caches_is_streamed_and_equals_the_batch_in_pieces():
+    q, r = sp.symbols("q r")
+    M = sp.Matrix(4, 4, lambda i, j: sp.cos((i + 1) * q) * sp.sin(r + j) + i - j)
+    assert "_mm_stream_pd" in codegen.c_source(M, [q, r], lanes=True)
+    many, _ = compile_batch(M, [q, r], backend="c")
+    n = codegen.STREAM_BYTES // (16 * 8) + 7            # past the threshold, not a multiple of four
+    V = np.random.default_rng(5).uniform(-3, 3, (n, 2))
+    whole = many(V)
+    pieces = np.concatenate([many(V[a:a + 1000]) for a in range(0, n, 1000)])      # each under the threshold
+    assert np.array_equal(whole, pieces)
+    k = n - 3
+    assert np.allclose(whole[k], np.array(M.subs({q: V[k, 0], r: V[k, 1]}).evalf(), dtype=float), rtol=1e-13)
