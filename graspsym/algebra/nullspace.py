@@ -187,7 +187,7 @@ class _Shown:
     def __init__(self, pm: PolyMatrix, factor: bool):
         self.pm, self.factor = pm, factor
         self.poly = bool(pm.ctx.gens)
-        self.cache, self.trees = {}, {}
+        self.cache, self.trees, self.factors = {}, {}, {}
 
     def _show(self, p):
         pm = self.pm
@@ -197,10 +197,24 @@ class _Shown:
         coeff, factors = trig_factors(p, pm.ctx)
         sign, shown = 1, []
         for f, e in factors:
-            g, s = _unsigned(_short(f, pm.ctx), f)
+            g, s = self.factor_shown(f)
             shown.append(g ** e)
             sign *= s ** e
         return sp.Mul(sign * pm.ring.domain.to_sympy(coeff), *shown)
+
+    def factor_shown(self, f) -> tuple:
+        """``(g, s)``: the irreducible factor f shown as ``s·g`` with g read without a leading minus.
+
+        Remembered per factor, and for −f as ``(g, −s)``: a finger's factors recur in many entries
+        (SymPy's sign rule alone, sort keys of g and −g with every numeric coefficient evaluated,
+        was a fifth of the time of showing a twenty-finger basis)."""
+        hit = self.factors.get(f)
+        if hit is None:
+            hit = self.factors.get(-f)
+            if hit is not None:
+                return hit[0], -hit[1]
+            hit = self.factors[f] = _unsigned(_short(f, self.pm.ctx))
+        return hit
 
     def __call__(self, p):
         if isinstance(p, Unexpanded):            # unexpanded minors: leaves shown (factored) once each
@@ -225,28 +239,14 @@ def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
             factors[key] = factors.get(key, 0) + 1
             continue
         for f, e in trig_factors(d, pm.ctx)[1]:
-            key = _unsigned(_short(f, pm.ctx), f)[0]   # a factor's sign is no part of where it vanishes
+            key = shown.factor_shown(f)[0]            # a factor's sign is no part of where it vanishes
             factors[key] = factors.get(key, 0) + e
     return sp.Mul(*[f**e for f, e in factors.items()]), list(factors.items())
 
 
-def _unsigned(g, f) -> tuple:
-    """``(g, 1)``, or ``(−g, −1)`` when g, the shown form of the ring element f, reads with a minus.
-
-    A sum reads with a minus when more of its terms are negative than positive (−sin θ3 is shown as
-    sin θ3, c2 − c3 − 1 as c3 − c2 + 1); when as many are, when f's leading coefficient (in the
-    ring's order) is negative — factors come with a positive one, so a tie keeps the factor as
-    factored —: g and −g always get one shown form.  (SymPy's
-    ``could_extract_minus_sign`` counts the same way, but breaks the tie by comparing the sort keys
-    of g and −g, which evaluates every numeric coefficient such as cos(π/10)³ to floats: a fifth of
-    the time of showing a twenty-finger basis.)
-    """
-    if g.is_Add:
-        negative = sum(1 for a in g.args if a.could_extract_minus_sign())
-        minus = 2 * negative > len(g.args) or (2 * negative == len(g.args) and f.LC < 0)
-    else:
-        minus = g.could_extract_minus_sign()
-    return (-g, -1) if minus else (g, 1)
+def _unsigned(g) -> tuple:
+    """``(g, 1)``, or ``(−g, −1)`` when g reads with a leading minus (−sin θ3 is shown as sin θ3)."""
+    return (-g, -1) if g.could_extract_minus_sign() else (g, 1)
 
 
 def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:

@@ -67,22 +67,24 @@ def test_nullspace_of_transpose_reads_afresh_when_rows_had_denominators():
     assert T.basis == nullspace(M.T).basis and T.nullity == 1
 
 
-def test_a_shown_factor_reads_without_a_leading_minus_and_one_way_for_either_sign():
-    from graspsym.algebra.convert import from_exprs
+def test_a_shown_factor_is_remembered_for_either_sign():
     from graspsym.algebra.fourier import shown
-    from graspsym.algebra.nullspace import _unsigned
+    from graspsym.algebra.nullspace import _Shown, _unsigned
+    from graspsym.algebra.polymatrix import PolyMatrix
     t1, t2 = sp.symbols("t1 t2", real=True)
     exprs = [-sp.sin(t1), sp.cos(t1) - sp.cos(t2) - 1, sp.cos(t1) - sp.sin(t2), sp.sin(t2) - sp.cos(t1)]
-    ctx, fractions = from_exprs(exprs)
-    (f_sin, _), (f_maj, _), (f_tie, _), (f_tie_neg, _) = fractions
-    g, s = _unsigned(shown(f_sin, ctx), f_sin)
-    assert (g, s) == (sp.sin(t1), -1)
-    g, s = _unsigned(shown(f_maj, ctx), f_maj)                 # two of three terms negative: flipped
+    pm = PolyMatrix.from_matrix(sp.Matrix([exprs]))
+    ctx = pm.ctx
+    show = _Shown(pm, factor=True)
+    f_sin, f_maj, f_tie, f_tie_neg = pm.rows[0]
+    assert show.factor_shown(f_sin) == (sp.sin(t1), -1)
+    g, s = show.factor_shown(f_maj)                        # two of three terms negative: shown negated
     assert s == -1 and sp.expand(g - (-sp.cos(t1) + sp.cos(t2) + 1)) == 0
-    # a tie (one term of each sign): f and -f are shown as one expression, by f's leading coefficient
     assert f_tie_neg == -f_tie
-    (g1, s1), (g2, s2) = _unsigned(shown(f_tie, ctx), f_tie), _unsigned(shown(f_tie_neg, ctx), f_tie_neg)
-    assert g1 == g2 and s1 == -s2
-    assert (s1 == -1) == (f_tie.LC < 0)
-    for g, s, f in ((g1, s1, f_tie), (g2, s2, f_tie_neg), (sp.sin(t1), -1, f_sin)):
-        assert sp.expand(s * g - ctx.to_expr(f)) == 0             # the sign taken out is the one put back
+    first = show.factor_shown(f_tie)
+    assert first == _unsigned(shown(f_tie, ctx))            # SymPy's rule, as before the memo
+    assert show.factor_shown(f_tie_neg) == (first[0], -first[1]) == _unsigned(shown(f_tie_neg, ctx))
+    assert len(show.factors) == 3                          # -f was read from f's entry
+    for f in (f_sin, f_maj, f_tie, f_tie_neg):
+        g, s = show.factor_shown(f)
+        assert sp.expand(s * g - ctx.to_expr(f)) == 0      # the sign taken out is the one put back
