@@ -14,10 +14,11 @@ sin and cos of lanes from glibc's vector math library, libmvec, documented to
 within 4 ulp where libm's scalar sin is within 1) on x86-64 Linux when the CPU
 has AVX2 — elsewhere, or for an entry it cannot print in lanes (any function
 but sin and cos of a configuration-dependent argument, a non-integer power),
-the same scalar loop.  Modules are cached by the hash of their source, the
-build flags and the Python/NumPy/SymPy versions (``$GRASPSYM_CACHE``, else a
-folder in the temporary directory), so a closed form is compiled once per
-machine.  Without a compiler the call raises :class:`CompilerMissing`;
+the same scalar loop.  A lane batch whose output passes :data:`STREAM_BYTES`
+is written with non-temporal stores (around the caches).  Modules are cached
+by the hash of their source, the build flags and the Python/NumPy/SymPy
+versions (``$GRASPSYM_CACHE``, else a folder in the temporary directory), so a
+closed form is compiled once per machine.  Without a compiler the call raises :class:`CompilerMissing`;
 ``backend="math"`` is the pure-Python path.
 
 >>> import sympy as sp
@@ -171,8 +172,8 @@ def c_source(M: sp.Matrix, symbols, module: str = "closed", lanes: bool = False)
             *lane_body,
             "}",
             "static int use_lanes(void) { return __builtin_cpu_supports(\"avx2\"); }",
-            "/* 0 when it could not run (no memory for its buffer): the scalar loop then does the batch */",
             f"#define STREAM_BYTES {STREAM_BYTES}",
+            "/* 0 when it could not run (no memory for its buffer): the scalar loop then does the batch */",
             '__attribute__((target("avx2"))) static int many_lanes(const double *X, long n, double *out) {',
             "    long i = 0;",
             f"    double *buffer = malloc(sizeof(double) * {L * n_out});",
