@@ -213,6 +213,21 @@ def run(target, name, cap):
     return q.get() if not q.empty() else {"error": f"exit code {p.exitcode}"}
 
 
+def machine_ms() -> float:
+    """This machine's speed now: milliseconds of CPU for two million Python multiply-adds (fastest of five).
+
+    Printed before and after each benchmark: on this VM the same code runs up to 2x slower for tens of
+    minutes at a time (0.45 s for it on a quiet hour, 0.75 s on a busy one), and every timing with it.
+    """
+    best = float("inf")
+    for _ in range(5):
+        t, s = time.process_time(), 0
+        for i in range(2_000_000):
+            s += i * i
+        best = min(best, time.process_time() - t)
+    return round(best * 1e3)
+
+
 def fastest(first, target, case, cap, repeats, also=()) -> dict:
     """``first`` (a fresh process's result) with its "seconds" the fastest of ``repeats`` fresh processes.
 
@@ -243,6 +258,8 @@ def main(argv=None):
     args = ap.parse_args(argv)
     names = args.only or CASES
     rows = []
+    speed = [machine_ms()]
+    print(f"machine: {speed[0]} ms for two million Python multiply-adds (this VM's speed varies up to 2x)")
     head = (f"{'case':<36} {'A':>6} {'naive s':>8} {'ours s':>7} {'ratio':>7} {'rank s':>6} {'ops ours/naive':>15} "
             f"{'cse':>5} {'resid':>7} {'1 eval':>7} {'1 C':>5} {'1 svd':>6} {'N eval':>7} {'N C':>5} {'N svd':>6} {'MB':>4}")
     print(head)
@@ -266,7 +283,10 @@ def main(argv=None):
             print(f"{name:<36} {'':>6} {n_s:>8} {'> ' + str(int(args.ours_cap)):>7}  (graspsym did not finish within its cap)", flush=True)
     out = Path(__file__).parent / "results"
     out.mkdir(exist_ok=True)
-    (out / "latest.json").write_text(json.dumps(rows, indent=1, default=str))
+    speed.append(machine_ms())
+    print(f"machine: {speed[1]} ms for the same loop after the run")
+    (out / "latest.json").write_text(json.dumps({"date": time.strftime("%Y-%m-%d"), "machine_ms": speed, "rows": rows},
+                                                indent=1, default=str))
     print(f"\nresults: {out / 'latest.json'}")
 
 

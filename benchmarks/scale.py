@@ -26,7 +26,7 @@ import time
 import multiprocessing as mp
 import queue
 
-from run import fastest, run     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
+from run import fastest, machine_ms, run     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
 
 
 def run_two(target, case, cap, show_cap):
@@ -126,6 +126,8 @@ def main(argv=None):
     opts = ap.parse_args(argv)
     cases = [(3, j, m) for m in ("HF", "SF") for j in opts.joints] + [(n, 3, "HF") for n in opts.fingers]
     rows, prev = [], {}
+    speed = [machine_ms()]
+    print(f"machine: {speed[0]} ms for two million Python multiply-adds (this VM's speed varies up to 2x)")
     print(f"{'case':14s} {'A':>7s} {'flint s':>8s} {'show s':>7s} {'x/joint':>7s} {'MB':>5s} {'plain s':>8s} "
           f"{'ring s':>7s} {'naive s':>8s}  plain/flint  ring/flint")
     for case in cases:
@@ -154,7 +156,8 @@ def main(argv=None):
                      "cap": opts.cap, "ours_cap": opts.ours_cap})
     if opts.json:
         with open(opts.json, "w") as fh:
-            json.dump({"date": time.strftime("%Y-%m-%d"), "rows": rows}, fh, indent=1, default=str)
+            json.dump({"date": time.strftime("%Y-%m-%d"), "machine_ms": speed + [machine_ms()], "rows": rows}, fh,
+                      indent=1, default=str)
 
 
 if __name__ == "__main__":
