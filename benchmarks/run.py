@@ -214,10 +214,11 @@ def run(target, name, cap):
 
 
 def machine_ms() -> float:
-    """This machine's speed now: milliseconds of CPU for two million Python multiply-adds (fastest of five).
+    """A rough gauge of the machine now: milliseconds of CPU for two million Python multiply-adds (fastest of five).
 
-    Printed before and after each benchmark: on this VM the same code runs up to 2x slower for tens of
-    minutes at a time (0.45 s for it on a quiet hour, 0.75 s on a busy one), and every timing with it.
+    Printed before and after each benchmark.  On this VM it ranged 194-985 ms over one evening; it does
+    not track graspsym's timings closely (they are bound by memory more than by arithmetic), so it says
+    that the machine was busy, not by how much a table is slowed: for that, time the same commit again.
     """
     best = float("inf")
     for _ in range(5):
