@@ -213,7 +213,7 @@ def run(target, name, cap):
     return q.get() if not q.empty() else {"error": f"exit code {p.exitcode}"}
 
 
-def machine_ms() -> float:
+def machine_ms() -> int:
     """A rough gauge of the machine now: milliseconds of CPU for two million Python multiply-adds (fastest of five).
 
     Printed before and after each benchmark.  On this VM it ranged 194-985 ms over one evening; it does
