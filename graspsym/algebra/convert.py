@@ -221,6 +221,13 @@ def _why(e) -> str:
             "numbers)")
 
 
+@lru_cache(maxsize=1024)
+def _denested(a) -> sp.Expr:
+    """``sqrtdenest(a)``, remembered per atom (a pure function of an immutable expression): building a
+    20-finger grasp converts its two radicals 32 times, 106 ms of denesting, and its analysis twice more."""
+    return sp.sqrtdenest(a)
+
+
 def _classify_atoms(atoms, primes) -> tuple:
     """Denest, recognise cyclotomic numbers: ``(denested {atom: expr}, cos {atom: r}, general atoms)``."""
     denested, cosines, general = {}, {}, []
@@ -228,7 +235,7 @@ def _classify_atoms(atoms, primes) -> tuple:
         if isinstance(a, sp.Pow) and a.base.is_Integer:
             general.append(a)
             continue
-        d = sp.sqrtdenest(a)
+        d = _denested(a)
         if d != a and all(p.base.is_Integer for p in d.atoms(sp.Pow) if not p.exp.is_Integer):
             denested[a] = d
             for p in d.atoms(sp.Pow):

@@ -132,3 +132,18 @@ def test_matrix_of_a_sympy_matrix_is_a_checked_copy():
     for bad, why in ((sp.oo, "expected a finite value"), (sp.nan, "expected a finite value")):
         with pytest.raises(ValueError, match=rf"A\[1, 0\]: {why}"):
             matrix_of(sp.Matrix([[q, 1], [q + bad, 2]]), "A")
+
+
+def test_a_radical_is_denested_once_however_often_it_is_converted(monkeypatch):
+    import graspsym.algebra.convert as convert
+    calls = []
+    real = sp.sqrtdenest
+    monkeypatch.setattr(convert.sp, "sqrtdenest", lambda a: calls.append(a) or real(a))
+    convert._denested.cache_clear()
+    q = sp.Symbol("q", real=True)
+    c = sp.sqrt(sp.Rational(5, 8) + sp.sqrt(5) / 8)            # cos(π/10), as a radical
+    for e in (c * sp.cos(q), c * sp.cos(q) + 1):
+        ctx, [(num, _)] = convert.from_exprs([e])
+        assert abs(float((ctx.to_expr(num) - e).subs(q, 0.3).evalf(30))) < 1e-25
+    assert len(calls) == 1
+    convert._denested.cache_clear()
