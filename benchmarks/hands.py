@@ -19,7 +19,7 @@ import resource
 import time
 
 import sympy as sp
-from run import fastest, machine_ms, run     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
+from run import fastest, run, say_machine     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
 
 CASES = [("paradigmatic_hand", "curled"), ("dlr_hit_ii_hand", "curled"), ("barrett_hand", "cylinder"),
          ("three_fingered_hand", "closed")]
@@ -66,8 +66,7 @@ def main():
                     help="fresh processes timing analyze(); the fastest is reported (default 3)")
     opts = ap.parse_args()
     rows = []
-    speed = [machine_ms()]
-    print(f"machine: {speed[0]} ms for two million Python multiply-adds (this VM's speed varies up to 2x)")
+    speed = [say_machine("before the run")]
     print(f"{'hand':22s} {'model':5s} {'A':>7s} {'graspsym s':>10s} {'peak MB':>8s} {'SymPy s':>9s} {'ratio':>7s}  dims")
     for hand, posture in CASES:
         for model in ("HF", "SF"):
@@ -81,9 +80,10 @@ def main():
                   f"{ours['peak_mb']:8.0f} {ts:>9s} {ratio:>7s}  {ours['dims']}", flush=True)
             rows.append({"hand": hand, "posture": posture, "model": model, "ours": ours, "sympy": theirs,
                          "timeout": opts.timeout})
+    speed.append(say_machine("after the run"))
     if opts.json:
         with open(opts.json, "w") as fh:
-            json.dump({"date": time.strftime("%Y-%m-%d"), "machine_ms": speed + [machine_ms()], "rows": rows}, fh,
+            json.dump({"date": time.strftime("%Y-%m-%d"), "machine_ms": speed, "rows": rows}, fh,
                       indent=1, default=str)
 
 

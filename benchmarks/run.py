@@ -90,14 +90,21 @@ CASES = ["planar 2x2R", "planar 2x2R, lengths symbolic", "planar 3x3R", "planar 
          "3x3R + palm, 8 HF, rational normals", "spatial 5x3R HF, cos 2pi/5", "spatial 5x4R SF, cos 2pi/5"]
 
 
-def _analysis(g) -> tuple:
-    """``(ns, r, seconds, rank_seconds)``: graspsym's verified nullspace of A_w and its rank alone, timed."""
-    from graspsym.algebra import nullspace, rank
+def timed_nullspace(g) -> tuple:
+    """``(Aw, ns, seconds)``: graspsym's verified nullspace of g's A_w (``world_constraints`` + block
+    ``nullspace``), timed together — what every benchmark here calls graspsym's time."""
+    from graspsym.algebra import nullspace
     from graspsym.analysis import world_constraints
     t = time.perf_counter()
     Aw, blocks = world_constraints(g)
     ns = nullspace(Aw, blocks=blocks)
-    seconds = time.perf_counter() - t
+    return Aw, ns, time.perf_counter() - t
+
+
+def _analysis(g) -> tuple:
+    """``(ns, r, seconds, rank_seconds)``: graspsym's verified nullspace of A_w and its rank alone, timed."""
+    from graspsym.algebra import rank
+    Aw, ns, seconds = timed_nullspace(g)
     t = time.perf_counter()
     r = rank(Aw)
     return ns, r, seconds, time.perf_counter() - t
@@ -229,6 +236,14 @@ def machine_ms() -> int:
     return round(best * 1e3)
 
 
+def say_machine(when: str) -> int:
+    """``machine_ms()``, printed with ``when`` ("before the run", "after the run")."""
+    ms = machine_ms()
+    print(f"machine: {ms} ms for two million Python multiply-adds {when} (a rough gauge; this VM varies up to 2x)",
+          flush=True)
+    return ms
+
+
 def fastest(first, target, case, cap, repeats, also=()) -> dict:
     """``first`` (a fresh process's result) with its "seconds" the fastest of ``repeats`` fresh processes.
 
@@ -259,8 +274,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     names = args.only or CASES
     rows = []
-    speed = [machine_ms()]
-    print(f"machine: {speed[0]} ms for two million Python multiply-adds (this VM's speed varies up to 2x)")
+    speed = [say_machine("before the run")]
     head = (f"{'case':<36} {'A':>6} {'naive s':>8} {'ours s':>7} {'ratio':>7} {'rank s':>6} {'ops ours/naive':>15} "
             f"{'cse':>5} {'resid':>7} {'1 eval':>7} {'1 C':>5} {'1 svd':>6} {'N eval':>7} {'N C':>5} {'N svd':>6} {'MB':>4}")
     print(head)
@@ -284,8 +298,7 @@ def main(argv=None):
             print(f"{name:<36} {'':>6} {n_s:>8} {'> ' + str(int(args.ours_cap)):>7}  (graspsym did not finish within its cap)", flush=True)
     out = Path(__file__).parent / "results"
     out.mkdir(exist_ok=True)
-    speed.append(machine_ms())
-    print(f"machine: {speed[1]} ms for the same loop after the run")
+    speed.append(say_machine("after the run"))
     (out / "latest.json").write_text(json.dumps({"date": time.strftime("%Y-%m-%d"), "machine_ms": speed, "rows": rows},
                                                 indent=1, default=str))
     print(f"\nresults: {out / 'latest.json'}")

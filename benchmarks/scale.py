@@ -26,7 +26,7 @@ import time
 import multiprocessing as mp
 import queue
 
-from run import fastest, machine_ms, run     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
+from run import fastest, run, say_machine, timed_nullspace     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
 
 
 def run_two(target, case, cap, show_cap):
@@ -55,14 +55,10 @@ def _grasp(case):
 
 
 def _ours(case, out, flint=True):
-    from graspsym.algebra import flintring, nullspace
-    from graspsym.analysis import world_constraints
+    from graspsym.algebra import flintring
     g = _grasp(case)
     with flintring.disabled() if not flint else contextlib.nullcontext():
-        t = time.perf_counter()
-        Aw, blocks = world_constraints(g)
-        ns = nullspace(Aw, blocks=blocks)
-        seconds = time.perf_counter() - t
+        _, ns, seconds = timed_nullspace(g)
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         out.put({"seconds": seconds, "peak_mb": peak, "nullity": ns.nullity, "A": list(g.A.shape),
                  "flint": flintring.enabled()})
@@ -73,13 +69,7 @@ def _ours(case, out, flint=True):
 
 def _ours_seconds(case, out):
     """graspsym's analysis alone, timed in a fresh process: the repeats of ``_ours``."""
-    from graspsym.algebra import nullspace
-    from graspsym.analysis import world_constraints
-    g = _grasp(case)
-    t = time.perf_counter()
-    Aw, blocks = world_constraints(g)
-    nullspace(Aw, blocks=blocks)
-    out.put({"seconds": time.perf_counter() - t})
+    out.put({"seconds": timed_nullspace(_grasp(case))[2]})
 
 
 def _plain(case, out):
@@ -126,8 +116,7 @@ def main(argv=None):
     opts = ap.parse_args(argv)
     cases = [(3, j, m) for m in ("HF", "SF") for j in opts.joints] + [(n, 3, "HF") for n in opts.fingers]
     rows, prev = [], {}
-    speed = [machine_ms()]
-    print(f"machine: {speed[0]} ms for two million Python multiply-adds (this VM's speed varies up to 2x)")
+    speed = [say_machine("before the run")]
     print(f"{'case':14s} {'A':>7s} {'flint s':>8s} {'show s':>7s} {'x/joint':>7s} {'MB':>5s} {'plain s':>8s} "
           f"{'ring s':>7s} {'naive s':>8s}  plain/flint  ring/flint")
     for case in cases:
@@ -154,9 +143,10 @@ def main(argv=None):
         rows.append({"case": label, "fingers": fingers, "joints": joints, "model": model, "flint": flint,
                      "plain": plain, "ring": ring, "naive": naive, "growth_per_joint": growth,
                      "cap": opts.cap, "ours_cap": opts.ours_cap})
+    speed.append(say_machine("after the run"))
     if opts.json:
         with open(opts.json, "w") as fh:
-            json.dump({"date": time.strftime("%Y-%m-%d"), "machine_ms": speed + [machine_ms()], "rows": rows}, fh,
+            json.dump({"date": time.strftime("%Y-%m-%d"), "machine_ms": speed, "rows": rows}, fh,
                       indent=1, default=str)
 
 
