@@ -18,8 +18,8 @@ the same scalar loop.  A lane batch whose output passes :data:`STREAM_BYTES`
 is written with non-temporal stores (around the caches).  Modules are cached
 by the hash of their source, the build flags and the Python/NumPy/SymPy
 versions (``$GRASPSYM_CACHE``, else a folder in the temporary directory), so a
-closed form is compiled once per machine.  Without a compiler the call raises :class:`CompilerMissing`;
-``backend="math"`` is the pure-Python path.
+closed form is compiled once per machine.  Without a compiler the call raises
+:class:`CompilerMissing`; ``backend="math"`` is the pure-Python path.
 
 >>> import sympy as sp
 >>> q = sp.Symbol("q")
