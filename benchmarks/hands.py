@@ -28,7 +28,7 @@ CASES = [("paradigmatic_hand", "curled"), ("dlr_hit_ii_hand", "curled"), ("barre
 def grasp(hand_name: str, posture: str, model: str):
     from graspsym import catalogue, shapes
     h = getattr(catalogue, hand_name)()
-    tips = [f.tip().subs(h.posture(posture)) for f in h.fingers]
+    tips = [f.tip().xreplace(h.posture(posture)) for f in h.fingers]
     centre = sp.Matrix([round(float(sum(t[k] for t in tips) / len(tips))) for k in range(3)])
     return shapes.grasp_at_tips(h, shapes.Sphere(centre), model, posture=posture, rational=1e-6)
 

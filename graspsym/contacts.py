@@ -26,7 +26,7 @@ import warnings
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import ReadOnly, as_rigid, as_values, as_vector, describe, vanishes
+from ._checks import ReadOnly, as_rigid, as_values, as_vector, describe, substitute, vanishes
 from .spatial import P_matrix, R_bar, contact_frame, default_tangent, embed_point
 
 __all__ = ["ContactModel", "Contact", "PwoF", "HF", "SF", "CC", "COMPONENTS", "PLANAR_COMPONENTS"]
@@ -218,8 +218,8 @@ class Contact(ReadOnly, Printable):
         """The same contact with symbols replaced (point, normal, tangent), checked again."""
         values = as_values(values)
         d = 2 if self.planar else 3
-        return Contact(self.c.subs(values)[:d, :], self.n.subs(values)[:d, :], self.model,
-                       tangent=self.t.subs(values)[:d, :], name=self.name, **self._body_args())
+        return Contact(substitute(self.c, values)[:d, :], substitute(self.n, values)[:d, :], self.model,
+                       tangent=substitute(self.t, values)[:d, :], name=self.name, **self._body_args())
 
     def moved(self, T) -> "Contact":
         """The same contact after a rigid motion T (4x4) of the whole grasp (spatial result)."""

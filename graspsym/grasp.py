@@ -28,7 +28,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import ReadOnly, as_rigid, as_rotation, as_values, as_vector, describe
+from ._checks import ReadOnly, as_rigid, as_rotation, as_values, as_vector, describe, substitute
 from .contacts import Contact
 from .display import Shown, show
 from .dof import GrublerCount
@@ -193,15 +193,15 @@ class Grasp(ReadOnly, Printable):
         (0, 1)
         """
         vals = as_values(values)
-        sub = lambda e: sp.sympify(e).subs(vals)
+        sub = lambda e: substitute(sp.sympify(e), vals)
         shape = self.shape
         if shape is not None:
             shape = (shape[0],) + tuple(tuple(sub(x) for x in a) if isinstance(a, (tuple, list)) else sub(a)
                                         for a in shape[1:])
         d = 2 if self.planar else 3
         return Grasp(self.hand.subs(vals),
-                     [c.subs(vals) for c in self.contacts], p=self.p.subs(vals)[:d, :],
-                     R_obj=self.R_obj.subs(vals), name=self.name, shape=shape, palm=self.palm)
+                     [c.subs(vals) for c in self.contacts], p=substitute(self.p, vals)[:d, :],
+                     R_obj=substitute(self.R_obj, vals), name=self.name, shape=shape, palm=self.palm)
 
     def moved(self, T) -> "Grasp":
         """The grasp after moving everything by the rigid transform T (4x4); spatial result.

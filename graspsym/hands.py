@@ -24,7 +24,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ._checks import ReadOnly, as_expr, as_rigid, as_values, as_vector, describe
+from ._checks import ReadOnly, as_expr, as_rigid, as_values, as_vector, describe, substitute
 from .joints import JointKind
 from .spatial import apply_transform, rot_axis, rot_x, rot_y, rot_z, transform, unit_vector
 
@@ -248,11 +248,11 @@ class Finger(ReadOnly, Printable):
         """The finger with symbols replaced in its DH table or chain and base (a configuration, chosen lengths)."""
         values = as_values(values)
         if self.steps is not None:
-            steps = [(kind, sp.sympify(qk).subs(values), sp.sympify(v).subs(values), pre.subs(values), axis.subs(values),
-                      post.subs(values)) for kind, qk, v, pre, axis, post in self.steps]
-            return Finger(None, base=self.base.subs(values), name=self.name, planar=self.planar, _steps=steps)
-        rows = [tuple(sp.sympify(x).subs(values) for x in row) + (kind,) for row, kind in zip(self.dh, self.kinds)]
-        return Finger(rows, base=self.base.subs(values), name=self.name, planar=self.planar)
+            sub = lambda e: substitute(sp.sympify(e), values)
+            steps = [(kind, sub(qk), sub(v), sub(pre), sub(axis), sub(post)) for kind, qk, v, pre, axis, post in self.steps]
+            return Finger(None, base=substitute(self.base, values), name=self.name, planar=self.planar, _steps=steps)
+        rows = [tuple(substitute(sp.sympify(x), values) for x in row) + (kind,) for row, kind in zip(self.dh, self.kinds)]
+        return Finger(rows, base=substitute(self.base, values), name=self.name, planar=self.planar)
 
     def moved(self, T) -> "Finger":
         """The finger with its base moved by the rigid transform T (``base → T·base``); a spatial finger."""

@@ -2,7 +2,9 @@
 
 A shape answers one question exactly: the unit normal *into the object* at a point of its surface
 (``normal(point)``), after checking that the point is on the surface (exact numbers: exactly;
-floats: to 1e-9 relative).  :func:`grasp_at_tips` puts a contact at every fingertip of a hand in
+floats: to 1e-9 relative); ``direction(point)`` is the same check and a vector along that normal,
+not yet divided by its length (what a rational normal is found from: dividing by an exact length
+is where the radicals and their costly simplification come in).  :func:`grasp_at_tips` puts a contact at every fingertip of a hand in
 a posture, with the shape's normals there: the way a research hand is set on an object.
 
 A sphere without a radius takes every point as on it and points the normal at the centre
@@ -22,7 +24,7 @@ import math
 
 import sympy as sp
 
-from ._checks import ReadOnly, as_expr, as_vector, describe
+from ._checks import ReadOnly, as_expr, as_values, as_vector, describe, substitute
 from .contacts import Contact
 from .grasp import Grasp
 from .algebra import is_zero
@@ -77,12 +79,14 @@ class Sphere(ReadOnly):
             raise ValueError(f"radius: expected a length > 0, got {self.radius}")
         self._freeze()
 
-    def normal(self, point) -> sp.Matrix:
-        c = as_vector(point, "point", 3)
-        d = self.center - c
+    def direction(self, point) -> sp.Matrix:
+        d = self.center - as_vector(point, "point", 3)
         if self.radius is not None:
             _same(d.dot(d), self.radius ** 2, f"distance² from the centre vs radius² {self.radius ** 2}")
-        return unit_vector(d, "point", zero="point: at the shape's centre there is no normal")
+        return d
+
+    def normal(self, point) -> sp.Matrix:
+        return unit_vector(self.direction(point), "point", zero="point: at the shape's centre there is no normal")
 
     def drawing(self):
         return ("sphere", tuple(self.center), self.radius) if self.radius is not None else None
@@ -96,6 +100,9 @@ class Box(ReadOnly):
         self.half = as_vector(half, "half", 3)
         self.R = sp.eye(3) if R is None else sp.Matrix(R)
         self._freeze()
+
+    def direction(self, point) -> sp.Matrix:
+        return self.normal(point)                          # a face's normal is one of R's unit columns
 
     def normal(self, point) -> sp.Matrix:
         u = self.R.T * (as_vector(point, "point", 3) - self.center)
@@ -130,7 +137,7 @@ class Cylinder(ReadOnly):
         self.half_length = None if half_length is None else as_expr(half_length, "half_length")
         self._freeze()
 
-    def normal(self, point) -> sp.Matrix:
+    def direction(self, point) -> sp.Matrix:
         u = as_vector(point, "point", 3) - self.center
         along = sp.expand(u.dot(self.axis))
         radial = u - along * self.axis
@@ -138,9 +145,12 @@ class Cylinder(ReadOnly):
         if self.half_length is not None and sp.N(abs(along) - self.half_length) > -1e-12 and \
                 sp.N(r2 - self.radius ** 2) < -1e-12:
             _same(abs(along), self.half_length, "distance along the axis vs half-length")
-            return -sp.sign(along) * self.axis
+            return -sp.sign(along) * self.axis                 # an end face: the unit axis
         _same(r2, self.radius ** 2, f"distance² from the axis vs radius² {self.radius ** 2}")
-        return unit_vector(-radial, "point", zero="point: on the cylinder's axis there is no normal")
+        return -radial
+
+    def normal(self, point) -> sp.Matrix:
+        return unit_vector(self.direction(point), "point", zero="point: on the cylinder's axis there is no normal")
 
 
 def grasp_at_tips(hand: Hand, shape, model="HF", posture=None, fingers=None, symbolic: bool = True,
@@ -157,7 +167,7 @@ def grasp_at_tips(hand: Hand, shape, model="HF", posture=None, fingers=None, sym
         raise TypeError(f"hand: expected a Hand, got {describe(hand)}")
     if not hasattr(shape, "normal"):
         raise TypeError(f"shape: expected a Sphere, Box or Cylinder, got {describe(shape)}")
-    values = hand.posture(posture) if isinstance(posture, str) else dict(posture or {})
+    values = hand.posture(posture) if isinstance(posture, str) else as_values(dict(posture or {}), "posture")
     if not symbolic and values:
         hand, values = hand.subs(values), {}        # the hand in the posture: nothing symbolic is built
     picked = range(1, len(hand.fingers) + 1) if fingers is None else [hand.finger_index(k) + 1 for k in fingers]
@@ -167,10 +177,14 @@ def grasp_at_tips(hand: Hand, shape, model="HF", posture=None, fingers=None, sym
     contacts = []
     for k, m in zip(picked, models):
         f = hand.fingers[k - 1]
-        at = f.tip().subs(values)
-        n = shape.normal(at)
-        if rational is not None:
-            n = rational_direction(n, float(rational))
+        at = substitute(f.tip(), values)
+        if rational is None:
+            n = shape.normal(at)
+        else:                                  # from the unnormalised direction: no radicals to simplify
+            d = shape.direction(at) if hasattr(shape, "direction") else shape.normal(at)
+            if math.hypot(*(float(sp.N(x)) for x in d)) < 1e-12:
+                raise ValueError(f"shape: no normal at finger {k}'s tip {list(at)} (on the shape's centre or axis)")
+            n = rational_direction(d, float(rational))
         contacts.append(Contact(f.tip() if symbolic else at, n, m, finger=k, link=f.n,
                                 name=f"tip {f.name or k}"))
     drawing = shape.drawing() if hasattr(shape, "drawing") else None

@@ -97,3 +97,20 @@ def test_read_only_values_refuse_assignment_and_deletion():
         v.a = 2
     with pytest.raises(AttributeError, match="cannot be deleted"):
         del v.a
+
+
+def test_a_configuration_is_substituted_as_subs_would_and_a_chained_substitution_in_order():
+    from graspsym import catalogue
+    from graspsym._checks import substitute
+    for make, posture in ((catalogue.dlr_hit_ii_hand, "curled"), (catalogue.barrett_hand, "cylinder")):
+        h = make()
+        values = h.posture(posture)
+        for f in h.fingers:
+            tip = f.tip()
+            assert sp.srepr(substitute(tip, values)) == sp.srepr(tip.subs(values))       # the same tree
+    q1, q2, a = sp.symbols("q1 q2 a")
+    assert substitute(sp.cos(q1) * a, {q1: q2, q2: 0}) == a                  # q1 → q2, then q2 → 0, as subs
+    assert substitute(sp.cos(q1) * a, {q1: a}) == a * sp.cos(a)              # other symbols, all at once
+    assert substitute(q1, {}) is q1
+    M = sp.Matrix([[q1, q2]])
+    assert substitute(M, {q1: 1}) == sp.Matrix([[1, q2]]) and M == sp.Matrix([[q1, q2]])

@@ -7,6 +7,7 @@ import pytest
 import sympy as sp
 
 from graspsym import CC, Contact, Grasp, analyze, catalogue, models
+from graspsym.algebra import is_zero
 from graspsym.shapes import Box, Cylinder, Sphere, grasp_at_tips, rational_direction
 
 
@@ -51,6 +52,35 @@ def test_a_research_hand_on_a_sphere_at_its_fingertips():
     a = analyze(at)
     A = np.array(at.A.evalf(), float)
     assert a.dim["N(A)"] == A.shape[1] - np.linalg.matrix_rank(A)
+
+
+@pytest.mark.parametrize("shape, point", [
+    (Sphere((0, 0, 0)), (1, sp.sqrt(2), sp.sqrt(3) / 2)),
+    (Sphere((1, 2, 3), 3), (3, 3, 5)),
+    (Cylinder((0, 0, 0), (1, 1, 0), 2), (1 + sp.sqrt(2), 1 - sp.sqrt(2), 0)),
+    (Cylinder((0, 0, 0), (0, 0, 1), 1, half_length=2), (0, sp.Rational(1, 2), 2)),
+    (Box((0, 0, 0), (1, 2, 3)), (1, 1, 1)),
+])
+def test_a_direction_is_the_normal_not_yet_divided_by_its_length(shape, point):
+    d, n = shape.direction(point), shape.normal(point)
+    assert sp.expand(n.dot(n)) == 1 and is_zero(sp.expand(d.cross(n).dot(d.cross(n))))
+    assert float(d.dot(n)) > 0                                   # the same side: into the object
+    w = rational_direction(d, 1e-6)                              # what grasp_at_tips(rational=) takes
+    assert w == rational_direction(n, 1e-6)
+
+
+def test_a_rational_grasp_at_tips_takes_the_normal_from_the_direction_alone(monkeypatch):
+    h = catalogue.paradigmatic_hand()
+    sphere = Sphere((0, 60, 40))
+    exact = [rational_direction(sphere.normal(f.tip().subs(h.posture("curled"))), 1e-6) for f in h.fingers]
+    monkeypatch.setattr(Sphere, "normal", lambda self, point: pytest.fail("the exact normal was built"))
+    g = grasp_at_tips(h, sphere, "HF", posture="curled", rational=1e-6)
+    assert [c.n for c in g.contacts] == exact
+    with pytest.raises(ValueError, match="finger 1's tip"):
+        grasp_at_tips(h, Sphere(h.fingers[0].tip().subs(h.posture("curled"))), "HF", posture="curled",
+                      rational=1e-6)
+    with pytest.raises(TypeError, match="posture: keys must be SymPy symbols"):
+        grasp_at_tips(h, sphere, "HF", posture={"q": 0}, rational=1e-6)
 
 
 def test_contact_a_fraction_along_a_link():
