@@ -107,11 +107,12 @@ def as_matrix(value, name: str, shape=None) -> sp.Matrix:
 def as_rotation(value, name: str) -> sp.Matrix:
     """A proper rotation R (3x3, RᵀR = I, det R = +1), checked exactly (within FLOAT_TOL for floats)."""
     R = as_matrix(value, name, (3, 3))
+    RtR = R.T * R
     bad = [(i, j) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
-           if not vanishes((R.T * R)[i, j] - (1 if i == j else 0), name)]
+           if not vanishes(RtR[i, j] - (1 if i == j else 0), name)]
     if bad:
         raise ValueError(f"{name}: expected a rotation (RᵀR = I), got {R.tolist()} with (RᵀR){bad[0]} = "
-                         f"{sp.expand((R.T * R)[bad[0]])}")
+                         f"{sp.expand(RtR[bad[0]])}")
     if not vanishes(R.det() - 1, name):
         raise ValueError(f"{name}: expected a proper rotation (det R = +1), got det R = {sp.expand(R.det())}: a "
                          "reflection turns the frame inside out and flips the sign of the Jacobian's columns")

@@ -27,7 +27,7 @@ import sympy as sp
 from sympy.printing.defaults import Printable
 
 from ._checks import ReadOnly, as_rigid, as_values, as_vector, describe, substitute, vanishes
-from .spatial import P_matrix, R_bar, contact_frame, default_tangent, embed_point
+from .spatial import P_matrix, R_bar, contact_frame, default_tangent, embed_point, matmul
 
 __all__ = ["ContactModel", "Contact", "PwoF", "HF", "SF", "CC", "COMPONENTS", "PLANAR_COMPONENTS"]
 
@@ -206,7 +206,7 @@ class Contact(ReadOnly, Printable):
         """
         p = embed_point(as_vector(p if p is not None else [0, 0, 0], "p", (2, 3)))
         if not self.planar:
-            return P_matrix(self.c, p) * R_bar(self.R)
+            return matmul(P_matrix(self.c, p), R_bar(self.R))
         r = self.c - p
         zr = (-r[1], r[0])                          # ẑ × r
         n, t = self.n, self.t

@@ -33,7 +33,7 @@ from .contacts import Contact
 from .display import Shown, show
 from .dof import GrublerCount
 from .hands import Hand
-from .spatial import R_bar, embed_point
+from .spatial import R_bar, embed_point, matmul
 
 __all__ = ["Grasp"]
 
@@ -108,15 +108,15 @@ class Grasp(ReadOnly, Printable):
         c = self.contacts[i]
         if self.planar:
             return self._planar_Jt(c)
-        return R_bar(c.R).T * self.hand.Z(c.on, c.c)
+        return matmul(R_bar(c.R).T, self.hand.Z(c.on, c.c))
 
     def G_i(self, i: int) -> sp.Matrix:
         """G_i = G̃_i H_i^T."""
-        return self.G_tilde_i(i) * self.contacts[i].H.T
+        return matmul(self.G_tilde_i(i), self.contacts[i].H.T)
 
     def J_i(self, i: int) -> sp.Matrix:
         """J_i = H_i J̃_i."""
-        return self.contacts[i].H * self.J_tilde_i(i)
+        return matmul(self.contacts[i].H, self.J_tilde_i(i))
 
     def _planar_Jt(self, c) -> sp.Matrix:
         Z = self.hand.Z(c.on, c.c)                   # world-frame d (rows 0..2) and l (rows 3..5)
@@ -131,7 +131,7 @@ class Grasp(ReadOnly, Printable):
         G_tilde = sp.Matrix.hstack(*[self.G_tilde_i(i) for i in range(nc)])
         J_tilde = sp.Matrix.vstack(*[self.J_tilde_i(i) for i in range(nc)])
         H = sp.diag(*[c.H for c in self.contacts])
-        G, J = G_tilde * H.T, H * J_tilde
+        G, J = matmul(G_tilde, H.T), matmul(H, J_tilde)
         for name, M in (("G_tilde", G_tilde), ("J_tilde", J_tilde), ("H", H), ("G", G), ("J", J),
                         ("A", sp.Matrix.hstack(J, -G.T))):
             setattr(self, name, sp.ImmutableMatrix(M))

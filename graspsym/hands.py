@@ -26,7 +26,7 @@ from sympy.printing.defaults import Printable
 
 from ._checks import ReadOnly, as_expr, as_rigid, as_values, as_vector, describe, substitute
 from .joints import JointKind
-from .spatial import apply_transform, rot_axis, rot_x, rot_y, rot_z, transform, unit_vector
+from .spatial import apply_transform, matmul, rot_axis, rot_x, rot_y, rot_z, transform, unit_vector
 
 __all__ = ["Finger", "Hand", "dh_transform"]
 
@@ -95,7 +95,7 @@ class Finger(ReadOnly, Printable):
         self.planar = bool(planar)
         frames = [self.base]
         for theta, d, a, alpha in table:
-            frames.append(frames[-1] * dh_transform(theta, d, a, alpha))
+            frames.append(matmul(frames[-1], dh_transform(theta, d, a, alpha)))
         self.frames = tuple(sp.ImmutableMatrix(F) for F in frames)
         self.steps = None
         self._axes = tuple((kind, self.frames[j][:3, 2], self.frames[j][:3, 3]) for j, kind in enumerate(self.kinds))
@@ -123,9 +123,9 @@ class Finger(ReadOnly, Printable):
         self.name, self.planar = name, bool(planar)
         frames, axes = [self.base], []
         for kind, _, value, pre, axis, post in self.steps:
-            at = frames[-1] * pre
-            axes.append((kind, at[:3, :3] * axis, at[:3, 3]))
-            frames.append(at * _motion(kind, axis, value) * post)
+            at = matmul(frames[-1], pre)
+            axes.append((kind, matmul(at[:3, :3], axis), at[:3, 3]))
+            frames.append(matmul(at, _motion(kind, axis, value), post))
         self.frames = tuple(sp.ImmutableMatrix(F) for F in frames)
         self._axes = tuple(axes)
         self._freeze()

@@ -23,11 +23,10 @@ from .algebra import reduce_trig
 __all__ = [
     "skew", "rot_x", "rot_y", "rot_z", "rot_axis", "transform", "transform_parts",
     "apply_transform", "P_matrix", "R_bar", "embed_point",
-    "L_select", "perpendicular_pair", "default_tangent", "contact_frame", "unit_vector",
+    "L_select", "perpendicular_pair", "default_tangent", "contact_frame", "unit_vector", "matmul",
 ]
 
 E3 = sp.eye(3)
-Z3 = sp.zeros(3)
 
 
 def skew(r) -> sp.Matrix:
@@ -77,6 +76,30 @@ def transform(R=None, p=(0, 0, 0)) -> sp.Matrix:
     return T
 
 
+def matmul(*factors) -> sp.Matrix:
+    """The product of exact matrices, left to right, with the zero entries skipped: ``A * B * …``.
+
+    Equal entry for entry to SymPy's product for finite entries (an entry of a grasp never is
+    infinite).  SymPy's product of expression matrices multiplies every zero too, because 0·∞ must
+    give nan, and asks each nonzero entry whether it is finite — on a research hand's R̄ᵢᵀ Zᵢ
+    3-4x the cost of the product itself.
+
+    >>> matmul(rot_z(sp.pi / 2), sp.Matrix([1, 0, 0])).T
+    Matrix([[0, 1, 0]])
+    """
+    M = factors[0]
+    for B in factors[1:]:
+        if M.cols != B.rows:
+            raise ValueError(f"matmul: a {M.rows}x{M.cols} matrix times a {B.rows}x{B.cols} one")
+        rows, cols = M.tolist(), B.T.tolist()                # B.T: its columns, also for a 0 x n B
+        cols = [[(k, b) for k, b in enumerate(col) if b != 0] for col in cols]
+        out = []
+        for row in rows:
+            out.extend(sp.Add(*[row[k] * b for k, b in col if row[k] != 0]) for col in cols)
+        M = sp.Matrix(M.rows, B.cols, out)
+    return M
+
+
 def transform_parts(T) -> tuple:
     """``(R, p)`` of a 4x4 homogeneous transform."""
     T = as_matrix(T, "T", (4, 4))
@@ -95,8 +118,9 @@ def P_matrix(c, p) -> sp.Matrix:
     ``P_matrix(c, p).T * [v; ω]`` is the twist ``[v + ω × (c − p); ω]`` of the
     same rigid motion referred to the point c.
     """
-    r = as_vector(c, "c", 3) - as_vector(p, "p", 3)
-    return sp.BlockMatrix([[E3, Z3], [skew(r), E3]]).as_explicit()
+    S = skew(as_vector(c, "c", 3) - as_vector(p, "p", 3))
+    return sp.Matrix([[int(i == j) for j in range(6)] for i in range(3)]
+                     + [list(S.row(i)) + [int(i == j) for j in range(3)] for i in range(3)])
 
 
 def R_bar(R) -> sp.Matrix:

@@ -1,4 +1,6 @@
 """Spatial algebra: S(·), rotations, P_i, R̄_i, L, default tangents and frames."""
+import numpy as np
+import pytest
 import sympy as sp
 
 from graspsym.spatial import (L_select, P_matrix, R_bar, apply_transform, contact_frame, default_tangent,
@@ -51,3 +53,20 @@ def test_perpendicular_pair_spans_the_normal_plane():
     u = sp.Matrix([1, 2, 2])
     w1, w2 = perpendicular_pair(u)
     assert w1.dot(u) == 0 and w2.dot(u) == 0 and w1.cross(w2) != sp.zeros(3, 1)
+
+
+def test_matmul_equals_sympys_product_entry_for_entry_and_skips_zeros():
+    from graspsym.spatial import matmul
+    a, b, q = sp.symbols("a b q", real=True)
+    rng = np.random.default_rng(3)
+    pool = [0, 0, 1, -1, sp.Rational(2, 3), sp.sqrt(2) / 2, a, sp.cos(q) * b + a, sp.sin(q) - 2 * a * b]
+    for _ in range(30):
+        m, k, n = (int(x) for x in rng.integers(0, 5, size=3))
+        A = sp.Matrix(m, k, [pool[int(i)] for i in rng.integers(0, len(pool), size=m * k)])
+        B = sp.Matrix(k, n, [pool[int(i)] for i in rng.integers(0, len(pool), size=k * n)])
+        C = sp.Matrix(n, 2, [pool[int(i)] for i in rng.integers(0, len(pool), size=2 * n)])
+        assert matmul(A, B).shape == (m, n)
+        assert sp.srepr(matmul(A, B)) == sp.srepr(A * B)                 # the same trees, not only equal
+        assert sp.srepr(matmul(A, B, C)) == sp.srepr(A * B * C)
+    with pytest.raises(ValueError, match="a 2x3 matrix times a 2x2 one"):
+        matmul(sp.ones(2, 3), sp.ones(2, 2))
