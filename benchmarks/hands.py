@@ -5,7 +5,8 @@
 For each catalogue hand (``graspsym.catalogue``) and contact model (HF, SF): a contact at every
 fingertip with the normal of a sphere centred near the fingertips of a named posture (rational
 normals within 1e-6 rad, ``shapes.grasp_at_tips``), the contacts at the symbolic fingertips.
-Measured: ``analyze(grasp)`` (every nullspace of the lecture, verified) — time and the peak
+Measured: building the grasp (hand, posture, normals, G̃ and J̃: what a student waits for first) and
+``analyze(grasp)`` (every nullspace of the lecture, verified) — time and the peak
 resident memory of a fresh process (Python, SymPy and graspsym loaded: about 150 MB of it) — against ``A.nullspace()`` of SymPy on the same
 A = [J −Gᵀ], run in a subprocess and stopped at the timeout.  graspsym's time is the fastest of
 ``--repeats`` fresh processes (default 3; one timing varies 1.5-2x on this machine), its memory the first's.  The issue's targets: the 20-joint
@@ -35,13 +36,15 @@ def grasp(hand_name: str, posture: str, model: str):
 
 def _ours(args, out):
     from graspsym import analyze
+    t = time.perf_counter()
     g = grasp(*args)
+    build = time.perf_counter() - t
     before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     t = time.perf_counter()
     a = analyze(g)
     seconds = time.perf_counter() - t
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024          # peak RSS of this process, MB
-    out.put({"seconds": seconds, "peak_mb": peak, "grew_mb": peak - before, "dims": a.dim, "A": list(g.A.shape)})
+    out.put({"seconds": seconds, "build_seconds": build, "peak_mb": peak, "grew_mb": peak - before, "dims": a.dim, "A": list(g.A.shape)})
 
 
 def _sympy(args, out):
@@ -67,16 +70,18 @@ def main():
     opts = ap.parse_args()
     rows = []
     speed = [say_machine("before the run")]
-    print(f"{'hand':22s} {'model':5s} {'A':>7s} {'graspsym s':>10s} {'peak MB':>8s} {'SymPy s':>9s} {'ratio':>7s}  dims")
+    print(f"{'hand':22s} {'model':5s} {'A':>7s} {'build s':>8s} {'graspsym s':>10s} {'peak MB':>8s} {'SymPy s':>9s} "
+          f"{'ratio':>7s}  dims")
     for hand, posture in CASES:
         for model in ("HF", "SF"):
             args = (hand, posture, model)
-            ours = fastest(_run(_ours, args, 600), _ours, args, 600, opts.repeats)
+            ours = fastest(_run(_ours, args, 600), _ours, args, 600, opts.repeats, also=("build_seconds",))
             theirs = None if opts.skip_sympy else _run(_sympy, args, opts.timeout)
             ts = f"{theirs['seconds']:.2f}" if theirs else (f"> {opts.timeout:.0f}" if not opts.skip_sympy else "-")
             ratio = (f"{theirs['seconds'] / ours['seconds']:.0f}x" if theirs else
                      f"> {opts.timeout / ours['seconds']:.0f}x" if not opts.skip_sympy else "-")
-            print(f"{hand:22s} {model:5s} {'x'.join(map(str, ours['A'])):>7s} {ours['seconds']:10.2f} "
+            print(f"{hand:22s} {model:5s} {'x'.join(map(str, ours['A'])):>7s} {ours['build_seconds']:8.2f} "
+                  f"{ours['seconds']:10.2f} "
                   f"{ours['peak_mb']:8.0f} {ts:>9s} {ratio:>7s}  {ours['dims']}", flush=True)
             rows.append({"hand": hand, "posture": posture, "model": model, "ours": ours, "sympy": theirs,
                          "timeout": opts.timeout})
