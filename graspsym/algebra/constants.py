@@ -30,7 +30,10 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass, field
 from functools import lru_cache
+from fractions import Fraction
 from math import gcd
+
+import mpmath
 
 import sympy as sp
 from sympy.ntheory import isprime, sqrt_mod
@@ -183,16 +186,52 @@ def _inside(intervals, v):
     return None
 
 
+def _quadratic_tower(expr):
+    """``(u, v, p)`` with ``expr = sqrt(u + v·sqrt(p))`` (u, v rational, p an integer > 1), or None."""
+    if not (expr.is_Pow and expr.exp == sp.S.Half):
+        return None
+    u, rest = expr.base.as_coeff_Add()
+    v, root = rest.as_coeff_Mul()
+    if not (u.is_Rational and v.is_Rational and root.is_Pow and root.exp == sp.S.Half and root.base.is_Integer
+            and root.base > 1):
+        return None
+    return Fraction(int(u.p), int(u.q)), Fraction(int(v.p), int(v.q)), int(root.base)
+
+
+def _vanishes_in_tower(coeffs: list, u: Fraction, v: Fraction, p: int) -> bool:
+    """Is Σ coeffs[j]·a^j zero for a = sqrt(q), q = u + v·sqrt(p)?  Exact, in pairs (x, y) = x + y·sqrt(p).
+
+    With a² = q the value is E(q) + a·O(q) (even and odd powers); E = O = 0 proves it zero.  Not both
+    zero decides nothing (a may lie in Q(sqrt(p))): False, and the caller takes the general road.
+    """
+    mul = lambda a, b: (a[0] * b[0] + p * a[1] * b[1], a[0] * b[1] + a[1] * b[0])
+    parts = [(Fraction(0), Fraction(0)), (Fraction(0), Fraction(0))]          # E, O
+    power = (Fraction(1), Fraction(0))                                         # q^(j // 2)
+    for j, c in enumerate(coeffs):
+        if j and j % 2 == 0:
+            power = mul(power, (u, v))
+        x, y = parts[j % 2]
+        parts[j % 2] = (x + c * power[0], y + c * power[1])
+    return all(x == 0 and y == 0 for x, y in parts)
+
+
 @lru_cache(maxsize=1024)
 def recognize_cos(expr):
     """The rational r with ``expr == cos(rπ)`` exactly, or None (denominator of r at most 360); remembered."""
     v = sp.N(expr, 60)
     if not v.is_real or abs(v) > 1:
         return None
-    t = sp.N(sp.acos(v) / sp.pi, 55)
-    r = sp.Rational(str(t)).limit_denominator(360)
-    if abs(sp.N(t - r, 55)) > sp.Float("1e-45", 60) or r.q <= 2:
+    with mpmath.workdps(60):
+        t = mpmath.acos(mpmath.mpf(str(v))) / mpmath.pi
+        r = sp.Rational(mpmath.nstr(t, 55)).limit_denominator(360)
+        far = abs(t - mpmath.mpf(int(r.p)) / int(r.q)) > mpmath.mpf("1e-45")
+    if far or r.q <= 2:
         return None
+    tower = _quadratic_tower(expr)
+    if tower is not None:
+        psi = real_cyclotomic((r / 2).q)           # cos(rπ) = cos(2πk/n), n the denominator of r/2: Ψ_n(2x) = 0
+        if _vanishes_in_tower([c * 2 ** j for j, c in enumerate(psi)], *tower):
+            return r   # a root of cos(rπ)'s minimal polynomial within 1e-45 of it; the other roots are > 1e-5 away
     cand = sp.cos(r * sp.pi)
     try:
         f = _minimal_poly(expr)
