@@ -366,24 +366,38 @@ def compound_angles(exprs, basis: "AngleBasis", seed: int = 0) -> list:
     """
     import random
     spec = _Spectrum(basis, random.Random(seed))
+    vector, below, none = {}, {}, frozenset()
+
+    def one_harmonic(x) -> frozenset:
+        """The distinct subexpressions of x (x too, none under a sin or cos) that are one compound harmonic.
+
+        Memoised, so an expression shared by many entries is walked once; spectra are asked for in the
+        order of a depth-first walk of each entry (the last argument first), which fixes the draws.
+        """
+        out = below.get(x)
+        if out is not None:
+            return out
+        f = spec(x)
+        out = none
+        if f is not None and len(f) == 2 and 0 not in f:
+            v = _unpacked(next(iter(f)))
+            if len(v) > 1:
+                vector[x] = v if v[0][1] > 0 else tuple((k, -m) for k, m in v)
+                out = frozenset((x,))
+        if not isinstance(x, (sp.sin, sp.cos)):
+            for a in reversed(x.args):
+                if not a.is_Atom:
+                    sub = one_harmonic(a)
+                    if sub:
+                        out = out | sub
+        below[x] = out
+        return out
+
     count = {}
     for e in exprs:
-        stack = [e]
-        seen = set()
-        while stack:
-            x = stack.pop()
-            if x in seen or x.is_Atom:
-                continue
-            seen.add(x)
-            f = spec(x)
-            if f is not None and len(f) == 2 and 0 not in f:
-                v = _unpacked(next(iter(f)))
-                if len(v) > 1:
-                    v = v if v[0][1] > 0 else tuple((k, -m) for k, m in v)
-                    count[v] = count.get(v, 0) + 1
-            if isinstance(x, (sp.sin, sp.cos)):
-                continue
-            stack.extend(x.args)
+        if not e.is_Atom:
+            for x in one_harmonic(e):          # once per entry that contains it, as often met
+                count[vector[x]] = count.get(vector[x], 0) + 1
     n = len(basis.directions)
     dense = lambda v: tuple(dict(v).get(k, 0) for k in range(n))
     return [dense(v) for v in sorted(count, key=lambda v: (-len(v), -count[v], v))]

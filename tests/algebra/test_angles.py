@@ -70,6 +70,21 @@ def test_a_chain_of_parallel_joints_takes_its_sums_as_basis_angles():
     assert len(x) == 4 and ctx.angles == [t2, t3, t4]
 
 
+def test_compound_angles_are_ordered_by_length_then_by_how_many_entries_hold_them():
+    x, y = sp.symbols("x y", real=True)
+    shared = sp.cos(t1 + t2)
+    exprs = [shared * x + sp.sin(t3 + t4), shared * y, (shared + 1) ** 2, sp.cos(t1 + t2 + t3) * x, sp.cos(t3 + t4)]
+    args = lambda es: sorted({f.args[0] for e in es for f in sp.sympify(e).atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
+    basis = AngleBasis(args(exprs))
+    # θ1+θ2+θ3 is longest; θ1+θ2 is in three entries (once each, however often inside), θ3+θ4 in two
+    assert compound_angles(exprs, basis) == [(1, 1, 1, 0), (1, 1, 0, 0), (0, 0, 1, 1)]
+    assert compound_angles(exprs[::-1], basis) == compound_angles(exprs, basis)
+    # c1·c2 − s1·s2 is cos(θ1 + θ2) itself: a sum met as one harmonic counts like the cosine
+    expanded = sp.cos(t1) * sp.cos(t2) - sp.sin(t1) * sp.sin(t2)
+    exprs = [expanded * x, expanded + sp.cos(t3 - t4)]
+    assert compound_angles(exprs, AngleBasis(args(exprs))) == [(1, 1, 0, 0), (0, 0, 1, -1)]
+
+
 def test_rebase_keeps_the_basis_unimodular():
     basis = AngleBasis([t1, t2, t3, 2 * t1 - t3, t1 + t2 + t3])
     # (1, 1, 0) is taken; (1, -1, 0) would need 2·θ2 = (θ1 + θ2) − (θ1 − θ2): refused; (0, 2, 1) reduces
