@@ -11,12 +11,10 @@ import numbers
 import sympy as sp
 
 from .algebra import is_zero
-from .algebra.convert import matrix_of
+from .algebra.convert import finite, matrix_of, surely_real
 
 __all__ = ["as_vector", "as_expr", "as_matrix", "as_rotation", "as_rigid", "as_values", "as_nonneg_int", "describe",
            "vanishes", "substitute", "ReadOnly", "FLOAT_TOL"]
-
-_NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
 
 
 class ReadOnly:
@@ -65,9 +63,9 @@ def as_expr(value, name: str) -> sp.Expr:
         raise TypeError(f"{name}: expected a number or SymPy expression, got {describe(value)}") from exc
     if not isinstance(expr, sp.Expr):
         raise TypeError(f"{name}: expected a scalar expression, got {describe(value)}")
-    if expr.has(*_NON_FINITE):
+    if not finite(expr):
         raise ValueError(f"{name}: expected a finite number or expression, got {expr}")
-    if expr.is_real is False:
+    if not surely_real(expr) and expr.is_real is False:     # (asking SymPy walks its assumptions: costly)
         raise ValueError(f"{name}: expected a real quantity, got {expr}")
     return expr
 

@@ -114,3 +114,19 @@ def test_a_configuration_is_substituted_as_subs_would_and_a_chained_substitution
     assert substitute(q1, {}) is q1
     M = sp.Matrix([[q1, q2]])
     assert substitute(M, {q1: 1}) == sp.Matrix([[1, q2]]) and M == sp.Matrix([[q1, q2]])
+
+
+def test_complex_quantities_are_refused_and_real_forms_pass_without_asking_sympy(monkeypatch):
+    from graspsym.algebra.convert import surely_real
+    q, z = sp.Symbol("q", real=True), sp.Symbol("z", real=False)
+    for bad in (sp.I, 1 + 2 * sp.I, z, sp.cos(q) + sp.I):
+        with pytest.raises(ValueError, match="expected a real quantity"):
+            as_expr(bad, "x")
+    real = [sp.cos(q) * sp.sqrt(2) - sp.sin(2 * q) ** 3 / 7, sp.pi * q, sp.Float(0.5) * q, sp.sqrt(sp.Rational(5, 8)) + q ** 2]
+    assert all(surely_real(e) for e in real)
+    # not by the form alone (SymPy is asked, and may still find them real): roots of sums, other functions,
+    # symbols without assumptions
+    assert not any(surely_real(e) for e in (sp.sqrt(1 + sp.sqrt(5)), sp.exp(q), sp.Symbol("w"), sp.I * q, sp.asin(q)))
+    monkeypatch.setattr(sp.Expr, "is_real", property(lambda self: pytest.fail("SymPy was asked")), raising=False)
+    for e in real:
+        assert as_expr(e, "x") == e

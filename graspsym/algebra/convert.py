@@ -34,7 +34,8 @@ from .angles import AngleBasis, AngleError, compound_angles
 from .constants import ConstantError, cos_table, degree_bound, gauss_sum, minimal_poly, recognize_cos
 from .trig import TrigContext, sqrt_parts
 
-__all__ = ["from_exprs", "is_zero", "reduce_trig", "has_floats", "matrix_of", "NotConvertible"]
+__all__ = ["from_exprs", "is_zero", "reduce_trig", "has_floats", "matrix_of", "finite", "surely_real",
+           "NotConvertible"]
 
 _NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
 
@@ -110,9 +111,12 @@ def has_floats(M) -> bool:
 @lru_cache(maxsize=4096)
 def _survey(e) -> frozenset:
     """What an expression holds that the converter must know first: ``"float"``, ``"non-finite"``,
-    ``"inverse trig"``, ``"negative power"``.  One walk, each distinct subtree visited once (``Basic.has``
-    and ``atoms`` walk the tree, which repeats the shared subtrees of a chain's kinematics exponentially
-    often); remembered per expression (they are immutable), as a matrix is checked, then read."""
+    ``"inverse trig"``, ``"negative power"``, and ``"maybe complex"`` unless it is a sum of products
+    of rationals, floats, π, real symbols, sines and cosines, integer powers and square roots of
+    positive rationals (:func:`surely_real`).  One walk, each distinct subtree visited once
+    (``Basic.has`` and ``atoms`` walk the tree, which repeats the shared subtrees of a chain's
+    kinematics exponentially often); remembered per expression (they are immutable), as a matrix is
+    checked, then read."""
     found, seen, stack = set(), set(), [e]
     while stack:
         x = stack.pop()
@@ -121,16 +125,38 @@ def _survey(e) -> frozenset:
                 found.add("float")
             elif x.__class__ in _NON_FINITE_TYPES:
                 found.add("non-finite")
+            elif not (x.is_Rational or x is sp.pi or (x.is_Symbol and x.is_real)):
+                found.add("maybe complex")
             continue
         if x in seen:
             continue
         seen.add(x)
         if isinstance(x, _INVERSE_TRIG):
             found.add("inverse trig")
-        elif x.is_Pow and x.exp.is_negative:
-            found.add("negative power")
+            found.add("maybe complex")
+        elif x.is_Pow:
+            if x.exp.is_negative:
+                found.add("negative power")
+            if not (x.exp.is_Integer or (x.exp == sp.S.Half and x.base.is_Rational and x.base > 0)):
+                found.add("maybe complex")
+        elif not (x.is_Add or x.is_Mul or isinstance(x, (sp.sin, sp.cos))):
+            found.add("maybe complex")
         stack.extend(x.args)
     return frozenset(found)
+
+
+def finite(e) -> bool:
+    """Does ``e`` hold no nan, ±∞ or zoo?  (:func:`_survey`'s walk: shared subtrees visited once.)"""
+    return "non-finite" not in _survey(e)
+
+
+def surely_real(e) -> bool:
+    """Is ``e`` real for every real value of its symbols, by its form alone (no assumption queries)?
+
+    True for sums and products of rationals, floats, π, symbols declared real, sin and cos, integer
+    powers and square roots of positive rationals; False means only "not by this rule".
+    """
+    return "maybe complex" not in _survey(e)
 
 
 _NON_FINITE_TYPES = frozenset(type(x) for x in _NON_FINITE)
