@@ -152,8 +152,9 @@ def substitute(obj, values: dict):
     """
     if not values:
         return obj
+    values = {k: sp.sympify(v) for k, v in values.items()}        # a posture's plain 0 becomes Integer(0)
     keys = set(values)
-    if any(getattr(v, "free_symbols", set()) & keys for v in values.values()):
+    if any(v.free_symbols & keys for v in values.values()):
         return obj.subs(values)
     return obj.xreplace(values)
 

@@ -4,8 +4,9 @@ A shape answers one question exactly: the unit normal *into the object* at a poi
 (``normal(point)``), after checking that the point is on the surface (exact numbers: exactly;
 floats: to 1e-9 relative); ``direction(point)`` is the same check and a vector along that normal,
 not yet divided by its length (what a rational normal is found from: dividing by an exact length
-is where the radicals and their costly simplification come in).  :func:`grasp_at_tips` puts a contact at every fingertip of a hand in
-a posture, with the shape's normals there: the way a research hand is set on an object.
+is where the radicals and their costly simplification come in).  :func:`grasp_at_tips` puts a
+contact at every fingertip of a hand in a posture, with the shape's normals there: the way a
+research hand is set on an object.
 
 A sphere without a radius takes every point as on it and points the normal at the centre
 (SynGrasp's spherical object: the fingertips of a posture seldom lie on one sphere).  Exact

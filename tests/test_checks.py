@@ -112,6 +112,7 @@ def test_a_configuration_is_substituted_as_subs_would_and_a_chained_substitution
     assert substitute(sp.cos(q1) * a, {q1: q2, q2: 0}) == a                  # q1 → q2, then q2 → 0, as subs
     assert substitute(sp.cos(q1) * a, {q1: a}) == a * sp.cos(a)              # other symbols, all at once
     assert substitute(q1, {}) is q1
+    assert substitute(q1, {q1: 0}) == 0 and isinstance(substitute(q1, {q1: 0}), sp.Integer)      # a posture's 0
     M = sp.Matrix([[q1, q2]])
     assert substitute(M, {q1: 1}) == sp.Matrix([[1, q2]]) and M == sp.Matrix([[q1, q2]])
 

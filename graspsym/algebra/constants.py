@@ -34,7 +34,6 @@ from fractions import Fraction
 from math import gcd
 
 import mpmath
-
 import sympy as sp
 from sympy.ntheory import isprime, sqrt_mod
 
