@@ -183,7 +183,8 @@ def grasp_at_tips(hand: Hand, shape, model="HF", posture=None, fingers=None, sym
             n = shape.normal(at)
         else:                                  # from the unnormalised direction: no radicals to simplify
             d = shape.direction(at) if hasattr(shape, "direction") else shape.normal(at)
-            if math.hypot(*(float(sp.N(x)) for x in d)) < 1e-12:
+            d = [float(sp.N(x)) for x in d]            # what rational_direction reads of it
+            if math.hypot(*d) < 1e-12:
                 raise ValueError(f"shape: no normal at finger {k}'s tip {list(at)} (on the shape's centre or axis)")
             n = rational_direction(d, float(rational))
         contacts.append(Contact(f.tip() if symbolic else at, n, m, finger=k, link=f.n,

@@ -95,7 +95,8 @@ def matmul(*factors) -> sp.Matrix:
         cols = [[(k, b) for k, b in enumerate(col) if b != 0] for col in cols]
         out = []
         for row in rows:
-            out.extend(sp.Add(*[row[k] * b for k, b in col if row[k] != 0]) for col in cols)
+            a = {k: x for k, x in enumerate(row) if x != 0}
+            out.extend(sp.Add(*[a[k] * b for k, b in col if k in a]) for col in cols)
         M = sp.Matrix(M.rows, B.cols, out)
     return M
 
@@ -118,9 +119,9 @@ def P_matrix(c, p) -> sp.Matrix:
     ``P_matrix(c, p).T * [v; ω]`` is the twist ``[v + ω × (c − p); ω]`` of the
     same rigid motion referred to the point c.
     """
-    S = skew(as_vector(c, "c", 3) - as_vector(p, "p", 3))
-    return sp.Matrix([[int(i == j) for j in range(6)] for i in range(3)]
-                     + [list(S.row(i)) + [int(i == j) for j in range(3)] for i in range(3)])
+    P = sp.eye(6)
+    P[3:, :3] = skew(as_vector(c, "c", 3) - as_vector(p, "p", 3))
+    return P
 
 
 def R_bar(R) -> sp.Matrix:

@@ -52,7 +52,7 @@ def _entry(value, where: str) -> sp.Expr:
     except (sp.SympifyError, TypeError) as exc:
         raise TypeError(f"{where}: expected a number or SymPy expression, got {value!r} "
                         f"({type(value).__name__})") from exc
-    if isinstance(e, sp.Basic) and "non-finite" in _survey(e):
+    if isinstance(e, sp.Basic) and not finite(e):
         raise ValueError(f"{where}: expected a finite value, got {e}")
     return e
 
