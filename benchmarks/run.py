@@ -9,8 +9,8 @@ and for ours: basis size (count_ops of the factored basis), SVD agreement at ran
 and the time to evaluate the compiled basis vs a numpy SVD nullspace, in µs per configuration:
 at one configuration ("1 eval": ``compile_matrix(backend="math")``; "1 C": ``backend="c"``, generated C; vs "1 svd")
 and over N = 20000 configurations at once ("N eval": ``compile_batch`` on arrays; "N C": its C loop; vs "N svd":
-numpy's batched SVD of the stacked A; "N C" evaluates four configurations at once in AVX2 lanes where
-the machine has them). Each µs figure is the fastest of five timings, and "ours s" and "rank s" the
+numpy's batched SVD of the stacked A; "N C" evaluates eight configurations at once in AVX-512 lanes, or
+four in AVX2 lanes, where the machine has them). Each µs figure is the fastest of five timings, and "ours s" and "rank s" the
 fastest of ``--repeats`` fresh processes (default 3; this machine's speed varies by 1.5-2x).
 "MB" is the peak resident memory of building the grasp and analysing it (the compiled
 evaluations and this script's own count_ops/cse come after; "peak_mb_all" in the JSON).

@@ -9,12 +9,12 @@ compiler (``$CC``, else ``cc``) against Python's and NumPy's headers.  One
 configuration costs 0.3–2.5 µs for the benchmark bases.  ``eval_many`` in the
 same library, called through ctypes, loops over a batch in C
 (``numeric.compile_batch(M, backend="c")``); built with ``lanes=True``, it
-evaluates four configurations at once in AVX2 lanes (GCC's vector extensions;
-sin and cos of lanes from glibc's vector math library, libmvec, documented to
-within 4 ulp where libm's scalar sin is within 1) on x86-64 Linux when the CPU
-has AVX2 — elsewhere, or for an entry it cannot print in lanes (any function
-but sin and cos of a configuration-dependent argument, a non-integer power),
-the same scalar loop.  A lane batch whose output passes :data:`STREAM_BYTES`
+evaluates eight configurations at once in AVX-512 lanes, or four in AVX2 lanes
+(GCC's vector extensions; sin and cos of lanes from glibc's vector math library,
+libmvec, documented to within 4 ulp where libm's scalar sin is within 1) on
+x86-64 Linux, by what the CPU has — elsewhere, or for an entry it cannot print
+in lanes (any function but sin and cos of a configuration-dependent argument, a
+non-integer power), the same scalar loop.  A lane batch whose output passes :data:`STREAM_BYTES`
 is written with non-temporal stores (around the caches).  Modules are cached
 by the hash of their source, the build flags and the Python/NumPy/SymPy
 versions (``$GRASPSYM_CACHE``, else a folder in the temporary directory), so a
@@ -59,8 +59,24 @@ def compiler() -> str | None:
     return cc if cc and shutil.which(cc) else shutil.which("cc") or shutil.which("gcc")
 
 
-#: configurations evaluated at once by the lane body (AVX2: four doubles)
-LANES = 4
+#: lane widths by instruction set: (CPU flag GCC's ``target`` and ``__builtin_cpu_supports`` name,
+#: libmvec's sine and cosine of that many doubles)
+WIDTHS = {8: ("avx512f", "_ZGVeN8v_sin", "_ZGVeN8v_cos"), 4: ("avx2", "_ZGVdN4v_sin", "_ZGVdN4v_cos")}
+
+
+def lane_width() -> int:
+    """Configurations the lane body evaluates at once on this machine: 8 with AVX-512, 4 with AVX2, else 0.
+
+    Read from the CPU's flags (x86-64 Linux, where libmvec is; 0 elsewhere).  The built module checks
+    again when it runs (``__builtin_cpu_supports``) and takes the scalar loop on a CPU without them.
+    """
+    if not _lane_flags():
+        return 0
+    try:
+        flags = set(Path("/proc/cpuinfo").read_text().split())
+    except OSError:
+        return 0
+    return next((w for w, (flag, _, _) in WIDTHS.items() if flag in flags), 0)
 
 #: a lane batch whose output is larger than this (bytes) is written with non-temporal stores: past
 #: the caches, an ordinary store first reads the line it writes (5-20 % of a 20,000-configuration
@@ -73,11 +89,11 @@ class _NotInLanes(Exception):
 
 
 class _LanePrinter(C99CodePrinter):
-    """C over GCC vector types: a name in ``lanes`` holds :data:`LANES` configurations' values.
+    """C over GCC vector types: a name in ``lanes`` holds one lane width's configurations' values.
 
     Expressions without such names print as plain C (a double, broadcast where it meets lanes).
-    With them, only sums, products, integer powers (repeated products) and sin/cos (libmvec's
-    ``_ZGVdN4v_sin``/``_cos``) are printed; anything else raises :class:`_NotInLanes`.
+    With them, only sums, products, integer powers (repeated products) and sin/cos (libmvec's, as
+    ``VSIN``/``VCOS``) are printed; anything else raises :class:`_NotInLanes`.
     """
 
     def __init__(self, lanes: set):
@@ -108,73 +124,129 @@ class _LanePrinter(C99CodePrinter):
         return f"({product})" if n > 0 else f"(1.0/({product}))"
 
 
-def _lane_body(subs, reduced, n_in: int) -> list:
-    """The statements of ``eval_lanes(X, out)``: LANES configurations (X[l * n_in + k]) at once."""
+def _lane_body(subs, reduced, n_in: int, L: int) -> list:
+    """The statements of ``eval_lanes(X, out)``: L configurations (X[l * n_in + k]) at once.
+
+    The entries are written four at a time: four entries of four configurations transposed in
+    registers (``store4``) and stored as four runs of four, instead of sixteen stores of single lanes.
+    """
     names = {sp.Symbol(f"x[{k}]"): sp.Symbol(f"x{k}") for k in range(n_in)}
     printer = _LanePrinter(set(names.values()))
-    n_out, L = len(reduced), LANES
-    body = [f"    const v4d x{k} = {{" + ", ".join(f"X[{l * n_in + k}]" for l in range(L)) + "};"
+    n_out = len(reduced)
+    subs = [(t, e.xreplace(names)) for t, e in subs]
+    reduced = [e.xreplace(names) for e in reduced]
+    body = [f"    const vd x{k} = {{" + ", ".join(f"X[{l * n_in + k}]" for l in range(L)) + "};"
             for k in range(n_in)]
     for t, e in subs:
-        e = e.xreplace(names)
         lanes = printer.in_lanes(e)
         if lanes:
             printer.lanes.add(t)
-        body.append(f"    const {'v4d' if lanes else 'double'} {t} = {printer.doprint(e)};")
-    for j, e in enumerate(reduced):
-        e = e.xreplace(names)
-        if e == 0:
-            body.append("    " + " ".join(f"out[{l * n_out + j}] = 0.0;" for l in range(L)))
-        else:
-            lanes = printer.in_lanes(e)
-            body.append(f"    {{ const {'v4d' if lanes else 'double'} r = {printer.doprint(e)}; "
-                        + " ".join(f"out[{l * n_out + j}] = r{f'[{l}]' if lanes else ''};" for l in range(L)) + " }")
+        body.append(f"    const {'vd' if lanes else 'double'} {t} = {printer.doprint(e)};")
+
+    def vector(e):                        # an entry in lanes (a constant broadcast)
+        return printer.doprint(e) if printer.in_lanes(e) else f"BCAST({printer.doprint(e) if e != 0 else '0.0'})"
+    full = n_out - n_out % 4
+    for j in range(0, full, 4):
+        values = [vector(e) for e in reduced[j:j + 4]]
+        body.append("    { " + " ".join(f"const vd r{i} = {v};" for i, v in enumerate(values))
+                    + f" store4(out + {j}, r0, r1, r2, r3); }}")
+    for j in range(full, n_out):
+        body.append(f"    {{ const vd r = {vector(reduced[j])}; "
+                    + " ".join(f"out[{l * n_out + j}] = r[{l}];" for l in range(L)) + " }")
     return body
 
 
-def c_source(M: sp.Matrix, symbols, module: str = "closed", lanes: bool = False) -> str:
+def _float_constants(e, memo: dict):
+    """e with each constant part that is not rational made one Float of 17 digits (a double's worth).
+
+    ``cos(π/10)**3*x + 2*cos(π/10)*x`` becomes ``1.6...*x``: SymPy then merges the coefficients, so
+    the generated C multiplies once where it would have multiplied by each constant factor in turn
+    (a fifth fewer operations for the cyclotomic benchmark bases).  Each constant is rounded once,
+    from SymPy's evaluation to 17 digits, instead of being built from rounded pieces in C.
+    """
+    if e.is_Rational or e.is_Symbol:
+        return e
+    if e in memo:
+        return memo[e]
+    if e.is_Atom:                         # pi, E
+        folded = sp.Float(e.evalf(17), 17) if e.is_number else e
+    else:
+        args = [_float_constants(a, memo) for a in e.args]
+        new = e.func(*args) if any(a is not b for a, b in zip(args, e.args)) else e
+        folded = new if new.is_Rational or not all(a.is_Number for a in args) else sp.Float(new.evalf(17), 17)
+    memo[e] = folded
+    return folded
+
+
+def c_source(M: sp.Matrix, symbols, module: str = "closed", lanes: bool | int = False) -> str:
     """C99 source of a Python extension module ``module`` evaluating M.
 
     It holds ``eval_body(x, out)`` (``x[k]`` is ``symbols[k]``, out row-major), the
     module function ``one(*values)`` (a new array; arguments read with
     ``PyFloat_AsDouble``, so no Python-level packing), and the plain C function
     ``eval_many(X, n, out)`` for ``n`` configurations stored one after another
-    (called through ctypes).  With ``lanes``, ``eval_many`` runs ``eval_lanes`` on
-    :data:`LANES` configurations at a time (the last ones padded with copies of the
-    last configuration) when the source is built with ``-DGRASPSYM_LANES`` and the
-    CPU has AVX2, and ``eval_body`` otherwise.
+    (called through ctypes).  With ``lanes`` (a width of :data:`WIDTHS`, or True for
+    this machine's :func:`lane_width`), ``eval_many`` runs ``eval_lanes`` on that many
+    configurations at a time (the last ones padded with copies of the last
+    configuration) when the source is built with ``-DGRASPSYM_LANES`` and the CPU has
+    the width's instructions, and ``eval_body`` otherwise.
     """
+    L = lane_width() if lanes is True else int(lanes)
+    if L and L not in WIDTHS:
+        raise ValueError(f"lanes: expected False, True or one of {sorted(WIDTHS)}; got {lanes!r}")
     printer = C99CodePrinter()
     names = {s: sp.Symbol(f"x[{k}]") for k, s in enumerate(symbols)}
-    entries = [sp.sympify(e).xreplace(names) for e in M]
+    memo = {}
+    entries = [_float_constants(sp.sympify(e).xreplace(names), memo) for e in M]
     subs, reduced = sp.cse(entries, symbols=sp.numbered_symbols("t"))
     body = [f"    const double {t} = {printer.doprint(e)};" for t, e in subs]
     body += [f"    out[{k}] = {printer.doprint(e) if e != 0 else '0.0'};" for k, e in enumerate(reduced)]
     n_in, n_out = len(symbols), len(entries)
     rows, cols = M.shape
     try:
-        lane_body = _lane_body(subs, reduced, n_in) if lanes and n_in else None
+        lane_body = _lane_body(subs, reduced, n_in, L) if L and n_in else None
     except _NotInLanes:
         lane_body = None
     many = [f"    for (long i = 0; i < n; ++i) eval_body(X + i * {n_in}, out + i * {n_out});"]
     if lane_body is not None:
-        L = LANES
+        flag, vsin, vcos = WIDTHS[L]
+        target = f'__attribute__((target("{flag}")))'
         lane_code = [
             "#if defined(GRASPSYM_LANES)",
             "#include <emmintrin.h>",
             "#include <stdint.h>",
-            f"typedef double v4d __attribute__((vector_size({8 * L})));",
-            "extern v4d _ZGVdN4v_sin(v4d);",
-            "extern v4d _ZGVdN4v_cos(v4d);",
-            "#define VSIN(a) _ZGVdN4v_sin(a)",
-            "#define VCOS(a) _ZGVdN4v_cos(a)",
-            '__attribute__((target("avx2"))) static void eval_lanes(const double *X, double *out) {',
+            f"typedef double vd __attribute__((vector_size({8 * L})));     /* {L} configurations */",
+            "typedef double v4d __attribute__((vector_size(32)));",
+            "typedef long long v4i __attribute__((vector_size(32)));",
+            f"extern vd {vsin}(vd);",
+            f"extern vd {vcos}(vd);",
+            f"#define VSIN(a) {vsin}(a)",
+            f"#define VCOS(a) {vcos}(a)",
+            f"#define BCAST(a) ((vd){{{', '.join(['(a)'] * L)}}})",
+            "/* entries j..j+3 of the configurations (r_i: entry j+i in lanes), four configurations at a time",
+            "   transposed in registers and stored as four runs: configuration l's at o + l * (entries per configuration) */",
+            f"{target} static inline void store4(double *o, vd r0, vd r1, vd r2, vd r3) {{",
+            "    const v4i even = {0, 4, 2, 6}, odd = {1, 5, 3, 7}, low = {0, 1, 4, 5}, high = {2, 3, 6, 7};",
+            f"    for (int h = 0; h < {L}; h += 4) {{",
+            "        v4d q0, q1, q2, q3;",
+            "        memcpy(&q0, (const double *)&r0 + h, sizeof q0); memcpy(&q1, (const double *)&r1 + h, sizeof q1);",
+            "        memcpy(&q2, (const double *)&r2 + h, sizeof q2); memcpy(&q3, (const double *)&r3 + h, sizeof q3);",
+            "        const v4d a = __builtin_shuffle(q0, q1, even), b = __builtin_shuffle(q0, q1, odd);",
+            "        const v4d c = __builtin_shuffle(q2, q3, even), d = __builtin_shuffle(q2, q3, odd);",
+            "        const v4d c0 = __builtin_shuffle(a, c, low), c1 = __builtin_shuffle(b, d, low);",
+            "        const v4d c2 = __builtin_shuffle(a, c, high), c3 = __builtin_shuffle(b, d, high);",
+            f"        double *p = o + h * {n_out};",
+            f"        memcpy(p, &c0, sizeof c0); memcpy(p + {n_out}, &c1, sizeof c1);",
+            f"        memcpy(p + {2 * n_out}, &c2, sizeof c2); memcpy(p + {3 * n_out}, &c3, sizeof c3);",
+            "    }",
+            "}",
+            f"{target} static void eval_lanes(const double *X, double *out) {{",
             *lane_body,
             "}",
-            "static int use_lanes(void) { return __builtin_cpu_supports(\"avx2\"); }",
+            f'static int use_lanes(void) {{ return __builtin_cpu_supports("{flag}"); }}',
             f"#define STREAM_BYTES {STREAM_BYTES}",
             "/* 0 when it could not run (no memory for its buffer): the scalar loop then does the batch */",
-            '__attribute__((target("avx2"))) static int many_lanes(const double *X, long n, double *out) {',
+            f"{target} static int many_lanes(const double *X, long n, double *out) {{",
             "    long i = 0;",
             f"    double *buffer = malloc(sizeof(double) * {L * n_out});",
             "    if (buffer == NULL)",
@@ -274,7 +346,7 @@ def _lane_flags() -> list:
     return []
 
 
-def _build(M, symbols, lanes: bool = False) -> tuple:
+def _build(M, symbols, lanes: bool | int = False) -> tuple:
     """``(module, library)``: build once (cached by the hash of the source, flags and ABI) and load."""
     abi = f"{sys.version}|{np.__version__}|{sp.__version__}"
     template = c_source(M, symbols, _MARK, lanes)    # cse and printing once; the name goes in after hashing
@@ -305,14 +377,15 @@ def _build(M, symbols, lanes: bool = False) -> tuple:
     return module, ctypes.CDLL(str(path))
 
 
-def compile_c(M, symbols, lanes: bool = False) -> tuple:
+def compile_c(M, symbols, lanes: bool | int = False) -> tuple:
     """``(one, many)`` for the matrix M of expressions in ``symbols``, compiled to C.
 
     ``one(*values)`` → (rows, cols) array at one configuration; ``many(V)`` → (N, rows,
-    cols) for V of shape (N, len(symbols)).  ``lanes``: ``many`` evaluates :data:`LANES`
-    configurations at once where it can (see the module's text; ``many.lanes`` says how
-    many it does: 4, or 1 for the scalar loop); a larger source, which takes the compiler
-    about twice as long.
+    cols) for V of shape (N, len(symbols)).  ``lanes``: ``many`` evaluates several
+    configurations at once where it can (True: as many as this machine's :func:`lane_width`;
+    or a width of :data:`WIDTHS`; see the module's text; ``many.lanes`` says how many it
+    does: 8 or 4, or 1 for the scalar loop); a larger source, which takes the compiler about
+    twice as long.
     """
     M = sp.Matrix(M)
     symbols = list(symbols)

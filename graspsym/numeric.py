@@ -140,9 +140,9 @@ def compile_batch(M, symbols=None, chunk: int = 2048, backend: str = "numpy") ->
     batch, not once per configuration.  Configurations are processed ``chunk``
     at a time, which bounds the memory of the intermediate arrays.
     ``backend="c"``: one compiled C loop over the configurations instead
-    (:mod:`graspsym.codegen`), four configurations at once in AVX2 lanes where
-    the machine has them (x86-64 Linux; sin and cos then from libmvec, within
-    4 ulp).
+    (:mod:`graspsym.codegen`), eight configurations at once in AVX-512 lanes or
+    four in AVX2 lanes where the machine has them (x86-64 Linux; sin and cos
+    then from libmvec, within 4 ulp).
 
     >>> import sympy as sp
     >>> q = sp.Symbol('q')

@@ -77,8 +77,9 @@ def test_batch_in_lanes_matches_40_digits_and_pads_the_last_configurations():
     g, B, syms = _basis()
     many, _ = compile_batch(B, syms, backend="c")
     one, _ = compile_matrix(B, syms, backend="c")
-    if codegen._lane_flags() and "avx2" in open("/proc/cpuinfo").read():
-        assert many.lanes == codegen.LANES             # x86-64 Linux with AVX2: the lane body runs
+    flags = open("/proc/cpuinfo").read().split() if codegen._lane_flags() else []
+    if "avx2" in flags:                                  # x86-64 Linux: the widest lanes the CPU has run
+        assert many.lanes == codegen.lane_width() == (8 if "avx512f" in flags else 4)
     V = np.array([[random_configuration(syms, 50 + k)[s] for s in syms] for k in range(11)])
     batch = many(V)
     for k in range(3):
@@ -90,6 +91,42 @@ def test_batch_in_lanes_matches_40_digits_and_pads_the_last_configurations():
     for n in range(1, 10):                               # every remainder of n mod 4: the same lane code
         assert np.array_equal(many(V[:n]), batch[:n])
     assert many(V[:0]).shape == (0,) + B.shape
+
+
+@pytest.mark.parametrize("width", sorted(codegen.WIDTHS))
+def test_each_lane_width_matches_40_digits_in_every_entry_and_tail(width):
+    """Entries in groups of four (transposed in registers) and the rest one by one, zeros and constants
+    among them, at both widths: each configuration's entries land in its own row, in order."""
+    q, r = sp.symbols("q r")
+    c = sp.cos(sp.pi / 5)
+    entries = [sp.cos(q) * c, 0, sp.Rational(3, 7), sp.sin(q + r) ** 2, q * r - 1, sp.sqrt(2), sp.cos(r) / (2 + sp.sin(q)),
+               c ** 3 * r + 2 * c * r, sp.sin(r), 5 * q, 0]        # 11 entries: two groups of four and three alone
+    M = sp.Matrix(1, 11, entries)
+    _, many = codegen.compile_c(M, [q, r], lanes=width)
+    flags = open("/proc/cpuinfo").read().split() if codegen._lane_flags() else []
+    assert many.lanes == (width if codegen.WIDTHS[width][0] in flags else 1)
+    V = np.random.default_rng(width).uniform(-3, 3, (2 * width + 3, 2))
+    batch = many(V)
+    for k in range(len(V)):
+        exact = _hp(M, [q, r], V[k])
+        assert np.max(np.abs(batch[k] - exact)) < 1e-14 * np.max(np.abs(exact))
+    for n in range(1, len(V)):
+        assert np.array_equal(many(V[:n]), batch[:n])
+
+
+def test_constants_are_rounded_once_and_their_coefficients_merged():
+    x, q = sp.symbols("x q")
+    c = sp.cos(sp.pi / 10)
+    e = codegen._float_constants(c ** 3 * x + 2 * c * x + sp.Rational(1, 3) * sp.sin(q) ** 2 + sp.pi, {})
+    coefficient = (c ** 3 + 2 * c).evalf(30)
+    terms = dict(e.as_coefficients_dict())
+    assert set(terms) == {x, sp.sin(q) ** 2, sp.S.One}                 # c³x + 2cx is one product
+    assert abs(terms[x] - coefficient) < 1e-16 * coefficient
+    assert terms[sp.sin(q) ** 2] == sp.Rational(1, 3)                  # rationals stay exact
+    assert abs(terms[sp.S.One] - sp.pi.evalf(30)) < 1e-16 * 4
+    assert codegen._float_constants(sp.cos(q) ** 2 * x ** 3, {}) == sp.cos(q) ** 2 * x ** 3   # integer powers kept
+    with pytest.raises(ValueError, match=r"lanes: expected False, True or one of \[4, 8\]; got 3"):
+        codegen.c_source(sp.Matrix([[q]]), [q], lanes=3)
 
 
 def test_entries_outside_the_lanes_take_the_scalar_loop():
