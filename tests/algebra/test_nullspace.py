@@ -88,3 +88,39 @@ def test_a_shown_factor_is_remembered_for_either_sign():
     for f in (f_sin, f_maj, f_tie, f_tie_neg):
         g, s = show.factor_shown(f)
         assert sp.expand(s * g - ctx.to_expr(f)) == 0      # the sign taken out is the one put back
+
+
+def _sums():
+    """Sums SymPy's sign rule decides by its tie-break: as many negative terms as positive ones."""
+    t1, t2, t3, x = sp.symbols("t1 t2 t3 x", real=True)
+    c, r5 = sp.cos(sp.pi / 10), sp.sqrt(5)
+    s1, c1, s2, c2, s3 = sp.sin(t1), sp.cos(t1), sp.sin(t2), sp.cos(t2), sp.sin(t3)
+    yield from [s1 - c1, c1 - s1, s1 * c2 - c1 * s2 + 3 - x, -c ** 3 * s1 + 2 * c * c2 + r5 * s2 - s3,
+                c ** 3 * s1 - 2 * c * c2 - r5 * s2 + s3, 1 - x, x - 1, -1 + x ** 2, r5 - 3, 3 - r5,
+                s1 ** 2 * c2 - s1 * c2 ** 2 + x - 1, -(r5 / 8 + sp.Rational(5, 8)) * s1 * s2 + c * c1 + s3 - 2,
+                r5 * x - c * x + s1 - 1,                                # two terms in x alone: SymPy decides
+                -r5 * x + c * x - s1 + 1, s1 * s2 * s3 - c1 * c2 - x ** 3 + sp.Rational(1, 2)]
+
+
+def test_a_sums_sign_is_decided_as_sympy_decides_it(monkeypatch):
+    """The tie of negative and positive terms, broken without SymPy's sort keys of whole sums, the way
+    they break it: on hand-made sums (monomials shared or not, numeric factors, two-term sums), and on
+    every factor shown in the bases of four grasps."""
+    import importlib
+    from graspsym import models
+    N = importlib.import_module("graspsym.algebra.nullspace")
+    sums = list(_sums())
+    sums += [-g for g in sums]
+    assert all(N._minus_sign(g) == g.could_extract_minus_sign() for g in sums)
+    assert {N._minus_sign(g) for g in sums} == {True, False}
+    seen, ours, evaluated = [], N._minus_sign, []
+    monkeypatch.setattr(N, "_minus_sign", lambda g: seen.append(g) or ours(g))
+    value = N._coefficient_value
+    monkeypatch.setattr(N, "_coefficient_value", lambda t: evaluated.append(t) or value(t))
+    for g in (models.fingers_on_sphere(3, "HF", True), models.fingers_on_sphere(5, "SF", True, joints=2),
+              models.three_fingered_on_sphere("SF"), models.fingers_on_sphere(10, "HF", True)):
+        nullspace(g.A).basis
+    ties = [g for g in seen if g.is_Add and 2 * sum(1 for t in g.args if t.could_extract_minus_sign()) == len(g.args)]
+    assert len([g for g in ties if len(g.args) > 2]) >= 10
+    assert evaluated                                       # terms sharing a monomial: cos(π/10)·x, cos(π/10)³·x
+    assert all(ours(g) == g.could_extract_minus_sign() for g in seen)
