@@ -14,7 +14,9 @@ evaluates eight configurations at once in AVX-512 lanes, or four in AVX2 lanes
 libmvec, documented to within 4 ulp where libm's scalar sin is within 1) on
 x86-64 Linux, by what the CPU has — elsewhere, or for an entry it cannot print
 in lanes (any function but sin and cos of a configuration-dependent argument, a
-non-integer power), the same scalar loop.  A lane batch whose output passes :data:`STREAM_BYTES`
+non-integer power), the same scalar loop.  The lane body computes every sine and
+cosine first (a call into libmvec clobbers the vector registers) and writes four
+entries at a time, transposed in registers.  A lane batch whose output passes :data:`STREAM_BYTES`
 is written with non-temporal stores (around the caches).  Modules are cached
 by the hash of their source, the build flags and the Python/NumPy/SymPy
 versions (``$GRASPSYM_CACHE``, else a folder in the temporary directory), so a
@@ -124,6 +126,41 @@ class _LanePrinter(C99CodePrinter):
         return f"({product})" if n > 0 else f"(1.0/({product}))"
 
 
+def _trig_first(subs, reduced, inputs: set) -> tuple:
+    """``(subs, reduced)`` with every sine and cosine of the configuration computed first, each once.
+
+    A call into libmvec may change every vector register, so each value live across a call is saved
+    and restored around it: computed where cse first needs them, the sines and cosines would be calls
+    in the middle of a body with dozens of values live.  Their arguments (sums of inputs, mostly) and
+    the calls go first, and the rest reads them by name; the same operations on the same values, so
+    the same results.
+    """
+    lanes = set(inputs)
+    for t, e in subs:
+        if e.free_symbols & lanes:
+            lanes.add(t)
+    calls = {}
+    for e in [e for _, e in subs] + list(reduced):
+        for f in e.atoms(sp.sin, sp.cos):
+            if f.free_symbols & lanes and f not in calls:
+                calls[f] = sp.Symbol(f"v{len(calls)}")
+    if not calls:
+        return subs, reduced
+    needed, defined = set(), {t: e for t, e in subs}
+    stack = [x for f in calls for x in f.free_symbols]
+    while stack:                          # the subexpressions the arguments are built from
+        x = stack.pop()
+        if x in defined and x not in needed:
+            needed.add(x)
+            stack.extend(defined[x].free_symbols)
+    first = [(t, e) for t, e in subs if t in needed]
+    if any(e.atoms(sp.sin, sp.cos) & calls.keys() for _, e in first):
+        return subs, reduced              # a sine of a sine: left in cse's order
+    calls_first = [(v, f) for f, v in calls.items()]
+    rest = [(t, e.xreplace(calls)) for t, e in subs if t not in needed]
+    return first + calls_first + rest, [e.xreplace(calls) for e in reduced]
+
+
 def _lane_body(subs, reduced, n_in: int, L: int) -> list:
     """The statements of ``eval_lanes(X, out)``: L configurations (X[l * n_in + k]) at once.
 
@@ -135,6 +172,7 @@ def _lane_body(subs, reduced, n_in: int, L: int) -> list:
     n_out = len(reduced)
     subs = [(t, e.xreplace(names)) for t, e in subs]
     reduced = [e.xreplace(names) for e in reduced]
+    subs, reduced = _trig_first(subs, reduced, set(names.values()))
     body = [f"    const vd x{k} = {{" + ", ".join(f"X[{l * n_in + k}]" for l in range(L)) + "};"
             for k in range(n_in)]
     for t, e in subs:

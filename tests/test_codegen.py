@@ -162,3 +162,22 @@ def test_a_batch_past_the_caches_is_streamed_and_equals_the_batch_in_pieces():
     assert np.array_equal(whole, pieces)
     k = n - 3
     assert np.allclose(whole[k], np.array(M.subs({q: V[k, 0], r: V[k, 1]}).evalf(), dtype=float), rtol=1e-13)
+
+
+def test_sines_and_cosines_are_computed_first_with_the_same_results(monkeypatch):
+    """The lane body calls libmvec before any other arithmetic (no values live across the calls but
+    their arguments and results), and reordering changes no bit of the batch."""
+    g, B, syms = _basis()
+    src = codegen.c_source(B, syms, lanes=4)
+    body = src[src.index("static void eval_lanes"):src.index("static int use_lanes")].splitlines()[1:-1]
+    calls = [k for k, line in enumerate(body) if "VSIN(" in line or "VCOS(" in line]
+    assert len(calls) >= 9                                   # three fingers' angles and their sums
+    before = [line for line in body[:calls[-1]] if "VSIN(" not in line and "VCOS(" not in line]
+    assert all(line.lstrip().startswith("const vd x") or " + " in line or " - " in line for line in before)
+    assert all("VSIN(" not in line and "VCOS(" not in line for line in body[calls[-1] + 1:])
+    V = np.array([[random_configuration(syms, 90 + k)[s] for s in syms] for k in range(9)])
+    _, many = codegen.compile_c(B, syms, lanes=4)
+    monkeypatch.setattr(codegen, "_trig_first", lambda subs, reduced, inputs: (subs, reduced))
+    assert codegen.c_source(B, syms, lanes=4) != src           # the calls where cse first needs them
+    _, in_cse_order = codegen.compile_c(B, syms, lanes=4)
+    assert np.array_equal(many(V), in_cse_order(V))
