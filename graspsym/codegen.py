@@ -86,6 +86,10 @@ def lane_width() -> int:
 STREAM_BYTES = 4 << 20
 
 
+class _NotReal(Exception):
+    """An entry holds the imaginary unit: C evaluates in doubles (the caller names the entry)."""
+
+
 class _NotInLanes(Exception):
     """An entry the lane body cannot print (the batch then runs the scalar loop)."""
 
@@ -206,6 +210,8 @@ def _float_constants(e, memo: dict):
         return e
     if e in memo:
         return memo[e]
+    if e is sp.I:
+        raise _NotReal
     if e.is_Atom:                         # pi, E
         folded = sp.Float(e.evalf(17), 17) if e.is_number else e
     else:
@@ -234,8 +240,13 @@ def c_source(M: sp.Matrix, symbols, module: str = "closed", lanes: bool | int = 
         raise ValueError(f"lanes: expected False, True or one of {sorted(WIDTHS)}; got {lanes!r}")
     printer = C99CodePrinter()
     names = {s: sp.Symbol(f"x[{k}]") for k, s in enumerate(symbols)}
-    memo = {}
-    entries = [_float_constants(sp.sympify(e).xreplace(names), memo) for e in M]
+    memo, entries = {}, []
+    for k, e in enumerate(M):
+        try:
+            entries.append(_float_constants(sp.sympify(e).xreplace(names), memo))
+        except _NotReal:
+            raise ValueError(f"M[{k // M.cols}, {k % M.cols}]: expected a real expression (the C code computes "
+                             f"in doubles), got {e}") from None
     subs, reduced = sp.cse(entries, symbols=sp.numbered_symbols("t"))
     body = [f"    const double {t} = {printer.doprint(e)};" for t, e in subs]
     body += [f"    out[{k}] = {printer.doprint(e) if e != 0 else '0.0'};" for k, e in enumerate(reduced)]

@@ -59,6 +59,9 @@ def test_bad_calls_name_the_argument():
         many(np.zeros((3, 2)))
     with pytest.raises(ValueError, match="backend"):
         compile_matrix(sp.Matrix([[q]]), [q], backend="fortran")
+    for z in (sp.I * q, sp.exp(sp.I * q), sp.sqrt(-2) * sp.cos(q)):     # was compiled, and read as 0 for I·q
+        with pytest.raises(ValueError, match=r"M\[0, 1\]: expected a real expression"):
+            compile_matrix(sp.Matrix([[sp.cos(q), z]]), [q], backend="c")
 
 
 def test_no_compiler_is_said(monkeypatch):

@@ -288,7 +288,7 @@ def _minus_sign(g) -> bool:
     keys = [tuple(-m.get(b, 0) for b in gens) for m in monomials]
     if len(set(keys)) == len(keys):
         first = min(range(len(terms)), key=keys.__getitem__)
-        return terms[first].as_coeff_Mul()[0] < 0
+        return bool(terms[first].as_coeff_Mul()[0] < 0)
     values = [_coefficient_value(t) for t in terms]
     if None in values or len({(k, v) for k, v in zip(keys, values)}) < len(keys):
         return g.could_extract_minus_sign()
@@ -299,7 +299,7 @@ def _minus_sign(g) -> bool:
     i = min(range(len(terms)), key=order(1))
     j = min(range(len(terms)), key=order(-1))
     if i == j:
-        return terms[i].as_coeff_Mul()[0] < 0
+        return bool(terms[i].as_coeff_Mul()[0] < 0)
     return terms[i].sort_key() < (-terms[j]).sort_key()
 
 
