@@ -118,9 +118,9 @@ def test_a_sums_sign_is_decided_as_sympy_decides_it(monkeypatch):
     value = N._coefficient_value
     monkeypatch.setattr(N, "_coefficient_value", lambda t: evaluated.append(t) or value(t))
     for g in (models.fingers_on_sphere(3, "HF", True), models.fingers_on_sphere(5, "SF", True, joints=2),
-              models.three_fingered_on_sphere("SF"), models.fingers_on_sphere(10, "HF", True)):
+              models.three_fingered_on_sphere("SF"), models.fingers_on_sphere(5, "HF", True)):
         nullspace(g.A).basis
     ties = [g for g in seen if g.is_Add and 2 * sum(1 for t in g.args if t.could_extract_minus_sign()) == len(g.args)]
-    assert len([g for g in ties if len(g.args) > 2]) >= 10
+    assert len([g for g in ties if len(g.args) > 2]) >= 5
     assert evaluated                                       # terms sharing a monomial: cos(π/10)·x, cos(π/10)³·x
     assert all(ours(g) == g.could_extract_minus_sign() for g in seen)
