@@ -10,7 +10,8 @@ then 2…20 fingers of 3R, HF), solved in a fresh process per route:
            ``nullspace()`` (no trigonometric reduction: its kernel is not proven for the circle relations)
   naive  — ``A.nullspace()`` of SymPy
 "flint s" is the fastest of ``--repeats`` fresh processes (default 3; one timing varies 1.5-2x on this
-machine), every other route one run. "show s" is the time to then build the shown basis (SymPy expressions, factored) — paid only when the basis
+machine), every other route one run; "cpu s" the least CPU time of those processes for the same analysis
+(wall clock less what the VM gave to others). "show s" is the time to then build the shown basis (SymPy expressions, factored) — paid only when the basis
 is read (the nullspace defers it; capped by --show-cap); "x/joint" the growth of the flint time per added joint; "MB" the peak
 resident memory of the flint process (Python, SymPy and graspsym loaded: about 150 MB of it).
 Routes past their cap print "> cap".  Nothing here is asserted: this is a measurement.
@@ -58,18 +59,27 @@ def _ours(case, out, flint=True):
     from graspsym.algebra import flintring
     g = _grasp(case)
     with flintring.disabled() if not flint else contextlib.nullcontext():
-        _, ns, seconds = timed_nullspace(g)
+        ns, seconds, cpu = _timed(g)
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-        out.put({"seconds": seconds, "peak_mb": peak, "nullity": ns.nullity, "A": list(g.A.shape),
-                 "flint": flintring.enabled()})
+        out.put({"seconds": seconds, "cpu_seconds": cpu, "peak_mb": peak, "nullity": ns.nullity,
+                 "A": list(g.A.shape), "flint": flintring.enabled()})
         t = time.perf_counter()
         ns.basis
         out.put({"show_seconds": time.perf_counter() - t})     # a second message: the shown forms
 
 
+def _timed(g) -> tuple:
+    """``(ns, seconds, cpu_seconds)``: ``timed_nullspace`` with this process's CPU time beside the wall clock
+    (the CPU time leaves out the time this VM gives the other processes)."""
+    t = time.process_time()
+    _, ns, seconds = timed_nullspace(g)
+    return ns, seconds, time.process_time() - t
+
+
 def _ours_seconds(case, out):
     """graspsym's analysis alone, timed in a fresh process: the repeats of ``_ours``."""
-    out.put({"seconds": timed_nullspace(_grasp(case))[2]})
+    _, seconds, cpu = _timed(_grasp(case))
+    out.put({"seconds": seconds, "cpu_seconds": cpu})
 
 
 def _plain(case, out):
@@ -117,12 +127,12 @@ def main(argv=None):
     cases = [(3, j, m) for m in ("HF", "SF") for j in opts.joints] + [(n, 3, "HF") for n in opts.fingers]
     rows, prev = [], {}
     speed = [say_machine("before the run")]
-    print(f"{'case':14s} {'A':>7s} {'flint s':>8s} {'show s':>7s} {'x/joint':>7s} {'MB':>5s} {'plain s':>8s} "
+    print(f"{'case':14s} {'A':>7s} {'flint s':>8s} {'cpu s':>6s} {'show s':>7s} {'x/joint':>7s} {'MB':>5s} {'plain s':>8s} "
           f"{'ring s':>7s} {'naive s':>8s}  plain/flint  ring/flint")
     for case in cases:
         fingers, joints, model = case
         flint = fastest(run_two(_ours, case, opts.ours_cap, opts.show_cap), _ours_seconds, case, opts.ours_cap,
-                        opts.repeats)
+                        opts.repeats, also=("cpu_seconds",))
         plain = run_two(_plain, case, opts.ours_cap, 0.001)
         ring = None if opts.skip_sympy else run(_ring, case, opts.cap)
         naive = None if opts.skip_sympy else run(_naive, case, opts.cap)
@@ -135,7 +145,7 @@ def main(argv=None):
                                      else f"> {cap / flint['seconds']:.0f}x") if ok else "-")
         label = f"{fingers}x{joints}R {model}"
         print(f"{label:14s} {'x'.join(map(str, flint['A'])) if ok else '-':>7s} {_cell(flint, opts.ours_cap):>8s} "
-              f"{_show(flint, opts.show_cap):>7s} {f'{growth:.2f}' if growth else '':>7s} "
+              f"{flint['cpu_seconds'] if ok else 0:6.2f} {_show(flint, opts.show_cap):>7s} {f'{growth:.2f}' if growth else '':>7s} "
               f"{flint['peak_mb'] if ok else 0:5.0f} {_cell(plain, opts.ours_cap):>8s} "
               f"{'-' if opts.skip_sympy else _cell(ring, opts.cap):>7s} {'-' if opts.skip_sympy else _cell(naive, opts.cap):>8s}"
               f"  {ratio(plain, opts.ours_cap):>11s}  {'-' if opts.skip_sympy else ratio(ring, opts.cap):>10s}",
