@@ -12,13 +12,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import sympy as sp
-from sympy.core.exprtools import decompose_power
 
 from . import flintring
 from .blocks import block_kernel
 from .convert import matrix_of
 from .factor import trig_factors
-from .fourier import shown as _short
+from .fourier import minus_sign, shown as _short
 from .kernel import VERIFIED, Kernel, kernel
 from .minors import Unexpanded
 from .polymatrix import PolyMatrix
@@ -247,80 +246,7 @@ def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
 
 def _unsigned(g) -> tuple:
     """``(g, 1)``, or ``(−g, −1)`` when g reads with a leading minus (−sin θ3 is shown as sin θ3)."""
-    return (-g, -1) if _minus_sign(g) else (g, 1)
-
-
-def _minus_sign(g) -> bool:
-    """SymPy's ``g.could_extract_minus_sign()``, its tie-break for a sum decided without most of its work.
-
-    A sum with as many negative terms as positive ones is negative, for SymPy, when its sort key is
-    below that of its negation −g.  Those keys list the terms as ``as_ordered_terms`` orders them, so
-    they first differ at the first terms: g's first term t against −g's first term.  That order puts
-    first the term with the lexicographically largest monomial in the non-numeric factors and breaks a
-    tie of monomials by the term's coefficient as a complex number (its numeric factors, such as
-    cos(π/10)³, evaluated).  When no two terms share a monomial, −g's first term is −t, whose key
-    differs from t's only in its rational coefficient: g is negative when t's coefficient is.  Else the
-    coefficients are evaluated as SymPy evaluates them (each numeric factor once, remembered) to find
-    both first terms, and their own sort keys are compared.  SymPy's sort keys of whole sums evaluated
-    every numeric factor of every term anew, for each sum: at twenty fingers a quarter of showing a
-    basis.  Left to SymPy: a two-term sum it orders specially (1 − x), a non-commutative factor, or two
-    terms whose coefficients evaluate to the same number.
-    """
-    if not g.is_Add:
-        return g.could_extract_minus_sign()
-    terms = g.args
-    negative = sum(1 for t in terms if t.could_extract_minus_sign())
-    if 2 * negative != len(terms):
-        return 2 * negative > len(terms)
-    if len(terms) == 2 and any(isinstance(t, (sp.Number, sp.NumberSymbol)) for t in terms):
-        return g.could_extract_minus_sign()
-    monomials = []
-    for t in terms:
-        powers = {}
-        for f in sp.Mul.make_args(t.as_coeff_Mul()[1]):
-            if not f.is_number:
-                if not f.is_commutative:
-                    return g.could_extract_minus_sign()
-                base, e = decompose_power(f)
-                powers[base] = e
-        monomials.append(powers)
-    gens = sorted({b for m in monomials for b in m}, key=sp.default_sort_key)
-    keys = [tuple(-m.get(b, 0) for b in gens) for m in monomials]
-    if len(set(keys)) == len(keys):
-        first = min(range(len(terms)), key=keys.__getitem__)
-        return bool(terms[first].as_coeff_Mul()[0] < 0)
-    values = [_coefficient_value(t) for t in terms]
-    if None in values or len({(k, v) for k, v in zip(keys, values)}) < len(keys):
-        return g.could_extract_minus_sign()
-
-    def order(sign):                          # SymPy's key of a term of sign·g: (−monomial, (), coefficient)
-        return lambda i: (keys[i], (), ((bool(sign * values[i].imag), sign * values[i].imag),
-                                        (sign * values[i].real, sign * values[i].imag)))
-    i = min(range(len(terms)), key=order(1))
-    j = min(range(len(terms)), key=order(-1))
-    if i == j:
-        return bool(terms[i].as_coeff_Mul()[0] < 0)
-    return terms[i].sort_key() < (-terms[j]).sort_key()
-
-
-#: numeric factors of shown terms and their values as complex numbers, as SymPy's ``as_terms`` finds them
-_NUMBER_VALUES: dict = {}
-
-
-def _coefficient_value(t):
-    """The coefficient of term t as SymPy's ``as_terms`` evaluates it (None where it could not)."""
-    c, rest = t.as_coeff_Mul()
-    value = complex(c)
-    for f in sp.Mul.make_args(rest) if rest is not sp.S.One else ():
-        if f.is_number:
-            v = _NUMBER_VALUES.get(f)
-            if v is None:
-                try:
-                    v = _NUMBER_VALUES[f] = complex(f)
-                except (TypeError, ValueError):
-                    return None
-            value *= v
-    return value
+    return (-g, -1) if minus_sign(g) else (g, 1)
 
 
 def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:

@@ -109,14 +109,15 @@ def test_a_sums_sign_is_decided_as_sympy_decides_it(monkeypatch):
     import importlib
     from graspsym import models
     N = importlib.import_module("graspsym.algebra.nullspace")
+    F = importlib.import_module("graspsym.algebra.fourier")
     sums = list(_sums())
     sums += [-g for g in sums]
-    assert all(N._minus_sign(g) == g.could_extract_minus_sign() for g in sums)
-    assert {N._minus_sign(g) for g in sums} == {True, False}
-    seen, ours, evaluated = [], N._minus_sign, []
-    monkeypatch.setattr(N, "_minus_sign", lambda g: seen.append(g) or ours(g))
-    value = N._coefficient_value
-    monkeypatch.setattr(N, "_coefficient_value", lambda t: evaluated.append(t) or value(t))
+    assert all(N.minus_sign(g) == g.could_extract_minus_sign() for g in sums)
+    assert {N.minus_sign(g) for g in sums} == {True, False}
+    seen, ours, evaluated = [], N.minus_sign, []
+    monkeypatch.setattr(N, "minus_sign", lambda g: seen.append(g) or ours(g))
+    value = F._coefficient_value
+    monkeypatch.setattr(F, "_coefficient_value", lambda t: evaluated.append(t) or value(t))
     for g in (models.fingers_on_sphere(3, "HF", True), models.fingers_on_sphere(5, "SF", True, joints=2),
               models.three_fingered_on_sphere("SF"), models.fingers_on_sphere(5, "HF", True)):
         nullspace(g.A).basis
