@@ -130,8 +130,11 @@ class _LanePrinter(C99CodePrinter):
         return f"({product})" if n > 0 else f"(1.0/({product}))"
 
 
-def _trig_first(subs, reduced, inputs: set) -> tuple:
+def _trig_first(subs, reduced, lanes: set) -> tuple:
     """``(subs, reduced)`` with every sine and cosine of the configuration computed first, each once.
+
+    ``lanes``: the names that hold lanes (the inputs and the subexpressions built from them); the
+    names given to the calls are added to it.
 
     A call into libmvec may change every vector register, so each value live across a call is saved
     and restored around it: computed where cse first needs them, the sines and cosines would be calls
@@ -139,10 +142,6 @@ def _trig_first(subs, reduced, inputs: set) -> tuple:
     the calls go first, and the rest reads them by name; the same operations on the same values, so
     the same results.
     """
-    lanes = set(inputs)
-    for t, e in subs:
-        if e.free_symbols & lanes:
-            lanes.add(t)
     calls = {}
     for e in [e for _, e in subs] + list(reduced):
         for f in e.atoms(sp.sin, sp.cos):
@@ -160,6 +159,7 @@ def _trig_first(subs, reduced, inputs: set) -> tuple:
     first = [(t, e) for t, e in subs if t in needed]
     if any(e.atoms(sp.sin, sp.cos) & calls.keys() for _, e in first):
         return subs, reduced              # a sine of a sine: left in cse's order
+    lanes.update(calls.values())
     calls_first = [(v, f) for f, v in calls.items()]
     rest = [(t, e.xreplace(calls)) for t, e in subs if t not in needed]
     return first + calls_first + rest, [e.xreplace(calls) for e in reduced]
@@ -176,14 +176,14 @@ def _lane_body(subs, reduced, n_in: int, L: int) -> list:
     n_out = len(reduced)
     subs = [(t, e.xreplace(names)) for t, e in subs]
     reduced = [e.xreplace(names) for e in reduced]
-    subs, reduced = _trig_first(subs, reduced, set(names.values()))
+    for t, e in subs:                     # the values that hold lanes: those built from the configuration
+        if printer.in_lanes(e):
+            printer.lanes.add(t)
+    subs, reduced = _trig_first(subs, reduced, printer.lanes)
     body = [f"    const vd x{k} = {{" + ", ".join(f"X[{l * n_in + k}]" for l in range(L)) + "};"
             for k in range(n_in)]
     for t, e in subs:
-        lanes = printer.in_lanes(e)
-        if lanes:
-            printer.lanes.add(t)
-        body.append(f"    const {'vd' if lanes else 'double'} {t} = {printer.doprint(e)};")
+        body.append(f"    const {'vd' if t in printer.lanes else 'double'} {t} = {printer.doprint(e)};")
 
     def vector(e):                        # an entry in lanes (a constant broadcast)
         return printer.doprint(e) if printer.in_lanes(e) else f"BCAST({printer.doprint(e) if e != 0 else '0.0'})"
