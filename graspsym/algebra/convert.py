@@ -108,41 +108,70 @@ def has_floats(M) -> bool:
     return any(not e.is_Rational and "float" in _survey(e) for e in entries)
 
 
-@lru_cache(maxsize=4096)
+#: each subtree's survey (expressions are immutable); emptied when it reaches _SURVEYS_MAX entries
+_SURVEYS: dict = {}
+_SURVEYS_MAX = 1 << 16
+_NONE = frozenset()
+
+
 def _survey(e) -> frozenset:
     """What an expression holds that the converter must know first: ``"float"``, ``"non-finite"``,
     ``"inverse trig"``, ``"negative power"``, and ``"maybe complex"`` unless it is a sum of products
     of rationals, floats, π, real symbols, sines and cosines, integer powers and square roots of
-    positive rationals (:func:`surely_real`).  One walk, each distinct subtree visited once
-    (``Basic.has`` and ``atoms`` walk the tree, which repeats the shared subtrees of a chain's
-    kinematics exponentially often); remembered per expression (they are immutable), as a matrix is
-    checked, then read."""
-    found, seen, stack = set(), set(), [e]
-    while stack:
-        x = stack.pop()
-        if x.is_Atom:
-            if x.is_Float:
-                found.add("float")
-            elif x.__class__ in _NON_FINITE_TYPES:
-                found.add("non-finite")
-            elif not (x.is_Rational or x is sp.pi or (x.is_Symbol and x.is_real)):
-                found.add("maybe complex")
+    positive rationals (:func:`surely_real`).
+
+    A subtree's survey is its own node's findings and its arguments' surveys, remembered per subtree
+    (expressions are immutable): the entries of a grasp's matrix share their chains' sines, cosines
+    and products, so each distinct subtree is walked once for the whole matrix (20 fingers: 1,465 of
+    the 9,732 an entry-by-entry walk visits), where ``Basic.has`` and ``atoms`` would walk shared
+    subtrees again for every path to them.
+    """
+    hit = _SURVEYS.get(e)
+    if hit is not None:
+        return hit
+    if e.is_Atom:
+        return _atom_survey(e)
+    if len(_SURVEYS) >= _SURVEYS_MAX:
+        _SURVEYS.clear()
+    memo = _SURVEYS
+    stack = [(e, False)]
+    while stack:                                 # post-order without recursion: arguments before their node
+        x, ready = stack.pop()
+        if not ready:
+            if x in memo:
+                continue
+            stack.append((x, True))
+            stack.extend((a, False) for a in x.args if not a.is_Atom and a not in memo)
             continue
-        if x in seen:
-            continue
-        seen.add(x)
-        if isinstance(x, _INVERSE_TRIG):
-            found.add("inverse trig")
-            found.add("maybe complex")
-        elif x.is_Pow:
-            if x.exp.is_negative:
-                found.add("negative power")
-            if not (x.exp.is_Integer or (x.exp == sp.S.Half and x.base.is_Rational and x.base > 0)):
-                found.add("maybe complex")
-        elif not (x.is_Add or x.is_Mul or isinstance(x, (sp.sin, sp.cos))):
-            found.add("maybe complex")
-        stack.extend(x.args)
-    return frozenset(found)
+        found = set(_node_survey(x))
+        for a in x.args:
+            found |= _atom_survey(a) if a.is_Atom else memo[a]
+        memo[x] = frozenset(found) if found else _NONE
+    return memo[e]
+
+
+def _atom_survey(x) -> frozenset:
+    if x.is_Float:
+        return frozenset(("float",))
+    if x.__class__ in _NON_FINITE_TYPES:
+        return frozenset(("non-finite",))
+    if not (x.is_Rational or x is sp.pi or (x.is_Symbol and x.is_real)):
+        return frozenset(("maybe complex",))
+    return _NONE
+
+
+def _node_survey(x) -> tuple:
+    """What a node (not an atom) is, apart from its arguments."""
+    if isinstance(x, _INVERSE_TRIG):
+        return ("inverse trig", "maybe complex")
+    if x.is_Pow:
+        neg = ("negative power",) if x.exp.is_negative else ()
+        if not (x.exp.is_Integer or (x.exp == sp.S.Half and x.base.is_Rational and x.base > 0)):
+            return neg + ("maybe complex",)
+        return neg
+    if not (x.is_Add or x.is_Mul or isinstance(x, (sp.sin, sp.cos))):
+        return ("maybe complex",)
+    return ()
 
 
 def finite(e) -> bool:
