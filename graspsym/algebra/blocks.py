@@ -148,8 +148,9 @@ def block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int) -> Kernel:
     coupling = [row for row in coupling if any(x != R.zero for x in row)]
     minors = [blk.den for blk in solved]
     if coupling:
-        # rows in different fingers' variables: if their minors grow large, kernel() keeps them unexpanded
-        E = kernel(PolyMatrix.from_rows(coupling, ctx), trials, block_seed)
+        # rows in different fingers' variables: if their minors grow large, kernel() keeps them unexpanded;
+        # its dependent rows are reduced exactly there, all of E's rows spot-checked with the whole below
+        E = kernel(PolyMatrix.from_rows(coupling, ctx), trials, block_seed, spot=False)
         shared_basis = [[x for x, _ in v] for v in E.vectors]
         minors += E.minors
     else:

@@ -52,17 +52,22 @@ class Kernel:
     minors: list = field(default_factory=list)
 
 
-def kernel(pm: PolyMatrix, trials: int, seed: int) -> Kernel:
-    """Verified kernel of ``pm``: expanded minors, or unexpanded trees when they grow large."""
+def kernel(pm: PolyMatrix, trials: int, seed: int, spot: bool = True) -> Kernel:
+    """Verified kernel of ``pm``: expanded minors, or unexpanded trees when they grow large.
+
+    ``spot=False`` leaves out the spot check of the pivot rows (:func:`spot_check`), for a caller that
+    spot-checks a larger matrix built from this kernel (:func:`~.blocks.block_kernel`: every row of its
+    coupling system is a combination of the grasp's rows, which it checks with the finished vectors).
+    """
     R = pm.ring
     try:
-        return _expanded(pm, trials, seed)
+        return _expanded(pm, trials, seed, spot)
     except TooBig:
         # expanded minors would be products of many large entries: keep them as trees
         k = _structured(pm, trials, seed)
         k.vectors = [[(R.zero if (not isinstance(x, Unexpanded) and not x) else x, R.one) for x in v]
                      for v in k.vectors]
-        if not spot_check(pm, k.vectors, seed):                # pragma: no cover - safety net
+        if spot and not spot_check(pm, k.vectors, seed):       # pragma: no cover - safety net
             raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")
         return k
 
@@ -91,7 +96,7 @@ def _solved_vectors(pm: PolyMatrix, piv, limit) -> tuple:
     return [], R.one
 
 
-def _expanded(pm: PolyMatrix, trials: int, seed: int) -> Kernel:
+def _expanded(pm: PolyMatrix, trials: int, seed: int, spot: bool = True) -> Kernel:
     """:func:`kernel` with every minor expanded and reduced; raises TooBig past EXPAND_LIMIT terms."""
     R = pm.ring
     limit = minors.EXPAND_LIMIT if pm.ctx.gens else None
@@ -101,7 +106,7 @@ def _expanded(pm: PolyMatrix, trials: int, seed: int) -> Kernel:
         pairs = [[(x, R.one) for x in v] for v in vectors]
         # pivot rows vanish by the adjugate identity; the dependent rows are what prove rank <= r
         dependent = [i for i in range(pm.shape[0]) if i not in piv.rows]
-        if verify(pm, pairs, dependent) and spot_check(pm, pairs, seed + attempt):
+        if verify(pm, pairs, dependent) and (not spot or spot_check(pm, pairs, seed + attempt)):
             return Kernel(pairs, piv.rank, piv.rows, piv.cols, [den])
     raise RuntimeError("nullspace: could not verify a kernel basis; please report this matrix")  # pragma: no cover
 
