@@ -35,7 +35,6 @@ from fractions import Fraction
 from math import gcd
 
 import sympy as sp
-from sympy.polys.matrices import DomainMatrix
 
 __all__ = ["AngleBasis", "Direction", "AngleError", "MAX_MULTIPLE"]
 
@@ -218,12 +217,8 @@ class AngleBasis:
         rows = [[int(j == i) for j in range(n)] for i in range(n)]
         for v, p in zip(taken, pivots):
             rows[p] = list(v)
-        U = DomainMatrix([[sp.QQ(x) for x in r] for r in rows], (n, n), sp.QQ)
-        if abs(U.det()) != 1:                   # pragma: no cover - guaranteed by the construction above
-            raise AssertionError(f"rebase: the basis change {rows} is not unimodular")
-        inv = U.inv().to_list()
         self._U = [tuple(r) for r in rows]
-        self._Uinv = [tuple(int(x) for x in row) for row in inv]     # integral: det U = ±1
+        self._Uinv = _unimodular_inverse(rows)
         self._expressed = {}
         for arg in self._args:
             self.express(arg)                 # the budget of multiples, over the new basis
@@ -231,14 +226,49 @@ class AngleBasis:
 
     def _new_coordinates(self, mult) -> dict:
         """Direction multiples ``v`` as multiples ``w`` of the basis angles: ``v = w U``, so ``w = v U⁻¹``."""
-        n = len(self.directions)
-        w = [0] * n
+        w = {}
         for k, m in mult.items():
-            row = self._Uinv[k]
-            for j in range(n):
-                if row[j]:
-                    w[j] += m * row[j]
-        return {j: x for j, x in enumerate(w) if x}
+            for j, x in self._Uinv[k].items():
+                w[j] = w.get(j, 0) + m * x
+        return {j: w[j] for j in sorted(w) if w[j]}
+
+
+def _unimodular_inverse(rows) -> list:
+    """The inverse of a square integer matrix of determinant ±1, row by row as ``{column: integer}``.
+
+    Gauss–Jordan over the rationals on sparse rows (a basis change is the identity but for a few
+    rows of two or three entries: 60 angles cost a millisecond, not a dense 60 × 60 inverse); raises
+    AssertionError when the determinant is not ±1, which :meth:`AngleBasis.rebase`'s construction rules out.
+    """
+    n = len(rows)
+    A = [{j: Fraction(x) for j, x in enumerate(r) if x} for r in rows]
+    B = [{i: Fraction(1)} for i in range(n)]
+    det = Fraction(1)
+    for col in range(n):
+        piv = next((i for i in range(col, n) if A[i].get(col)), None)
+        if piv is None:
+            raise AssertionError(f"rebase: the basis change {rows} is singular")
+        if piv != col:
+            A[col], A[piv], B[col], B[piv], det = A[piv], A[col], B[piv], B[col], -det
+        p = A[col][col]
+        det *= p
+        if p != 1:
+            A[col] = {j: x / p for j, x in A[col].items()}
+            B[col] = {j: x / p for j, x in B[col].items()}
+        for i in range(n):
+            f = A[i].get(col) if i != col else None
+            if f:
+                for target, source in ((A, A[col]), (B, B[col])):
+                    row = target[i]
+                    for j, x in source.items():
+                        y = row.get(j, 0) - f * x
+                        if y:
+                            row[j] = y
+                        else:
+                            row.pop(j, None)
+    if abs(det) != 1 or any(x.denominator != 1 for row in B for x in row.values()):
+        raise AssertionError(f"rebase: the basis change {rows} is not unimodular")
+    return [{j: int(x) for j, x in sorted(row.items())} for row in B]
 
 
 # -- compound angles: the basis a kinematic chain calls for ---------------------------------------

@@ -121,3 +121,29 @@ def test_spectrum_modulus_and_packed_harmonics():
     assert angles._unpacked(angles._packed(a)) == ((0, 3), (2, -5), (7, 1))
     assert angles._unpacked(angles._packed(a) + angles._packed(b)) == ((2, -3), (5, -(2 ** 30)), (7, 1))
     assert angles._unpacked(-angles._packed(a)) == ((0, -3), (2, 5), (7, -1))
+
+
+def test_the_sparse_inverse_of_a_basis_change_is_its_exact_inverse():
+    import random
+    from graspsym.algebra.angles import _unimodular_inverse
+    rng = random.Random(5)
+    for n in (1, 2, 5, 12):
+        for _ in range(20):                   # products of elementary integer matrices: determinant ±1
+            U = [[int(i == j) for j in range(n)] for i in range(n)]
+            for _ in range(3 * n):
+                i, j = rng.randrange(n), rng.randrange(n)
+                if i != j:
+                    f = rng.choice([-2, -1, 1, 3])
+                    U[i] = [a + f * b for a, b in zip(U[i], U[j])]
+                elif rng.random() < 0.3:
+                    U[i] = [-a for a in U[i]]
+            k, m = rng.randrange(n), rng.randrange(n)
+            U[k], U[m] = U[m], U[k]
+            inv = _unimodular_inverse(U)
+            dense = [[row.get(j, 0) for j in range(n)] for row in inv]
+            assert all(0 not in row.values() for row in inv)
+            assert sp.Matrix(U) * sp.Matrix(dense) == sp.eye(n)
+    with pytest.raises(AssertionError, match="not unimodular"):
+        _unimodular_inverse([[2, 0], [0, 1]])
+    with pytest.raises(AssertionError, match="singular"):
+        _unimodular_inverse([[1, 1], [1, 1]])
