@@ -345,7 +345,8 @@ def _context(scan: _Scan, exprs=()) -> tuple:
                            "of the other constants' field: graspsym cannot prove the relations between them "
                            "complete; use a symbol or rational geometry for it")
     others = sorted(scan.symbols, key=sp.default_sort_key) + ([sp.pi] if scan.pi else [])
-    ctx = TrigContext(basis.angles, [(sp.Dummy(f"s_{a}"), sp.Dummy(f"c_{a}")) for a in basis.angles],
+    # generators named by the angle's index (printing 60 compound angles into names cost 10 ms)
+    ctx = TrigContext(basis.angles, [(sp.Dummy(f"s{k}"), sp.Dummy(f"c{k}")) for k in range(len(basis.angles))],
                       others, radicals, cyc if u is not None else None, u, algebraics)
     tables = {"M": M, "cyc": cyc, "inside": inside, "denested": denested, "cosines": cosines,
               "rational": rational_atoms}
