@@ -347,13 +347,26 @@ class _Spectrum:
                 out = {k: c for k, c in out.items() if c}
         elif e.is_Mul or (e.is_Pow and e.exp.is_Integer and 0 <= e.exp <= _HARMONICS_MAX):
             factors = e.args if e.is_Mul else [e.base] * int(e.exp)
-            out = {0: 1}
+            out, scalar = None, 1            # out None: no harmonic factor yet (a constant product)
             for a in factors:
                 f = self(a)
-                out = None if f is None else _convolve(out, f)
-                if out is None or len(out) > 2 * _HARMONICS_MAX:
-                    out = None
+                if f is None:
+                    out = scalar = None
                     break
+                if not scalar:               # a zero factor met: the product is zero (its factors still read)
+                    continue
+                if len(f) == 1 and 0 in f:  # a constant factor (symbols, numbers: most of a product's)
+                    scalar = scalar * f[0] % _P
+                elif not f:
+                    scalar = 0
+                else:
+                    out = f if out is None else _convolve(out, f)
+                    if len(out) > 2 * _HARMONICS_MAX:
+                        out = scalar = None
+                        break
+            if scalar is not None:
+                out = {} if not scalar else ({0: scalar} if out is None else
+                                             {k: c * scalar % _P for k, c in out.items()})
         elif isinstance(e, (sp.sin, sp.cos)):
             out = self._trig(e)
         else:                        # symbols, π, constants: a random value (only the angles' harmonics matter)

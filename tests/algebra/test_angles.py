@@ -123,6 +123,32 @@ def test_spectrum_modulus_and_packed_harmonics():
     assert angles._unpacked(-angles._packed(a)) == ((0, -3), (2, 5), (7, -1))
 
 
+def test_a_products_spectrum_is_the_convolution_of_its_factors_spectra():
+    """Constant factors are taken as one scalar, not convolved: the same coefficients as convolving every
+    factor, a zero factor gives the zero spectrum, and a product past the cap of harmonics gives None."""
+    import random
+    from graspsym.algebra import angles
+    x, y = sp.symbols("x y", real=True)
+    a, b = sp.symbols("a b")
+    basis = AngleBasis([x, y, x + y, 2 * x])
+    spec = angles._Spectrum(basis, random.Random(1))
+
+    def convolved(factors):
+        out = {0: 1}
+        for f in factors:
+            out = angles._convolve(out, spec(f))
+        return out
+    rng = random.Random(2)
+    atoms = [a, b, sp.Rational(3, 7), sp.sin(x), sp.cos(y), sp.cos(x + y), sp.sin(2 * x), a + sp.sin(y)]
+    for _ in range(200):
+        factors = [rng.choice(atoms) for _ in range(rng.randrange(2, 5))]
+        e = sp.Mul(*factors, evaluate=False)
+        assert spec(e) == convolved(factors), e
+    zero = sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1                     # identically zero: the empty spectrum
+    assert spec(zero) == {} and spec(sp.Mul(a, zero, sp.cos(y), evaluate=False)) == {}
+    assert spec(sp.Mul(*[sp.cos(x) + sp.cos(y)] * 5, evaluate=False)) is None     # 32 harmonics > the cap
+
+
 def test_the_sparse_inverse_of_a_basis_change_is_its_exact_inverse():
     import random
     from graspsym.algebra.angles import _unimodular_inverse
