@@ -368,9 +368,11 @@ def _prime_not_normal(f) -> bool:
 class _Builder:
     """Ring elements from expression trees, memoised per subtree."""
 
-    def __init__(self, ctx: TrigContext, basis: AngleBasis, tables: dict, angles=None, compound=None):
+    def __init__(self, ctx: TrigContext, basis: AngleBasis, tables: dict, angles=None, compound=None,
+                 supports=None):
         """``angles``: the basis angles' indices of ``ctx.pairs`` when ``ctx`` is a restricted context
-        (:meth:`TrigContext.restricted`); ``compound``: whether the full basis has sums of angles."""
+        (:meth:`TrigContext.restricted`); ``compound``: whether the full basis has sums of angles;
+        ``supports``: a memo of :meth:`_support` to share (supports are over the basis, not the ring)."""
         self.ctx, self.basis, self.t = ctx, basis, tables
         self.R = R = ctx.ring()
         gen = dict(zip(ctx.gens, R.gens)) if ctx.gens else {}
@@ -384,7 +386,7 @@ class _Builder:
         # over compound angles an old angle is a difference (θ3 = φ3 − φ2): products are reduced as they
         # are formed, so that c2·c3 − s2·s3 is c_φ3 at once rather than a pile of unreduced s² + c² factors
         self.fold = ctx.reduce if (ctx.compound if compound is None else compound) else None
-        self.supports = {}
+        self.supports = {} if supports is None else supports
 
     def _in_u(self, coeffs):
         out = self.R.zero
@@ -609,7 +611,8 @@ def _by_angles(ctx, basis, tables, build, split):
         if r not in made:
             idx = sorted(roots[r])
             sub, embed = ctx.restricted(idx)
-            made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound), sub.reduce, embed)
+            made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound, supports=build.supports),
+                       sub.reduce, embed)
         out.append(made[r])
     return out
 
