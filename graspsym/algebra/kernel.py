@@ -241,10 +241,10 @@ def spot_check(pm: PolyMatrix, vectors, seed: int, points: int = 2) -> bool:
         vals = _values_at(point, vectors, {}, {})
         if vals is None:
             continue
-        M = pm.at_mod(point)
+        rows = [[(j, a) for j, a in enumerate(row) if a] for row in pm.at_mod(point)]     # a grasp's are sparse
         for v in vals:
-            for row in M:
-                if sum(a * x for a, x in zip(row, v)) % point.P:
+            for row in rows:
+                if sum(a * v[j] for j, a in row) % point.P:
                     return False
         done += 1
         if done == points:
