@@ -30,6 +30,7 @@ from math import gcd
 import sympy as sp
 from sympy.polys.polyerrors import PolynomialError
 
+from . import flintring
 from .angles import AngleBasis, AngleError, compound_angles
 from .constants import ConstantError, cos_table, degree_bound, gauss_sum, minimal_poly, recognize_cos
 from .trig import TrigContext, sqrt_parts
@@ -369,12 +370,13 @@ class _Builder:
     """Ring elements from expression trees, memoised per subtree."""
 
     def __init__(self, ctx: TrigContext, basis: AngleBasis, tables: dict, angles=None, compound=None,
-                 supports=None):
+                 supports=None, arith=None):
         """``angles``: the basis angles' indices of ``ctx.pairs`` when ``ctx`` is a restricted context
         (:meth:`TrigContext.restricted`); ``compound``: whether the full basis has sums of angles;
-        ``supports``: a memo of :meth:`_support` to share (supports are over the basis, not the ring)."""
+        ``supports``: a memo of :meth:`_support` to share (supports are over the basis, not the ring);
+        ``arith``: a FLINT ring on ``ctx``'s generators, in their order, to build in (else ``ctx``'s ring)."""
         self.ctx, self.basis, self.t = ctx, basis, tables
-        self.R = R = ctx.ring()
+        self.R = R = ctx.ring() if arith is None else _InFlint(arith)
         gen = dict(zip(ctx.gens, R.gens)) if ctx.gens else {}
         self.sym = {x: gen[x] for x in ctx.others}
         self.sc = dict(zip(range(len(ctx.pairs)) if angles is None else angles,
@@ -385,7 +387,8 @@ class _Builder:
         self.memo, self.multiple, self.cyc = {}, {}, {}
         # over compound angles an old angle is a difference (θ3 = φ3 − φ2): products are reduced as they
         # are formed, so that c2·c3 − s2·s3 is c_φ3 at once rather than a pile of unreduced s² + c² factors
-        self.fold = ctx.reduce if (ctx.compound if compound is None else compound) else None
+        self.fold = (ctx.reduce if arith is None else arith.normal) \
+            if (ctx.compound if compound is None else compound) else None
         self.supports = {} if supports is None else supports
 
     def _in_u(self, coeffs):
@@ -563,6 +566,17 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     return ctx, out
 
 
+class _InFlint:
+    """A FLINT ring seen as the builder sees a PolyRing: ``zero``, ``one``, ``gens`` and rationals called in."""
+
+    def __init__(self, F):
+        self.zero, self.one, self.gens = F.zero, F.one, F.ctx.gens()
+        self.constant = F.ctx.constant
+
+    def __call__(self, q):
+        return self.constant(q)
+
+
 #: a ring with fewer angles than this builds every entry in it: a restricted ring saves little, and
 #: its making (a ring of its own, with every symbol of the lengths) costs more than it saves
 _GROUP_MIN = 12
@@ -611,8 +625,16 @@ def _by_angles(ctx, basis, tables, build, split):
         if r not in made:
             idx = sorted(roots[r])
             sub, embed = ctx.restricted(idx)
-            made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound, supports=build.supports),
-                       sub.reduce, embed)
+            if flintring.enabled():
+                # built in FLINT on the group's generators (products and normal forms in C), and put in the
+                # full ring by `back` (inside flintring.memo, its FLINT form is kept for the kernel's solve)
+                k = len(ctx.pairs)
+                F = ctx.flint().sub(idx + [k + i for i in idx] + list(range(2 * k, len(ctx.gens))))
+                made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound,
+                                    supports=build.supports, arith=F), F.normal, F.back)
+            else:
+                made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound,
+                                    supports=build.supports), sub.reduce, embed)
         out.append(made[r])
     return out
 

@@ -78,8 +78,12 @@ def memo():
 
     Every FLINT form of an element met inside (its conversion, or the FLINT result it was
     converted back from) is kept, so a later request for another ring's form is a
-    relabelling of generators in C (:meth:`FlintRing.relabel`), not a new conversion.
+    relabelling of generators in C (:meth:`FlintRing.relabel`), not a new conversion.  Inside an
+    open scope a nested ``memo()`` is that scope (what the outer block converted stays at hand).
     """
+    if _SCOPES:
+        yield
+        return
     _SCOPES.append({})
     try:
         yield

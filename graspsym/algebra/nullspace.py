@@ -117,7 +117,8 @@ def nullspace(M, trials: int = 3, seed: int = 0, factor: bool = True, blocks=Non
     given = M
     M = matrix_of(M)
     refuse_floats(M)
-    return _solved(PolyMatrix.from_matrix(M), trials, seed, factor, blocks, given)
+    with flintring.memo():             # the FLINT forms the conversion builds serve the solve
+        return _solved(PolyMatrix.from_matrix(M), trials, seed, factor, blocks, given)
 
 
 def _solved(pm: PolyMatrix, trials, seed, factor, blocks, matrix=None) -> "_Deferred":

@@ -1,4 +1,6 @@
 """Expressions into the ring: the direct walk, the general path, is_zero and reduce_trig."""
+import contextlib
+
 import pytest
 import sympy as sp
 
@@ -95,24 +97,34 @@ def test_has_floats():
     assert has_floats(sp.Matrix([[1, sp.Float(0.5)]])) and not has_floats(sp.Matrix([[1, sp.Rational(1, 2)]]))
 
 
-def test_entries_built_in_their_fingers_ring_equal_the_full_rings(monkeypatch):
-    """Grouped by the angles they share, entries are built in a restricted ring and embedded:
-    the same ring elements as built in the full ring, denominators included."""
+@pytest.mark.parametrize("flint", [True, False])
+def test_entries_built_in_their_fingers_ring_equal_the_full_rings(monkeypatch, flint):
+    """Grouped by the angles they share, entries are built in a restricted ring (FLINT's when it is on)
+    and embedded: the same ring elements as built in the full ring, denominators included; inside
+    flintring.memo the FLINT form each was built as is kept for the solve."""
     from graspsym import models
-    from graspsym.algebra import convert
+    from graspsym.algebra import convert, flintring
     from graspsym.algebra.trig import TrigContext
     from graspsym.analysis import world_constraints
+    if flint and not flintring.enabled():
+        pytest.skip("python-flint is off")
     Aw, _ = world_constraints(models.fingers_on_sphere(6, "SF", True, joints=3))
     q = sp.Symbol("theta2_2", real=True)
     exprs = list(Aw) + [sp.sin(q) / (2 + sp.cos(q))]
     made = []
     restricted = TrigContext.restricted
     monkeypatch.setattr(TrigContext, "restricted", lambda self, idx: made.append(idx) or restricted(self, idx))
-    ctx, grouped = from_exprs(exprs, compound=True)
+    with contextlib.nullcontext() if flint else flintring.disabled(), flintring.memo():
+        ctx, grouped = from_exprs(exprs, compound=True)
+        k = len(ctx.pairs)                                                   # entries in some finger's angles:
+        kept = [flintring._forms(n, create=False) for n, _ in grouped
+                if any(m[i] for m in n.itermonoms() for i in range(2 * k))]
     assert len(ctx.pairs) >= convert._GROUP_MIN and len(made) == 6          # a ring per finger
     assert all(len(idx) == 3 for idx in made)                                # its three (compound) angles
+    assert all(kept) if flint else not any(kept)
     monkeypatch.setattr(convert, "_GROUP_MIN", 10 ** 6)
-    ctx2, full = from_exprs(exprs, compound=True)
+    with flintring.disabled():
+        ctx2, full = from_exprs(exprs, compound=True)
     as_dicts = lambda fractions: [(dict(n), dict(d)) for n, d in fractions]
     assert [str(g) for g in ctx2.gens] == [str(g) for g in ctx.gens] and as_dicts(grouped) == as_dicts(full)
     assert grouped[-1][1] != ctx.ring().one                                  # the denominator went through
