@@ -547,6 +547,12 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     R = ctx.ring()
     out = []
     builders = _by_angles(ctx, basis, tables, build, split)
+    if builders is None and compound and ctx.gens and flintring.enabled():
+        # the kernel engine's matrix (compound=True) in one ring: built in FLINT, put back as PolyElements
+        F = ctx.flint()
+        whole = (_Builder(ctx, basis, tables, arith=F, supports=build.supports), F.normal, F.back)
+    else:
+        whole = (build, ctx.reduce if ctx.gens else None, None)
     numbers, one = {}, R.one
     for k, (num, den) in enumerate(split):
         if num.is_Rational and den == 1:             # one ring element per number (elements are never mutated)
@@ -555,7 +561,7 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
                 c = numbers[num] = R(sp.QQ(int(num.p), int(num.q))) if ctx.gens else sp.QQ(int(num.p), int(num.q))
             out.append((c, one))
             continue
-        b, norm, embed = builders[k] if builders else (build, ctx.reduce if ctx.gens else None, None)
+        b, norm, embed = builders[k] if builders else whole
         n = b(num) if norm is None else norm(b(num))
         d = one if den == 1 else (b(den) if norm is None else norm(b(den)))
         if embed is not None:

@@ -127,6 +127,11 @@ def test_entries_built_in_their_fingers_ring_equal_the_full_rings(monkeypatch, f
         ctx2, full = from_exprs(exprs, compound=True)
     as_dicts = lambda fractions: [(dict(n), dict(d)) for n, d in fractions]
     assert [str(g) for g in ctx2.gens] == [str(g) for g in ctx.gens] and as_dicts(grouped) == as_dicts(full)
+    if flint:                                  # one ring for every entry, built in FLINT: the same again
+        with flintring.memo():
+            ctx3, whole = from_exprs(exprs, compound=True)
+            assert all(flintring._forms(n, create=False) for n, _ in whole if n and not n.is_ground)
+        assert as_dicts(whole) == as_dicts(full)
     assert grouped[-1][1] != ctx.ring().one                                  # the denominator went through
 
 
