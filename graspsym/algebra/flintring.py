@@ -285,15 +285,16 @@ class FlintRing:
             used |= together(used)
         if 2 * len(used) > len(self.gens_idx) or not used:
             return self
-        key = tuple(sorted(used))
-        subs = self.__dict__.setdefault("_subs", {})
-        if key not in subs:
-            subs[key] = self.sub(key)
-        return subs[key]
+        return self.sub(used)
 
     def sub(self, idx) -> "SubRing":
-        """The ring of the generators ``idx`` only (with the relations among them): see :class:`SubRing`."""
-        return SubRing(self, idx)
+        """The ring of the generators ``idx`` only (with the relations among them): see :class:`SubRing`;
+        one per set of generators (a finger's entries are built in it, then solved in it)."""
+        key = tuple(sorted(idx))
+        subs = self.__dict__.setdefault("_subs", {})
+        if key not in subs:
+            subs[key] = SubRing(self, key)
+        return subs[key]
 
     # -- gcd and factors, in SymPy's normalisation --------------------------------------------------
     def _primitive_in(self, f):

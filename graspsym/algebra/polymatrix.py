@@ -143,7 +143,8 @@ class ModPoint:
         # at the residues, in C; the rational value reduced mod P is the same.  Else the loop below.
         v = flintring.value_at(poly, self) if flintring.enabled() else None
         if v is not None:
-            return int(v.p) * pow(int(v.q), -1, P) % P
+            q = int(v.q)
+            return int(v.p) % P if q == 1 else int(v.p) * pow(q, -1, P) % P
         coeffs, powers = self.coeffs, self.powers
         acc = 0
         for monom, coeff in poly.iterterms():
