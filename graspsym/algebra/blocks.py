@@ -145,7 +145,7 @@ def block_kernel(pm: PolyMatrix, blocks, trials: int, seed: int) -> Kernel:
     except _Unlucky:
         return kernel(pm, trials, seed)
     coupling += [[pm.rows[i][j] for j in shared] for i in range(pm.shape[0]) if i not in covered]
-    coupling = [row for row in coupling if any(x != R.zero for x in row)]
+    coupling = [row for row in coupling if any(row)]                  # a ring element is false when zero
     minors = [blk.den for blk in solved]
     if coupling:
         # rows in different fingers' variables: if their minors grow large, kernel() keeps them unexpanded;

@@ -21,7 +21,7 @@ from . import minors
 from .factor import content_free
 from .flintring import force
 from .minors import TooBig, Unexpanded, det_tree
-from .polymatrix import PolyMatrix, mod_point
+from .polymatrix import PolyMatrix, is_one, mod_point
 from .rank import generic_rank
 from .solve import solve
 
@@ -197,7 +197,7 @@ def _verify_in(F, rows, vec, R) -> bool:
         for j, a in enumerate(row):
             if a is not None and fvec[j] is not None:
                 num, den = fvec[j]
-                acc += a * num * (common if den == R.one else F.div_exact(common, conv[den]))
+                acc += a * num * (common if is_one(den) else F.div_exact(common, conv[den]))
         if F.normal(acc):
             return False
     return True

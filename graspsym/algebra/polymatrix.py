@@ -21,7 +21,7 @@ from . import flintring
 from .convert import NotConvertible, from_exprs
 from .trig import TrigContext
 
-__all__ = ["PolyMatrix", "ModPoint", "mod_point"]
+__all__ = ["PolyMatrix", "ModPoint", "mod_point", "is_one"]
 
 
 class PolyMatrix:
@@ -58,7 +58,7 @@ class PolyMatrix:
         rows, dens = [], []
         for i in range(M.rows):
             row = fractions[i * M.cols:(i + 1) * M.cols]
-            if all(d == R.one for _, d in row):
+            if all(is_one(d) for _, d in row):
                 rows.append([n for n, _ in row])
                 dens.append(R.one)
                 continue
@@ -71,7 +71,7 @@ class PolyMatrix:
     def T(self) -> "PolyMatrix | None":
         """The transpose (same ring elements), or None when rows were scaled by denominators (scaling
         rows of M is not scaling rows of Mᵀ: that matrix is converted afresh)."""
-        if any(d != self.ring.one for d in self.row_denominators):
+        if not all(is_one(d) for d in self.row_denominators):
             return None
         return PolyMatrix([list(col) for col in zip(*self.rows)], self.ctx, ncols=self.shape[0])
 
@@ -87,6 +87,14 @@ class PolyMatrix:
 
     def to_sympy(self, p) -> sp.Expr:
         return self.ctx.to_expr(p) if self.ctx.gens else self.ring.to_sympy(p)
+
+
+def is_one(p) -> bool:
+    """Is ring element (or rational) p the constant 1?  (``p == R.one`` builds R.one and compares the rings'
+    generators, 121 of them at 20 fingers, for each of a matrix's entries.)"""
+    if not hasattr(p, "ring"):
+        return p == 1
+    return len(p) == 1 and p.get(p.ring.zero_monom) == 1
 
 
 def _lcm(dens, R):
