@@ -114,15 +114,16 @@ class ModPoint:
     def __init__(self, ctx: TrigContext, rng: random.Random, prime: tuple):
         P, u, roots, others = prime
         self.P = P
-        vals = []
+        ts, ds = [], []
         for _ in ctx.pairs:
             while True:
                 t = rng.randrange(1, P)
                 d = (1 + t * t) % P
                 if d:
                     break
-            inv = pow(d, -1, P)
-            vals.append((2 * t * inv % P, (1 - t * t) * inv % P))
+            ts.append(t)
+            ds.append(d)
+        vals = [(2 * t * inv % P, (1 - t * t) * inv % P) for t, inv in zip(ts, _inverses(ds, P))]
         point = ([v[0] for v in vals] + [v[1] for v in vals] + [rng.randrange(1, P) for _ in ctx.others]
                  + [roots[int(p)] for _, _, p in ctx.radicals] + ([u] if ctx.u is not None else []) + list(others))
         self.point = point
@@ -171,6 +172,23 @@ class ModPoint:
                     term = term * pw[e]
             acc = (acc + term) % P
         return acc
+
+
+def _inverses(ds, P) -> list:
+    """The inverses of the non-zero residues ``ds`` modulo the prime P, with one modular inversion
+    (Montgomery's trick: the inverse of the product, then back through the prefix products)."""
+    prefix, acc = [], 1
+    for d in ds:
+        acc = acc * d % P
+        prefix.append(acc)
+    inv = pow(acc, -1, P) if ds else 1
+    out = [0] * len(ds)
+    for i in range(len(ds) - 1, 0, -1):
+        out[i] = inv * prefix[i - 1] % P
+        inv = inv * ds[i] % P
+    if ds:
+        out[0] = inv
+    return out
 
 
 def mod_point(ctx: TrigContext, rng: random.Random, trial: int) -> ModPoint:

@@ -52,3 +52,21 @@ def test_entry_outside_the_ring_is_named():
     M = sp.Matrix([[sp.cos(2 * sp.pi / 5) * a, sp.exp(a)], [1, a]])
     with pytest.raises(ValueError, match=r"M\[0, 1\]: expected a polynomial .* got exp\(a\)"):
         PolyMatrix.from_matrix(M)
+
+
+def test_a_points_circle_values_are_inverted_at_once_and_lie_on_the_circles():
+    """One modular inversion for all the angles' denominators (Montgomery's trick): each equals its own
+    inverse, and every (s, c) of the point satisfies s² + c² = 1 mod P."""
+    import random
+    from graspsym.algebra.polymatrix import _inverses, ModPoint
+    from graspsym.algebra.trig import TrigContext
+    P = (1 << 61) - 1
+    rng = random.Random(4)
+    for n in (0, 1, 2, 9, 60):
+        ds = [rng.randrange(1, P) for _ in range(n)]
+        assert _inverses(ds, P) == [pow(d, -1, P) for d in ds]
+    q = sp.symbols("q1:6", real=True)
+    ctx = TrigContext(list(q), [(sp.Dummy(), sp.Dummy()) for _ in q])
+    pt = ModPoint(ctx, random.Random(0), ctx.primes[0])
+    k = len(q)
+    assert all((pt.point[i] ** 2 + pt.point[k + i] ** 2) % pt.P == 1 for i in range(k))
