@@ -39,6 +39,7 @@ __all__ = ["from_exprs", "is_zero", "reduce_trig", "has_floats", "matrix_of", "f
            "NotConvertible"]
 
 _NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
+_ONE = sp.S.One            # a denominator of 1 (SymPy's singleton: _split gives it, and `is` is cheaper than ==)
 
 
 def _entry(value, where: str) -> sp.Expr:
@@ -555,7 +556,7 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
         whole = (build, ctx.reduce if ctx.gens else None, None)
     numbers, one = {}, R.one
     for k, (num, den) in enumerate(split):
-        if num.is_Rational and den == 1:             # one ring element per number (elements are never mutated)
+        if num.is_Rational and den is _ONE:           # one ring element per number (elements are never mutated)
             c = numbers.get(num)
             if c is None:
                 c = numbers[num] = R(sp.QQ(int(num.p), int(num.q))) if ctx.gens else sp.QQ(int(num.p), int(num.q))
@@ -563,9 +564,9 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
             continue
         b, norm, embed = builders[k] if builders else whole
         n = b(num) if norm is None else norm(b(num))
-        d = one if den == 1 else (b(den) if norm is None else norm(b(den)))
+        d = one if den is _ONE else (b(den) if norm is None else norm(b(den)))
         if embed is not None:
-            n, d = embed(n), (one if den == 1 else embed(d))
+            n, d = embed(n), (one if den is _ONE else embed(d))
         if not d:
             raise NotConvertible(k, exprs[k], f"its denominator {den} is identically zero")
         out.append((n, d))
@@ -607,7 +608,7 @@ def _by_angles(ctx, basis, tables, build, split):
         return a
     supports = []
     for num, den in split:
-        if num.is_Rational and den == 1:         # a number: from_exprs takes it as it is, in no group
+        if num.is_Rational and den is _ONE:       # a number: from_exprs takes it as it is, in no group
             supports.append(())
             continue
         angles = sorted(j for j in build._support(num) | build._support(den) if j != "c")
