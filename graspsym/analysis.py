@@ -78,10 +78,11 @@ def world_constraints(grasp: Grasp) -> tuple:
     r = 0
     for Q in Qs:
         cols = sorted({j for i in range(r, r + Q.rows) for j in nonzero.get(i, ())})
+        q = Q.tolist()                       # (indexing a SymPy matrix entry by entry is slow)
         for a in range(Q.rows):
             for j in cols:
-                terms = [_scaled(Q[a, b], nonzero[r + b][j]) for b in range(Q.rows)
-                         if Q[a, b] and j in nonzero.get(r + b, ())]
+                terms = [_scaled(q[a][b], nonzero[r + b][j]) for b in range(Q.rows)
+                         if q[a][b] and j in nonzero.get(r + b, ())]
                 if not terms:
                     continue
                 x = terms[0] if len(terms) == 1 else \
