@@ -522,7 +522,10 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     are the arguments' own directions (so :func:`reduce_trig` writes in the joint angles).
 
     Every fraction is a pair ``(num, den)`` of ring elements in normal form
-    (:meth:`TrigContext.reduce`); ``den`` is 1 for every polynomial entry.
+    (:meth:`TrigContext.reduce`); ``den`` is 1 for every polynomial entry.  With FLINT on
+    (:mod:`.flintring`) and ``compound=True``, the entries are built in FLINT — a finger's in the
+    subring of its angles — and put back as ring elements, the same ones (normal forms are
+    unique); inside :func:`.flintring.memo` each keeps the FLINT form it was built as.
     Raises :class:`NotConvertible` (naming the entry) for an expression outside
     the ring: floats, complex numbers, transcendental constants other than π,
     roots of symbols, or constants whose relations cannot be proven complete.
