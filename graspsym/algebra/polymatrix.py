@@ -13,6 +13,7 @@ integers.  No algebraic number field is ever built.
 from __future__ import annotations
 
 import random
+from itertools import compress
 
 import sympy as sp
 from sympy.polys.matrices import DomainMatrix
@@ -164,12 +165,11 @@ class ModPoint:
                 if den not in coeffs:
                     coeffs[den] = pow(den, -1, P)
                 term = num * coeffs[den]
-            for i, e in enumerate(monom):
-                if e:
-                    pw = powers[i]
-                    while len(pw) <= e:
-                        pw.append(pw[-1] * pw[1] % P)
-                    term = term * pw[e]
+            for i in compress(range(len(monom)), monom):      # the generators the term has (skipped in C)
+                e, pw = monom[i], powers[i]
+                while len(pw) <= e:
+                    pw.append(pw[-1] * pw[1] % P)
+                term = term * pw[e]
             acc = (acc + term) % P
         return acc
 
