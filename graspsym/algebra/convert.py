@@ -635,16 +635,14 @@ def _by_angles(ctx, basis, tables, build, split):
         if r not in made:
             idx = sorted(roots[r])
             sub, embed = ctx.restricted(idx)
+            F, norm = None, sub.reduce
             if flintring.enabled():
                 # built in FLINT on the group's generators (products and normal forms in C), and put in the
                 # full ring by `back` (inside flintring.memo, its FLINT form is kept for the kernel's solve)
-                k = len(ctx.pairs)
-                F = ctx.flint().sub(idx + [k + i for i in idx] + list(range(2 * k, len(ctx.gens))))
-                made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound,
-                                    supports=build.supports, arith=F), F.normal, F.back)
-            else:
-                made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound,
-                                    supports=build.supports), sub.reduce, embed)
+                F = ctx.flint().sub(ctx.restricted_gens(idx))
+                norm, embed = F.normal, F.back
+            made[r] = (_Builder(sub, basis, tables, angles=idx, compound=ctx.compound, supports=build.supports,
+                                arith=F), norm, embed)
         out.append(made[r])
     return out
 

@@ -104,9 +104,15 @@ class TrigContext:
         k, ks = len(self.pairs), len(idx)
         shift = 2 * (k - ks)
         sub.__dict__["_relations"] = {i - shift: rule for i, rule in self._relations.items()}
-        pos = idx + [k + i for i in idx] + list(range(2 * k, len(self.gens)))     # sub's generators, here
+        pos = self.restricted_gens(idx)
         R = self.ring()
         return sub, lambda p: from_subring(p, pos, R)
+
+    def restricted_gens(self, idx) -> list:
+        """Where the generators of :meth:`restricted` ``(idx)`` are among this context's: the angles' s,
+        their c, then every symbol and constant (increasing, so both rings order monomials alike)."""
+        idx, k = list(idx), len(self.pairs)
+        return idx + [k + i for i in idx] + list(range(2 * k, len(self.gens)))
 
     @cached_property
     def _atoms(self) -> list:
