@@ -20,7 +20,7 @@ from .factor import trig_factors
 from .fourier import minus_sign, shown as _short
 from .kernel import VERIFIED, Kernel, kernel
 from .minors import Unexpanded
-from .polymatrix import PolyMatrix
+from .polymatrix import PolyMatrix, is_one
 from .rank import refuse_floats
 
 __all__ = ["Nullspace", "nullspace"]
@@ -262,7 +262,7 @@ def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:
             if not isinstance(num, Unexpanded) and num == R.zero:
                 entries.append(sp.Integer(0))
                 continue
-            entries.append(shown(num) / shown(d) if d != R.one else shown(num))
+            entries.append(shown(num) if is_one(d) else shown(num) / shown(d))
         basis.append(sp.Matrix(entries))
     minor, factors = _minor(pm, k, shown)
     return Nullspace(basis, k.rank, pm.shape[1], k.pivot_rows, k.pivot_cols, minor, _denominators(pm), _how(pm),
@@ -274,4 +274,4 @@ def _how(pm: PolyMatrix) -> str:
 
 
 def _denominators(pm: PolyMatrix) -> list:
-    return [pm.to_sympy(d) for d in pm.row_denominators if d != pm.ring.one]
+    return [pm.to_sympy(d) for d in pm.row_denominators if not is_one(d)]
