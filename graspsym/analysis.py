@@ -76,19 +76,19 @@ def world_constraints(grasp: Grasp) -> tuple:
         nonzero.setdefault(i, {})[j] = x
     flat = [sp.S.Zero] * (A.rows * A.cols)   # Q A contact by contact, over the columns its rows touch
     r = 0
-    for Q in Qs:
-        cols = sorted({j for i in range(r, r + Q.rows) for j in nonzero.get(i, ())})
-        q = Q.tolist()                       # (indexing a SymPy matrix entry by entry is slow)
-        for a in range(Q.rows):
+    for q in Qs:
+        m = len(q)
+        cols = sorted({j for i in range(r, r + m) for j in nonzero.get(i, ())})
+        for a in range(m):
             for j in cols:
-                terms = [_scaled(q[a][b], nonzero[r + b][j]) for b in range(Q.rows)
+                terms = [_scaled(q[a][b], nonzero[r + b][j]) for b in range(m)
                          if q[a][b] and j in nonzero.get(r + b, ())]
                 if not terms:
                     continue
                 x = terms[0] if len(terms) == 1 else \
                     sum(terms, sp.S.Zero) if all(t.is_Rational for t in terms) else sp.Add(*terms)
                 flat[(r + a) * A.cols + j] = x
-        r += Q.rows
+        r += m
     A_w = sp.Matrix(A.rows, A.cols, flat)
     return A_w, _finger_blocks(grasp)
 
@@ -104,19 +104,41 @@ def _scaled(q, x):
 
 
 def _rotations(grasp: Grasp) -> list:
-    """Q_i for each contact (see :func:`world_constraints`): the rotation of its rows into its finger's frame."""
+    """Q_i for each contact (see :func:`world_constraints`) as rows of entries: the rotation of its rows into
+    its finger's frame, block-diagonal with a 1 for a soft finger's normal row.  (Lists: a SymPy matrix's
+    product, ``applyfunc`` and ``diag`` cost 1 ms a contact, for a 3×3 product that is most often I.)"""
     Qs = []
     for c in grasp.contacts:
         if grasp.planar:
-            Qs.append(c.R[:2, :2] if c.model is ContactModel.HF else
-                      sp.diag(c.R[:2, :2], 1) if c.model is ContactModel.CC else sp.eye(1))
+            R = c.R.tolist()
+            Qs.append([row[:2] for row in R[:2]] if c.model is ContactModel.HF else
+                      _diag([row[:2] for row in R[:2]], [[1]]) if c.model is ContactModel.CC else [[1]])
         elif c.model is ContactModel.PwoF:
-            Qs.append(sp.eye(1))
+            Qs.append([[1]])
         else:
-            R = c.R if c.on == "palm" else \
-                (grasp.hand.fingers[grasp.hand.finger_index(c.on[0])].base[:3, :3].T * c.R).applyfunc(_tidy)
-            Qs.append(sp.diag(R, *([1] if c.model is ContactModel.SF else [R] if c.model is ContactModel.CC else [])))
+            R = c.R.tolist() if c.on == "palm" else \
+                _relative(grasp.hand.fingers[grasp.hand.finger_index(c.on[0])].base[:3, :3].tolist(), c.R.tolist())
+            Qs.append(_diag(R, [[1]]) if c.model is ContactModel.SF else _diag(R, R) if c.model is ContactModel.CC
+                      else R)
     return Qs
+
+
+def _relative(B, R) -> list:
+    """Bᵀ R for rotations given as rows, constant entries expanded (:func:`_tidy`); I when B = R."""
+    one, zero = sp.S.One, sp.S.Zero
+    if B == R:
+        return [[one if i == j else zero for j in range(3)] for i in range(3)]
+    return [[_tidy(sp.Add(*[B[k][i] * R[k][j] for k in range(3)])) for j in range(3)] for i in range(3)]
+
+
+def _diag(*blocks) -> list:
+    """The block-diagonal matrix of square blocks given as rows, as rows."""
+    n, out, at = sum(len(b) for b in blocks), [], 0
+    for b in blocks:
+        for row in b:
+            out.append([sp.S.Zero] * at + list(row) + [sp.S.Zero] * (n - at - len(b)))
+        at += len(b)
+    return out
 
 
 def _tidy(e):
@@ -137,7 +159,8 @@ def _finger_blocks(grasp: Grasp):
     for k, f in enumerate(hand.fingers):
         off = hand.offset(k)
         blocks.append((rows_of[k], list(range(off, off + f.n))))
-    palm_rows = [i for i in range(r) if not any(i in b[0] for b in blocks)]
+    on_fingers = {i for rows, _ in blocks for i in rows}
+    palm_rows = [i for i in range(r) if i not in on_fingers]
     if palm_rows:
         blocks.append((palm_rows, []))
     return blocks

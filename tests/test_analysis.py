@@ -87,9 +87,15 @@ def test_world_constraints_is_block_diagonal_rotation_of_A(grasp):
     """A_w, computed contact by contact over the nonzero columns, is exactly diag(Q_i) A."""
     g = grasp()
     Aw, _ = world_constraints(g)
-    dense = sp.diag(*_rotations(g)) * g.A
+    Qs = [sp.Matrix(q) for q in _rotations(g)]
+    dense = sp.diag(*Qs) * g.A
     assert Aw.shape == g.A.shape
     assert all(is_zero(x) for x in Aw - dense)
+    for c, Q in zip(g.contacts, Qs):       # each Q_i is R_bᵀ R_i (I when the frames agree), orthogonal
+        assert all(is_zero(x) for x in Q * Q.T - sp.eye(Q.rows))
+        if not g.planar and c.model.name in ("HF", "SF"):
+            B = c.R if c.on == "palm" else g.hand.fingers[g.hand.finger_index(c.on[0])].base[:3, :3]
+            assert all(is_zero(x) for x in Q[:3, :3] - B.T * c.R)
 
 
 def test_symbolic_basis_matches_numeric_svd():
