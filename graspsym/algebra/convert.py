@@ -531,10 +531,13 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     roots of symbols, or constants whose relations cannot be proven complete.
     """
     exprs = [_entry(e, f"exprs[{k}]") for k, e in enumerate(exprs)]
-    split, scan = [], _Scan()
+    split, scan, plain = [], _Scan(), {}
     for k, e in enumerate(exprs):
         if e.is_Rational:                                # numbers (most entries of a grasp's matrix are 0)
-            split.append((e, sp.Integer(1)))
+            pair = plain.get(e)                          # one (e, 1) per number: a 20-finger matrix has 7,544
+            if pair is None:                             # zeros, each pair a tuple the cyclic GC would carry
+                pair = plain[e] = (e, _ONE)
+            split.append(pair)
             continue
         try:
             num, den = _split(e)
@@ -559,11 +562,12 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
         whole = (build, ctx.reduce if ctx.gens else None, None)
     numbers, one = {}, R.one
     for k, (num, den) in enumerate(split):
-        if num.is_Rational and den is _ONE:           # one ring element per number (elements are never mutated)
-            c = numbers.get(num)
-            if c is None:
-                c = numbers[num] = R(sp.QQ(int(num.p), int(num.q))) if ctx.gens else sp.QQ(int(num.p), int(num.q))
-            out.append((c, one))
+        if num.is_Rational and den is _ONE:           # one (element, 1) per number (elements are never mutated)
+            pair = numbers.get(num)
+            if pair is None:
+                c = R(sp.QQ(int(num.p), int(num.q))) if ctx.gens else sp.QQ(int(num.p), int(num.q))
+                pair = numbers[num] = (c, one)
+            out.append(pair)
             continue
         b, norm, embed = builders[k] if builders else whole
         n = b(num) if norm is None else norm(b(num))
@@ -625,11 +629,11 @@ def _by_angles(ctx, basis, tables, build, split):
         roots.setdefault(find(a), []).append(a)
     if len(roots) < 2:
         return None
-    made = {}
-    out = []
+    made, out = {}, []
+    plain = (build, ctx.reduce, None)          # one for every number (7,544 of a 20-finger matrix's entries)
     for angles in supports:
         if not angles:
-            out.append((build, ctx.reduce, None))
+            out.append(plain)
             continue
         r = find(angles[0])
         if r not in made:
