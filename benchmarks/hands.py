@@ -20,7 +20,7 @@ import resource
 import time
 
 import sympy as sp
-from run import fastest, run, say_machine     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
+from run import fastest, run, say_machine, start_clock     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
 
 CASES = [("paradigmatic_hand", "curled"), ("dlr_hit_ii_hand", "curled"), ("barrett_hand", "cylinder"),
          ("three_fingered_hand", "closed")]
@@ -40,7 +40,7 @@ def _ours(args, out):
     g = grasp(*args)
     build = time.perf_counter() - t
     before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    t = time.perf_counter()
+    t = start_clock()
     a = analyze(g)
     seconds = time.perf_counter() - t
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024          # peak RSS of this process, MB
@@ -49,7 +49,7 @@ def _ours(args, out):
 
 def _sympy(args, out):
     g = grasp(*args)
-    t = time.perf_counter()
+    t = start_clock()
     ns = g.A.nullspace()
     out.put({"seconds": time.perf_counter() - t, "nullity": len(ns)})
 

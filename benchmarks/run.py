@@ -15,10 +15,13 @@ fastest of ``--repeats`` fresh processes (default 3; this machine's speed varies
 "MB" is the peak resident memory of building the grasp and analysing it (the compiled
 evaluations and this script's own count_ops/cse come after; "peak_mb_all" in the JSON).
 Ratios are naive / ours.  Nothing here is asserted: this is a measurement.
+Every timed call starts its clock with no cyclic-GC collection owed (``start_clock``: ``gc.collect()``
+first, as every column here does); the collections the call itself causes are timed with it.
 """
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import multiprocessing as mp
 import os
@@ -90,22 +93,32 @@ CASES = ["planar 2x2R", "planar 2x2R, lengths symbolic", "planar 3x3R", "planar 
          "3x3R + palm, 8 HF, rational normals", "spatial 5x3R HF, cos 2pi/5", "spatial 5x4R SF, cos 2pi/5"]
 
 
+def start_clock() -> float:
+    """``time.perf_counter()`` after a full ``gc.collect()``: the import and the grasp's build leave the
+    cyclic GC a full collection owed (at 20 fingers its 60 ms landed in the analysis, whichever call
+    crossed the threshold); a timed call is charged only with the collections it causes itself."""
+    gc.collect()
+    return time.perf_counter()
+
+
 def timed_nullspace(g) -> tuple:
-    """``(Aw, ns, seconds)``: graspsym's verified nullspace of g's A_w (``world_constraints`` + block
-    ``nullspace``), timed together — what every benchmark here calls graspsym's time."""
+    """``(Aw, ns, seconds, cpu_seconds)``: graspsym's verified nullspace of g's A_w (``world_constraints`` + block
+    ``nullspace``), timed together — what every benchmark here calls graspsym's time — by the wall clock and by
+    this process's CPU time (which leaves out what this VM gives other processes)."""
     from graspsym.algebra import nullspace
     from graspsym.analysis import world_constraints
-    t = time.perf_counter()
+    t = start_clock()
+    c = time.process_time()
     Aw, blocks = world_constraints(g)
     ns = nullspace(Aw, blocks=blocks)
-    return Aw, ns, time.perf_counter() - t
+    return Aw, ns, time.perf_counter() - t, time.process_time() - c
 
 
 def _analysis(g) -> tuple:
     """``(ns, r, seconds, rank_seconds)``: graspsym's verified nullspace of A_w and its rank alone, timed."""
     from graspsym.algebra import rank
-    Aw, ns, seconds = timed_nullspace(g)
-    t = time.perf_counter()
+    Aw, ns, seconds, _ = timed_nullspace(g)
+    t = start_clock()
     r = rank(Aw)
     return ns, r, seconds, time.perf_counter() - t
 
@@ -118,7 +131,7 @@ def _ours_seconds(name, q):
 
 def _naive(name, q):
     g = build(name)
-    t = time.perf_counter()
+    t = start_clock()
     basis = g.A.nullspace(simplify=True)
     q.put({"seconds": time.perf_counter() - t, "nullity": len(basis),
            "ops": int(sum(__import__("sympy").count_ops(v) for v in basis)),

@@ -14,7 +14,8 @@ machine), every other route one run; "cpu s" the least CPU time of those process
 (wall clock less what the VM gave to others). "show s" is the time to then build the shown basis (SymPy expressions, factored) — paid only when the basis
 is read (the nullspace defers it; capped by --show-cap); "x/joint" the growth of the flint time per added joint; "MB" the peak
 resident memory of the flint process (Python, SymPy and graspsym loaded: about 150 MB of it).
-Routes past their cap print "> cap".  Nothing here is asserted: this is a measurement.
+Routes past their cap print "> cap".  Every clock starts with no cyclic-GC collection owed (``run.start_clock``).
+Nothing here is asserted: this is a measurement.
 """
 from __future__ import annotations
 
@@ -27,7 +28,7 @@ import time
 import multiprocessing as mp
 import queue
 
-from run import fastest, run, say_machine, timed_nullspace     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
+from run import fastest, run, say_machine, start_clock, timed_nullspace     # benchmarks/run.py: one case in a fresh process (time cap); the fastest of several
 
 
 def run_two(target, case, cap, show_cap):
@@ -63,17 +64,16 @@ def _ours(case, out, flint=True):
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         out.put({"seconds": seconds, "cpu_seconds": cpu, "peak_mb": peak, "nullity": ns.nullity,
                  "A": list(g.A.shape), "flint": flintring.enabled()})
-        t = time.perf_counter()
+        t = start_clock()
         ns.basis
         out.put({"show_seconds": time.perf_counter() - t})     # a second message: the shown forms
 
 
 def _timed(g) -> tuple:
-    """``(ns, seconds, cpu_seconds)``: ``timed_nullspace`` with this process's CPU time beside the wall clock
-    (the CPU time leaves out the time this VM gives the other processes)."""
-    t = time.process_time()
-    _, ns, seconds = timed_nullspace(g)
-    return ns, seconds, time.process_time() - t
+    """``(ns, seconds, cpu_seconds)``: ``timed_nullspace``'s wall clock and CPU time (the CPU time leaves out
+    the time this VM gives the other processes)."""
+    _, ns, seconds, cpu = timed_nullspace(g)
+    return ns, seconds, cpu
 
 
 def _ours_seconds(case, out):
@@ -89,7 +89,7 @@ def _plain(case, out):
 def _ring(case, out):
     from sympy.polys.matrices import DomainMatrix
     g = _grasp(case)
-    t = time.perf_counter()
+    t = start_clock()
     dM = DomainMatrix.from_Matrix(g.A, composite=True)
     ns = dM.nullspace()                     # fraction-free over a ring domain
     out.put({"seconds": time.perf_counter() - t, "nullity": ns.shape[0]})
@@ -97,7 +97,7 @@ def _ring(case, out):
 
 def _naive(case, out):
     g = _grasp(case)
-    t = time.perf_counter()
+    t = start_clock()
     ns = g.A.nullspace()
     out.put({"seconds": time.perf_counter() - t, "nullity": len(ns)})
 
