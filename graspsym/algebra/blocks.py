@@ -101,13 +101,15 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
                 vec[c] = (Unexpanded(terms) if terms else R.zero, blk.den)
             continue
         F, G = blk.arith, (blk.arith if constant else ctx.arith())
+        # a constant s_b multiplies as a scalar (converting it into each finger's ring was a third of this loop)
+        sb = [G.scalar(x.LC) if x else None for x in s] if constant and ctx.gens else [G.to(x) for x in s]
         Nk = []
         for a in range(len(blk.cols)):
             acc = G.zero
             for b, x in enumerate(s):
                 if x and blk.X[a][nf + b]:
                     xab = blk.X[a][nf + b] if G is F else G.to(blk.entry(a, nf + b))
-                    acc += xab * G.to(x)
+                    acc += xab * sb[b]
             Nk.append(acc if constant else G.normal(acc))
         if constant and ctx.gens:
             Nk, dk = cancel_in(F, Nk, blk.den_in)

@@ -348,7 +348,8 @@ def _context(scan: _Scan, exprs=()) -> tuple:
                            "complete; use a symbol or rational geometry for it")
     others = sorted(scan.symbols, key=sp.default_sort_key) + ([sp.pi] if scan.pi else [])
     # generators named by the angle's index (printing 60 compound angles into names cost 10 ms)
-    ctx = TrigContext(basis.angles, [(sp.Dummy(f"s{k}"), sp.Dummy(f"c{k}")) for k in range(len(basis.angles))],
+    angles = basis.angles                        # (built on each read: 60 sums at 20 fingers)
+    ctx = TrigContext(angles, [(sp.Dummy(f"s{k}"), sp.Dummy(f"c{k}")) for k in range(len(angles))],
                       others, radicals, cyc if u is not None else None, u, algebraics)
     tables = {"M": M, "cyc": cyc, "inside": inside, "denested": denested, "cosines": cosines,
               "rational": rational_atoms}

@@ -215,6 +215,11 @@ class RingArith:
         return exquo(a, b)
 
     @staticmethod
+    def scalar(q):
+        """A rational of the ring's domain, as it is (PolyElements are multiplied by domain elements)."""
+        return q
+
+    @staticmethod
     def lead_negative(p) -> bool:
         return p.ring.domain in (sp.QQ, sp.ZZ) and p.LC < 0
 

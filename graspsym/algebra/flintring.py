@@ -322,6 +322,11 @@ class FlintRing:
         return self.back(self.gcd_in(self.to(a), self.to(b)))
 
     @staticmethod
+    def scalar(q):
+        """A rational of the ring's domain (QQ) as FLINT's ``fmpq``: a constant to multiply elements by."""
+        return flint.fmpq(int(q.numerator), int(q.denominator))
+
+    @staticmethod
     def lead_negative(f) -> bool:
         return f.leading_coefficient() < 0
 
