@@ -107,18 +107,18 @@ def _rotations(grasp: Grasp) -> list:
     """Q_i for each contact (see :func:`world_constraints`) as rows of entries: the rotation of its rows into
     its finger's frame, block-diagonal with a 1 for a soft finger's normal row.  (Lists: a SymPy matrix's
     product, ``applyfunc`` and ``diag`` cost 1 ms a contact, for a 3×3 product that is most often I.)"""
-    Qs = []
+    Qs, one = [], [[sp.S.One]]
     for c in grasp.contacts:
         if grasp.planar:
             R = c.R.tolist()
             Qs.append([row[:2] for row in R[:2]] if c.model is ContactModel.HF else
-                      _diag([row[:2] for row in R[:2]], [[1]]) if c.model is ContactModel.CC else [[1]])
+                      _diag([row[:2] for row in R[:2]], one) if c.model is ContactModel.CC else one)
         elif c.model is ContactModel.PwoF:
-            Qs.append([[1]])
+            Qs.append(one)
         else:
             R = c.R.tolist() if c.on == "palm" else \
                 _relative(grasp.hand.fingers[grasp.hand.finger_index(c.on[0])].base[:3, :3].tolist(), c.R.tolist())
-            Qs.append(_diag(R, [[1]]) if c.model is ContactModel.SF else _diag(R, R) if c.model is ContactModel.CC
+            Qs.append(_diag(R, one) if c.model is ContactModel.SF else _diag(R, R) if c.model is ContactModel.CC
                       else R)
     return Qs
 
