@@ -38,6 +38,7 @@ from .contacts import ContactModel
 from .display import show, wrap
 from .grasp import Grasp
 from .numeric import DEFAULT_RTOL, numeric_nullspace, numeric_rank
+from .spatial import matmul
 
 __all__ = ["world_constraints", "analyze", "GraspAnalysis", "MotionKind"]
 
@@ -110,25 +111,23 @@ def _rotations(grasp: Grasp) -> list:
     Qs, one = [], [[sp.S.One]]
     for c in grasp.contacts:
         if grasp.planar:
-            R = c.R.tolist()
-            Qs.append([row[:2] for row in R[:2]] if c.model is ContactModel.HF else
-                      _diag([row[:2] for row in R[:2]], one) if c.model is ContactModel.CC else one)
+            R = [row[:2] for row in c.R.tolist()[:2]]
+            Qs.append(R if c.model is ContactModel.HF else _diag(R, one) if c.model is ContactModel.CC else one)
         elif c.model is ContactModel.PwoF:
             Qs.append(one)
         else:
             R = c.R.tolist() if c.on == "palm" else \
-                _relative(grasp.hand.fingers[grasp.hand.finger_index(c.on[0])].base[:3, :3].tolist(), c.R.tolist())
+                _relative(grasp.hand.fingers[grasp.hand.finger_index(c.on[0])].base[:3, :3], c.R)
             Qs.append(_diag(R, one) if c.model is ContactModel.SF else _diag(R, R) if c.model is ContactModel.CC
                       else R)
     return Qs
 
 
 def _relative(B, R) -> list:
-    """Bᵀ R for rotations given as rows, constant entries expanded (:func:`_tidy`); I when B = R."""
-    one, zero = sp.S.One, sp.S.Zero
+    """Bᵀ R for rotation matrices, as rows, constant entries expanded (:func:`_tidy`); I when B = R."""
     if B == R:
-        return [[one if i == j else zero for j in range(3)] for i in range(3)]
-    return [[_tidy(sp.Add(*[B[k][i] * R[k][j] for k in range(3)])) for j in range(3)] for i in range(3)]
+        return [[sp.S.One if i == j else sp.S.Zero for j in range(3)] for i in range(3)]
+    return [[_tidy(x) for x in row] for row in matmul(B.T, R).tolist()]
 
 
 def _diag(*blocks) -> list:
