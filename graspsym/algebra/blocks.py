@@ -90,6 +90,11 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
     # a constant shared motion (no coupling rows) keeps N_k in the finger's own variables: its ring,
     # no reduction (constants times normal forms), and a cheap gcd to cancel with d_k
     constant = (not ctx.gens) or (not lazy and all(x.is_ground for x in s))
+    if not lazy:
+        # s in the arithmetic the products run in, once for every block: a constant s_b as a scalar (converting
+        # it into each finger's ring was a third of this loop), else in the full ring's, which every block shares
+        full = ctx.arith()
+        sb = [full.scalar(x.LC) if x else None for x in s] if constant and ctx.gens else [full.to(x) for x in s]
     for blk in blocks:
         if blk.X is None:
             continue
@@ -100,9 +105,8 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
                          if blk.X[a][nf + b] and (isinstance(x, Unexpanded) or x)]
                 vec[c] = (Unexpanded(terms) if terms else R.zero, blk.den)
             continue
-        F, G = blk.arith, (blk.arith if constant else ctx.arith())
-        # a constant s_b multiplies as a scalar (converting it into each finger's ring was a third of this loop)
-        sb = [G.scalar(x.LC) if x else None for x in s] if constant and ctx.gens else [G.to(x) for x in s]
+        F = blk.arith
+        G = F if constant else full
         Nk = []
         for a in range(len(blk.cols)):
             acc = G.zero
