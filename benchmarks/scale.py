@@ -60,7 +60,7 @@ def _ours(case, out, flint=True):
     from graspsym.algebra import flintring
     g = _grasp(case)
     with flintring.disabled() if not flint else contextlib.nullcontext():
-        ns, seconds, cpu = _timed(g)
+        _, ns, seconds, cpu = timed_nullspace(g)
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         out.put({"seconds": seconds, "cpu_seconds": cpu, "peak_mb": peak, "nullity": ns.nullity,
                  "A": list(g.A.shape), "flint": flintring.enabled()})
@@ -69,16 +69,9 @@ def _ours(case, out, flint=True):
         out.put({"show_seconds": time.perf_counter() - t})     # a second message: the shown forms
 
 
-def _timed(g) -> tuple:
-    """``(ns, seconds, cpu_seconds)``: ``timed_nullspace``'s wall clock and CPU time (the CPU time leaves out
-    the time this VM gives the other processes)."""
-    _, ns, seconds, cpu = timed_nullspace(g)
-    return ns, seconds, cpu
-
-
 def _ours_seconds(case, out):
     """graspsym's analysis alone, timed in a fresh process: the repeats of ``_ours``."""
-    _, seconds, cpu = _timed(_grasp(case))
+    _, _, seconds, cpu = timed_nullspace(_grasp(case))
     out.put({"seconds": seconds, "cpu_seconds": cpu})
 
 
