@@ -477,27 +477,32 @@ class _Builder:
 
     def _overlap(self, factors) -> bool:
         """Do two factors share an angle (or a constant)?  Only then can their product leave the normal form."""
-        seen, total = set(), 0
+        seen, total = 0, 0
         for a in factors:
             sa = self._support(a)
             seen |= sa
-            total += len(sa)
-        return total > len(seen)
+            total += sa.bit_count()
+        return total > seen.bit_count()
 
-    def _support(self, e) -> frozenset:
-        """The basis angles (and ``"c"`` for any constant) whose generators ``e`` converts into, memoised."""
+    def _support(self, e) -> int:
+        """The basis angles (and any constant) whose generators ``e`` converts into, as a bit set, memoised:
+        bit 0 for a constant, bit j + 1 for basis angle j (:func:`support_angles` lists them)."""
         hit = self.supports.get(e)
         if hit is not None:
             return hit
         if e.is_Symbol or e.is_Rational or e is sp.pi:
-            out = frozenset()
+            out = 0
         elif isinstance(e, (sp.sin, sp.cos)):
             mult, r_pi = self.basis.express(e.args[0])
-            out = frozenset(mult) | (frozenset("c") if r_pi else frozenset())
+            out = 1 if r_pi else 0
+            for j in mult:
+                out |= 2 << j
         elif e.is_Add or e.is_Mul or (e.is_Pow and e.exp.is_Integer):
-            out = frozenset().union(*[self._support(a) for a in e.args])
+            out = 0
+            for a in e.args:
+                out |= self._support(a)
         else:
-            out = frozenset("c")
+            out = 1
         self.supports[e] = out
         return out
 
@@ -512,6 +517,20 @@ class _Builder:
                 out *= self._sqrt_prime(q)
             return out
         return self._atom(sp.Pow(b, sp.Rational(1, x.q))) ** int(x.p)
+
+
+def support_angles(bits: int) -> list:
+    """The basis angles, increasing, of a :meth:`_Builder._support` bit set (its constant bit left out).
+
+    >>> support_angles(0b1011)          # a constant (bit 0), basis angles 0 and 2 (bits 1 and 3)
+    [0, 2]
+    """
+    out, bits = [], bits >> 1
+    while bits:                                  # one step per angle: the lowest set bit, then cleared
+        low = bits & -bits
+        out.append(low.bit_length() - 1)
+        bits ^= low
+    return out
 
 
 def from_exprs(exprs, compound: bool = False) -> tuple:
@@ -619,7 +638,7 @@ def _by_angles(ctx, basis, tables, build, split):
         if num.is_Rational and den is _ONE:       # a number: from_exprs takes it as it is, in no group
             supports.append(())
             continue
-        angles = sorted(j for j in build._support(num) | build._support(den) if j != "c")
+        angles = support_angles(build._support(num) | build._support(den))
         supports.append(angles)
         for j in angles[1:]:
             ra, rb = find(angles[0]), find(j)

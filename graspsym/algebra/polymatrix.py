@@ -48,7 +48,8 @@ class PolyMatrix:
     @classmethod
     def from_matrix(cls, M) -> "PolyMatrix":
         """Convert a SymPy matrix; ``ValueError`` names an entry outside the ring."""
-        M = sp.Matrix(M)
+        if not isinstance(M, sp.MatrixBase):      # (a SymPy matrix is only read: not copied, 2 ms at 20 fingers)
+            M = sp.Matrix(M)
         try:
             ctx, fractions = from_exprs(M.flat(), compound=True)
         except NotConvertible as exc:
