@@ -89,6 +89,9 @@ def _constant_kind(c, arg):
 
 def decompose(arg) -> tuple:
     """``({(b, m): r}, r_π)``: ``arg`` along its directions, and its rational multiple of π."""
+    simple = _sum_of_symbols(arg)
+    if simple is not None:
+        return simple, sp.S.Zero
     terms, r_pi = {}, sp.Integer(0)
     for term in sp.Add.make_args(sp.expand(arg)):
         coeff, rest = term.as_coeff_Mul()
@@ -110,6 +113,21 @@ def decompose(arg) -> tuple:
                              "transcendental, and no theorem decides its relations with the other angles")
         terms[(b, mono)] = terms.get((b, mono), 0) + coeff
     return {k: v for k, v in terms.items() if v != 0}, r_pi
+
+
+def _sum_of_symbols(arg):
+    """:func:`decompose`'s terms of a symbol or a sum of integer multiples of symbols (a chain's joint
+    angles and their sums: nearly every argument), read off its terms; None for any other argument.
+    (The general route expands and splits each term, 0.1 ms an argument.)"""
+    one, terms = sp.S.One, {}
+    for t in arg.args if arg.is_Add else (arg,):   # an Add's terms: distinct monomials, non-zero coefficients
+        if t.is_Symbol:
+            terms[(one, t)] = one
+        elif t.is_Mul and len(t.args) == 2 and t.args[0].is_Integer and t.args[1].is_Symbol:
+            terms[(one, t.args[1])] = t.args[0]
+        else:
+            return None
+    return terms
 
 
 def _rational_gcd(values) -> sp.Rational:

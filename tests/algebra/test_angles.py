@@ -14,6 +14,27 @@ def test_decomposition_over_constants_and_monomials():
     assert r_pi == sp.Rational(1, 7)
 
 
+def test_sums_of_symbols_read_off_as_the_general_route_decomposes_them(monkeypatch):
+    """The shortcut for a chain's arguments (q2, q2 + q3, 2·q1 − q3) gives the general route's terms, and
+    leaves every other argument (π, fractions, products, radicals) to it."""
+    import random
+    from graspsym.algebra import angles
+    qs = sp.symbols("q0:5", real=True) + (sp.Symbol("x"),)
+    rng, args = random.Random(7), []
+    while len(args) < 300:
+        arg = sum(rng.randint(-3, 3) * s for s in rng.sample(qs, rng.randint(1, 4)))
+        if arg != 0:
+            args.append(arg)
+    fast = [decompose(a) for a in args]
+    assert all(angles._sum_of_symbols(a) is not None for a in args)
+    for other in (q + sp.pi, q / 2, q * r, q + sp.Rational(1, 3), sp.sqrt(2) * q, sp.Integer(3)):
+        assert angles._sum_of_symbols(other) is None
+    monkeypatch.setattr(angles, "_sum_of_symbols", lambda a: None)
+    for a, got in zip(args, fast):
+        want = decompose(a)
+        assert got == want and [type(v) for v in got[0].values()] == [type(v) for v in want[0].values()], a
+
+
 def test_shared_basis_angles_and_multiples():
     basis = AngleBasis([q, q / 2, sp.Rational(1, 3), sp.Rational(2, 3), 3 * r, q + r])
     angles = {d.angle for d in basis.directions}
