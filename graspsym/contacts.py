@@ -76,8 +76,11 @@ class ContactModel(enum.Enum):
         return {"PwoF": 1, "HF": 3, "SF": 4, "CC": 6}[self.name]
 
     def l(self, planar: bool = False) -> int:
-        """Number of constraint equations the model enforces (rows of H_i)."""
-        return self.H(planar).shape[0]
+        """Number of constraint equations the model enforces (rows of H_i; counted, H_i not built)."""
+        if planar:
+            self._planar_refused()
+            return {"PwoF": 1, "HF": 2, "CC": 3}[self.name]
+        return self.spatial_l
 
     def freedoms(self, planar: bool = False) -> int:
         """Freedoms of the contact seen as a joint: m − l_i (planar 2, 1, 0; spatial 5, 3, 2, 0)."""
@@ -85,13 +88,13 @@ class ContactModel(enum.Enum):
 
     def H(self, planar: bool = False) -> sp.Matrix:
         """Selection matrix H_i: l_i x 6 in space, l_i x 3 in the plane (after L)."""
-        if planar:
-            if self is ContactModel.SF:
-                raise ValueError("model: a soft finger makes no sense in the plane: it constrains the "
-                                 "rotation ω_n about the contact normal, and no such rotation exists when "
-                                 "n̂ lies in the plane (only ω_o about ẑ remains)")
-            return sp.eye(3)[: {"PwoF": 1, "HF": 2, "CC": 3}[self.name], :]
-        return sp.eye(6)[: self.spatial_l, :]
+        return sp.eye(3 if planar else 6)[: self.l(planar), :]
+
+    def _planar_refused(self) -> None:
+        if self is ContactModel.SF:
+            raise ValueError("model: a soft finger makes no sense in the plane: it constrains the "
+                             "rotation ω_n about the contact normal, and no such rotation exists when "
+                             "n̂ lies in the plane (only ω_o about ẑ remains)")
 
     def constrained(self, planar: bool = False) -> tuple:
         """Names of the constrained components, in order."""
@@ -186,7 +189,7 @@ class Contact(ReadOnly, Printable):
     @property
     def l(self) -> int:
         """l_i, the number of constrained components."""
-        return self.H.shape[0]
+        return self.model.l(self.planar)
 
     def point(self) -> sp.Matrix:
         """c_i as given (2-vector for planar contacts)."""

@@ -14,6 +14,17 @@ def test_models_select_the_lecture_components():
     assert ContactModel.lookup("hard finger") is HF and ContactModel.lookup("sticky") is None
 
 
+def test_l_counts_the_rows_of_H_for_every_model():
+    for m in ContactModel:
+        assert m.l() == m.H().shape[0] and m.H() == sp.eye(6)[: m.l(), :]
+        if m is SF:
+            for ask in (lambda: m.l(planar=True), lambda: m.H(planar=True)):
+                with pytest.raises(ValueError, match="soft finger makes no sense in the plane"):
+                    ask()
+        else:
+            assert m.l(planar=True) == m.H(planar=True).shape[0] and m.H(planar=True) == sp.eye(3)[: m.l(True), :]
+
+
 def test_unknown_contact_model():
     with pytest.raises(ValueError, match="model: expected a contact model"):
         Contact((0, 0), (1, 0), "sticky")
