@@ -550,7 +550,7 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
     the ring: floats, complex numbers, transcendental constants other than π,
     roots of symbols, or constants whose relations cannot be proven complete.
     """
-    exprs = [_entry(e, f"exprs[{k}]") for k, e in enumerate(exprs)]
+    exprs = [e if isinstance(e, sp.Rational) else _entry(e, f"exprs[{k}]") for k, e in enumerate(exprs)]
     split, scan, plain = [], _Scan(), {}
     for k, e in enumerate(exprs):
         if e.is_Rational:                                # numbers (most entries of a grasp's matrix are 0)
