@@ -11,7 +11,7 @@ fraction of a second instead of minutes.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from .factor import cancel_in, content_free_in
 from .flintring import pending
@@ -34,10 +34,15 @@ class _Block:
     den: object                    # a ring element (the block's pivot minor)
     arith: object = None           # the block's arithmetic
     den_in: object = None          # den in that arithmetic
+    converted: dict = field(default_factory=dict, repr=False)
 
     def entry(self, a, b):
-        """X[a][b] as a ring element (converted only where one is needed)."""
-        return self.arith.back(self.X[a][b])
+        """X[a][b] as a ring element (converted only where one is needed, and once: every shared motion
+        reads the same entries, and a spot check evaluates each element once per point)."""
+        out = self.converted.get((a, b))
+        if out is None:
+            out = self.converted[(a, b)] = self.arith.back(self.X[a][b])
+        return out
 
 
 class _Unlucky(Exception):

@@ -140,8 +140,9 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int) -> Kernel | None:
     for f in free:
         vec = [0] * m
         vec[f] = den
+        neg = [-E.rows[i][f] for i in rows]      # one column −E_If for every minor (the same leaves, evaluated once)
         for a, c in enumerate(cols):
-            Ma = [list(row[:a]) + [-E.rows[i][f]] + list(row[a + 1:]) for i, row in zip(rows, block)]
+            Ma = [list(row[:a]) + [x] + list(row[a + 1:]) for x, row in zip(neg, block)]
             vec[c] = det_tree(Ma)
         vectors.append(vec)
     dependent = [i for i in range(E.shape[0]) if i not in rows]
