@@ -52,13 +52,26 @@ class Unexpanded:
                           {} if memo is None else memo)
 
     def value(self, leaf, P: int, memo=None) -> int:
-        """The tree modulo P, ``leaf`` evaluating each ring element there."""
-        def mul(c, vals):
-            out = c % P
-            for v in vals:
-                out = out * v % P
-            return out
-        return self._walk(leaf, lambda parts: sum(parts) % P, mul, {} if memo is None else memo)
+        """The tree modulo P, ``leaf`` evaluating each ring element there (``memo``: values by subtree id).
+
+        The walk of :meth:`_walk` written out for residues (a spot check evaluates every minor of a
+        soft-finger coupling system at two points: its callbacks and lists were most of the time);
+        a product stops at a zero factor."""
+        memo = {} if memo is None else memo
+        key = id(self)
+        out = memo.get(key)
+        if out is None:
+            out = 0
+            for c, factors in self.terms:
+                t = c % P
+                for f in factors:
+                    if not t:
+                        break
+                    t = t * (f.value(leaf, P, memo) if isinstance(f, Unexpanded) else leaf(f)) % P
+                out += t
+            out %= P
+            memo[key] = out
+        return out
 
     def to_ring(self, R, memo=None, limit: int | None = None):
         """The expanded ring element; past ``limit`` terms in any subtree, raise :class:`TooBig`."""

@@ -46,3 +46,18 @@ def test_limit_raises_too_big():
 
 def test_singular_pattern_gives_zero():
     assert det_tree([[0, 0], [0, 0]]) == 0
+
+
+def test_modular_value_of_shared_subtrees_and_a_vanishing_factor():
+    """Residues of a tree whose subtree recurs and whose leaf a is 0 at the point (a product stops there)."""
+    a, b, c = object(), object(), object()                   # leaves: only the values below are read
+    vals, seen = {id(a): 0, id(b): 7, id(c): 5}, []
+    leaf = lambda x: seen.append(x) or vals[id(x)]
+    P = 101
+    inner = Unexpanded([(1, (a, b)), (-1, (c,))])            # 0·7 − 5
+    tree = Unexpanded([(2, (b, inner)), (3, (a, c, inner)), (-1, (inner, inner))])
+    v = (0 * 7 - 5) % P
+    memo = {}
+    assert tree.value(leaf, P, memo) == (2 * 7 * v + 3 * 0 * 5 * v - v * v) % P
+    assert memo[id(inner)] == v and len(memo) == 2           # each subtree valued once
+    assert tree.value(leaf, P, memo) == (2 * 7 * v - v * v) % P and len(seen) == 4
