@@ -118,7 +118,7 @@ def decompose(arg) -> tuple:
 def _sum_of_symbols(arg):
     """:func:`decompose`'s terms of a symbol or a sum of integer multiples of symbols (a chain's joint
     angles and their sums: nearly every argument), read off its terms; None for any other argument.
-    (The general route expands and splits each term, 0.1 ms an argument.)"""
+    (The general route expands and splits each term: about 40 µs an argument, against 2 µs.)"""
     one, terms = sp.S.One, {}
     for t in arg.args if arg.is_Add else (arg,):   # an Add's terms: distinct monomials, non-zero coefficients
         if t.is_Symbol:

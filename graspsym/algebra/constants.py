@@ -275,7 +275,7 @@ def sqrt_mod_prime(a: int, P: int) -> int:
     """The smaller square root of ``a`` modulo the odd prime ``P`` (Tonelli–Shanks); ``a`` must be a square there.
 
     SymPy's ``sqrt_mod`` gives the same root, but factors its modulus first (it takes any modulus):
-    1 ms for a 61-bit prime, against 20 µs here.
+    :func:`modular_primes` for √3 (six 61-bit primes) took 7.0 ms with it, 2.3 ms with this.
 
     >>> sqrt_mod_prime(2, 7), sqrt_mod_prime(3, 13)
     (3, 4)
