@@ -15,8 +15,8 @@ from sympy.polys.rings import PolyRing
 
 from . import flintring
 
-__all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "trig_factors", "content_free", "cancel",
-           "content_free_in", "cancel_in", "RingArith"]
+__all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "trig_factors", "trig_factors_in",
+           "content_free", "cancel", "content_free_in", "cancel_in", "RingArith"]
 
 _SUBRINGS: dict = {}
 
@@ -188,6 +188,28 @@ def trig_factors(p, ctx) -> tuple:
         key = (-sum(e for f, e in fs if not f.is_ground), sum(len(f) for f, _ in fs))
         if best is None or key < best[0]:
             best = (key, (coeff, fs))
+    return best[1]
+
+
+def trig_factors_in(F, f, ctx) -> tuple:
+    """:func:`trig_factors` of an element held in FLINT, in FLINT: ``(coeff, ring, [(factor, multiplicity)])``.
+
+    ``f`` is a normal form in F, a ring of ``ctx.arith`` (a kernel entry not yet converted,
+    :class:`~graspsym.algebra.flintring.Pending`); the factors are FLINT elements of ``ring`` (the
+    generators the chosen representative uses), normalised as :func:`factor` normalises, in no
+    particular order.  The same factorisation as ``trig_factors`` of the converted element, without
+    converting it, its folded twin or the factors of the representative not kept.
+    """
+    best = None
+    for fold_cos in ((False, True) if ctx.pairs else (False,)):
+        q = ctx.fold_cos_in(F, f) if fold_cos else f
+        if fold_cos and q == f:
+            break
+        ring, g = F.cut_to_used(q)
+        coeff, fs = ring.factor_in(g)
+        key = (-sum(e for h, e in fs if not h.is_constant()), sum(len(h) for h, _ in fs))
+        if best is None or key < best[0]:
+            best = (key, (coeff, ring, fs))
     return best[1]
 
 

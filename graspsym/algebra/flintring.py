@@ -336,15 +336,35 @@ class FlintRing:
 
     def factor_list(self, p) -> tuple:
         """``(coeff, [(factor, multiplicity)])`` of a PolyElement, factors primitive with positive leading coefficient."""
-        c, fs = self.to(p).factor()
+        coeff, fs = self.factor_in(self.to(p))
+        return coeff, [(self.back(g), e) for g, e in fs]
+
+    def factor_in(self, f) -> tuple:
+        """:meth:`factor_list` of a FLINT element: the factors stay FLINT elements; ``coeff`` is in the ring's domain."""
+        c, fs = f.factor()
         K = self.P.domain
         coeff, out = K.convert(c), []
-        for f, e in fs:
-            g = self._primitive(f)
-            # f = λ g, λ the ratio of leading coefficients (both rings order lexicographically)
-            coeff = coeff * (K.convert(f.leading_coefficient()) / g.LC) ** e
+        for h, e in fs:
+            g = self._primitive_in(h)
+            # h = λ g, λ the ratio of leading coefficients (lexicographic in every ring here)
+            coeff = coeff * (K.convert(h.leading_coefficient()) / K.convert(g.leading_coefficient())) ** e
             out.append((g, e))
         return coeff, out
+
+    def root(self) -> "FlintRing":
+        """The full ring this one is (or is cut from)."""
+        return self
+
+    def cut_to_used(self, f) -> tuple:
+        """``(ring, g)``: f, an element of this ring, in the ring of the generators it uses (as :meth:`used_by`
+        cuts: kept whole when f uses more than half of the full ring's generators)."""
+        used = [self.gens_idx[i] for i, d in enumerate(f.degrees()) if d]
+        full = self.root()
+        if not used or 2 * len(used) > len(full.gens_idx):
+            ring = full
+        else:
+            ring = full.sub(used)
+        return (self, f) if ring is self else (ring, ring.relabel(self, f))
 
 
 class SubRing(FlintRing):
@@ -368,6 +388,9 @@ class SubRing(FlintRing):
             if used <= pos.keys():
                 kept.append({tuple(m[i] for i in self.gens_idx): c for m, c in r.items()})
         self.set_relations(kept)
+
+    def root(self) -> FlintRing:
+        return self.full
 
     def _convert(self, p):
         pick = self.__dict__.get("_pick")

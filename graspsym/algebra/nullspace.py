@@ -16,7 +16,7 @@ import sympy as sp
 from . import flintring
 from .blocks import block_kernel
 from .convert import matrix_of
-from .factor import trig_factors
+from .factor import trig_factors, trig_factors_in
 from .fourier import minus_sign, shown as _short
 from .kernel import VERIFIED, Kernel, kernel
 from .minors import Unexpanded
@@ -183,12 +183,27 @@ class _Deferred(Nullspace):
 
 
 class _Shown:
-    """Ring elements and trees as SymPy expressions, each leaf factored and shown once."""
+    """Ring elements and trees as SymPy expressions, each leaf factored and shown once.
+
+    A kernel entry still held in FLINT (:class:`~graspsym.algebra.flintring.Pending`) is factored
+    there (:func:`~graspsym.algebra.factor.trig_factors_in`): it is never converted, only the factors
+    first met are, to be shown.  Such entries and factors are remembered by value in buckets keyed by
+    ring, length and degrees (FLINT's elements have no hash; a PolyElement's hashes every coefficient).
+    """
 
     def __init__(self, pm: PolyMatrix, factor: bool):
         self.pm, self.factor = pm, factor
         self.poly = bool(pm.ctx.gens)
         self.cache, self.trees, self.factors = {}, {}, {}
+        self.held, self.held_factors = {}, {}
+
+    def _product(self, coeff, ring, factors):
+        sign, shown = 1, []
+        for f, e in factors:
+            g, s = self.factor_shown(f) if ring is None else self._held_factor(ring, f)
+            shown.append(g ** e)
+            sign *= s ** e
+        return sp.Mul(sign * self.pm.ring.domain.to_sympy(coeff), *shown)
 
     def _show(self, p):
         pm = self.pm
@@ -196,12 +211,21 @@ class _Shown:
             return pm.to_sympy(p)
         # factor in the ring (no round trip through expressions), then rebuild
         coeff, factors = trig_factors(p, pm.ctx)
-        sign, shown = 1, []
-        for f, e in factors:
-            g, s = self.factor_shown(f)
-            shown.append(g ** e)
-            sign *= s ** e
-        return sp.Mul(sign * pm.ring.domain.to_sympy(coeff), *shown)
+        return self._product(coeff, None, factors)
+
+    @staticmethod
+    def _find(buckets, ring, f) -> tuple:
+        """``(key, value)`` of FLINT element f of ``ring`` in ``buckets`` (value None when absent)."""
+        key = (ring.key, len(f), tuple(f.degrees()))
+        return key, next((v for g, v in buckets.get(key, ()) if g == f), None)
+
+    def _held_factor(self, ring, f) -> tuple:
+        """:meth:`factor_shown` of an irreducible factor held in FLINT (converted the first time it is met)."""
+        key, hit = self._find(self.held_factors, ring, f)
+        if hit is None:
+            hit = self.factor_shown(ring.back(f))
+            self.held_factors.setdefault(key, []).append((f, hit))
+        return hit
 
     def factor_shown(self, f) -> tuple:
         """``(g, s)``: the irreducible factor f shown as ``s·g`` with g read without a leading minus.
@@ -220,6 +244,14 @@ class _Shown:
     def __call__(self, p):
         if isinstance(p, Unexpanded):            # unexpanded minors: leaves shown (factored) once each
             return p.to_sympy(self, self.trees)
+        if isinstance(p, flintring.Pending):
+            if not (self.factor and self.poly):
+                return self(p.force())
+            key, hit = self._find(self.held, p.arith, p.f)
+            if hit is None:
+                hit = self._product(*trig_factors_in(p.arith, p.f, self.pm.ctx))
+                self.held.setdefault(key, []).append((p.f, hit))
+            return hit
         if p not in self.cache:
             self.cache[p] = self._show(p)
         return self.cache[p]
@@ -258,8 +290,7 @@ def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:
     for vec in k.vectors:
         entries = []
         for num, d in vec:
-            num = flintring.force(num)
-            if not isinstance(num, Unexpanded) and num == R.zero:
+            if not num if isinstance(num, flintring.Pending) else not isinstance(num, Unexpanded) and num == R.zero:
                 entries.append(sp.Integer(0))
                 continue
             entries.append(shown(num) if is_one(d) else shown(num) / shown(d))

@@ -259,6 +259,15 @@ class TrigContext:
                     out[key] = out.get(key, 0) + cf
         return R.dtype({m: c for m, c in out.items() if c})
 
+    def fold_cos_in(self, F, f):
+        """:meth:`reduce` with ``fold_cos=True`` of a normal form held in FLINT: f, an element of F (a ring of
+        :meth:`arith`, each angle's ``s`` and ``c`` together), folded in F; f itself when it has no ``c²``."""
+        m = sum(1 for i in F.gens_idx if i < len(self.pairs))
+        if not m or max(f.degrees()[m:2 * m]) < 2:
+            return f
+        swap = self._swap_gens(F)
+        return F.normal(f.compose(*swap)).compose(*swap)
+
     def _limits(self, fold_cos: bool) -> tuple:
         """``(circle, pick, bounds)``: the generators folded (each s, or each c), a reader of the exponents
         the relations bound from a monomial, and those bounds (2 for a circle's, d for a constant's); once."""

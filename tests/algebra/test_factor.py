@@ -1,11 +1,14 @@
-"""Factoring by splitting off linear variables agrees with SymPy; content and cancellation."""
+"""Factoring by splitting off linear variables agrees with SymPy; in FLINT as converted; content and cancellation."""
 import random
 
+import pytest
 import sympy as sp
 from hypothesis import HealthCheck, given, settings, strategies as st
 
+from graspsym import models
+from graspsym.algebra import flintring
 from graspsym.algebra.convert import from_exprs
-from graspsym.algebra.factor import cancel, content_free, factor, gcd, trig_factors
+from graspsym.algebra.factor import cancel, content_free, factor, gcd, trig_factors, trig_factors_in
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -51,3 +54,43 @@ def test_content_free_and_cancel():
     assert v == [y, -2, D.zero] or v == [-y, 2, D.zero]
     nums, den = cancel([x * y, x**2], x * (y + 1), D)
     assert den == y + 1 and nums == [y, x]
+
+
+def _held_entries(grasp):
+    """``(ctx, entries)``: the kernel entries of the grasp's nullspace still held in FLINT (Pending)."""
+    from graspsym.algebra import flintring
+    from graspsym.algebra import nullspace
+    from graspsym.analysis import world_constraints
+    Aw, blocks = world_constraints(grasp)
+    pm, k, _ = nullspace(Aw, blocks=blocks)._source
+    return pm.ctx, [x for vec in k.vectors for x, _ in vec if isinstance(x, flintring.Pending)]
+
+
+@pytest.mark.skipif(not flintring.enabled(), reason="the FLINT path is off")
+@pytest.mark.parametrize("build, folds", [
+    (lambda: models.fingers_on_sphere(3, "HF", True, symbolic_lengths=True), True),   # lengths among the generators
+    (lambda: models.fingers_on_sphere(5, "HF", True), True),                          # cos(2π/5): a constant's relation
+    (lambda: models.fingers_on_sphere(3, ["HF", "SF", "PwoF"], True, joints=4), True),
+    (lambda: models.two_finger_disk("HF", symbolic=True), False)])                    # planar: no c² to fold
+def test_factors_held_in_flint_are_those_of_the_converted_element(build, folds):
+    ctx, held = _held_entries(build())
+    assert len(held) >= 10
+    folded = 0
+    for x in held:
+        coeff, ring, fs = trig_factors_in(x.arith, x.f, ctx)
+        c2, fs2 = trig_factors(x.force(), ctx)
+        assert coeff == c2
+        assert sorted(((ring.back(g), e) for g, e in fs), key=str) == sorted(fs2, key=str)
+        twin = ctx.fold_cos_in(x.arith, x.f)
+        assert x.arith.back(twin) == ctx.reduce(x.force(), fold_cos=True)
+        folded += twin != x.f
+    assert bool(folded) == folds                   # the cosine-reduced twin was tried where there is one
+
+
+@pytest.mark.skipif(not flintring.enabled(), reason="the FLINT path is off")
+def test_held_trig_factors_prefer_the_representative_that_splits():
+    t2, t3 = sp.symbols("t2 t3", real=True)
+    ctx, [(p, _)] = from_exprs([sp.expand_trig(sp.sin(t3) * (sp.cos(t2) + sp.cos(t2 + t3)))])
+    F = ctx.arith([p])
+    coeff, ring, fs = trig_factors_in(F, F.to(p), ctx)
+    assert sp.sin(t3) in [ctx.to_expr(ring.back(g)) for g, _ in fs] and len(fs) == 2

@@ -3,6 +3,7 @@ import pytest
 import sympy as sp
 
 from graspsym import Nullspace, nullspace
+from graspsym.algebra import flintring
 
 a, q = sp.symbols("a q", real=True)
 
@@ -125,3 +126,24 @@ def test_a_sums_sign_is_decided_as_sympy_decides_it(monkeypatch):
     assert len([g for g in ties if len(g.args) > 2]) >= 5
     assert evaluated                                       # terms sharing a monomial: cos(π/10)·x, cos(π/10)³·x
     assert all(ours(g) == g.could_extract_minus_sign() for g in seen)
+
+
+@pytest.mark.skipif(not flintring.enabled(), reason="the FLINT path is off")
+def test_an_entry_held_in_flint_is_shown_as_its_converted_element():
+    """A kernel entry still in FLINT is factored there and shown as the converted element would be; equal
+    entries and factors are remembered by value (buckets by ring, length and degrees)."""
+    from graspsym import models
+    from graspsym.algebra.nullspace import _Shown
+    from graspsym.analysis import world_constraints
+    Aw, blocks = world_constraints(models.fingers_on_sphere(3, "HF", True, joints=4))
+    pm, k, _ = nullspace(Aw, blocks=blocks)._source
+    held = [x for vec in k.vectors for x, _ in vec if isinstance(x, flintring.Pending)]
+    assert len(held) >= 20
+    direct, in_flint = _Shown(pm, factor=True), _Shown(pm, factor=True)
+    for x in held:
+        assert in_flint(x) == direct(x.force())
+        again = flintring.Pending(x.arith, x.arith.div_exact(x.f * 3, x.arith.one * 3))   # equal, another object
+        assert in_flint(again) is in_flint(x)
+    assert sum(len(b) for b in in_flint.held.values()) == len({x.force() for x in held})
+    assert not in_flint.cache                                  # no entry was converted to be shown
+    assert len(in_flint.factors) == len(direct.factors)        # each factor converted (and shown) once
