@@ -269,7 +269,9 @@ _NUMBER_VALUES: dict = {}
 def _coefficient_value(t):
     """The coefficient of term t as SymPy's ``as_terms`` evaluates it (None where it could not)."""
     c, rest = t.as_coeff_Mul()
-    value = complex(c)
+    # an integer a double holds is itself (SymPy's evalf route takes 20 µs); any other number is evaluated as
+    # SymPy evaluates it, which for a fraction is not always the correctly rounded quotient
+    value = complex(c.p) if c.is_Integer and abs(c.p) <= 1 << 53 else complex(c)
     for f in sp.Mul.make_args(rest) if rest is not sp.S.One else ():
         if f.is_number:
             v = _NUMBER_VALUES.get(f)

@@ -23,7 +23,7 @@ its normal form is zero.  Nothing here calls ``simplify``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property
+from functools import cached_property, lru_cache
 from math import comb
 
 import sympy as sp
@@ -203,17 +203,32 @@ class TrigContext:
         return {}
 
     def _rank(self, more) -> None:
-        """Rank every power seen so far in SymPy's canonical order of ``Mul`` arguments (``Basic.compare``)."""
-        from sympy.core.mul import _mulsort
-        keys = list(self._ranks) + [k for k in more if k not in self._ranks]
-        objs = {self._powers[k]: k for k in keys}
-        ordered = list(objs)
-        _mulsort(ordered)
-        self._ranks.clear()
-        self._ranks.update({objs[o]: r for r, o in enumerate(ordered)})
-        self._by_rank = ordered
-        self._class_of_rank = [_class_key(type(o)) for o in ordered]
+        """Rank every power seen so far in SymPy's canonical order of ``Mul`` arguments (``Basic.compare``).
+
+        The new powers are inserted into the ordered list by bisection (``Basic.compare`` orders distinct
+        expressions totally, so this is the order ``_mulsort`` gives the whole list): a few comparisons
+        each, where sorting everything again for each new finger's powers grew with the square of the
+        fingers (a fifth of showing a twenty-finger basis).
+        """
+        ordered = self.__dict__.setdefault("_by_rank", [])
+        placed = set(ordered)
+        for k in more:
+            x = self._powers[k]
+            self._ranks[k] = None                 # its number is set below
+            if x in placed:
+                continue
+            lo, hi = 0, len(ordered)
+            while lo < hi:
+                mid = (lo + hi) // 2
+                if x.compare(ordered[mid]) < 0:
+                    hi = mid
+                else:
+                    lo = mid + 1
+            ordered.insert(lo, x)
+            placed.add(x)
         self._rank_of = {o: r for r, o in enumerate(ordered)}
+        self._ranks.update({k: self._rank_of[self._powers[k]] for k in self._ranks})
+        self._class_of_rank = [_class_key(type(o)) for o in ordered]
 
     def _key(self, x) -> tuple:
         """A sort key for ``x`` close to ``Basic.compare``'s order (a hint for ``Add``'s sort, not relied on)."""
@@ -353,6 +368,7 @@ class TrigContext:
 _SMALL = 16
 
 
+@lru_cache(maxsize=None)
 def _class_key(cls) -> tuple:
     """The order of SymPy classes in ``Basic.compare`` (``ordering_of_classes``, then names)."""
     from sympy.core.basic import ordering_of_classes

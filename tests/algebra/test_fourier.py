@@ -92,3 +92,19 @@ def test_large_and_foreign_expressions_come_back_unchanged():
     assert readable(sp.exp(q1) * sp.cos(q1)) == sp.exp(q1) * sp.cos(q1)       # outside the ring
     assert readable(l1 + 2) == l1 + 2
     assert readable(sp.cos(q1) ** 2 + sp.sin(q1) ** 2 - 1) == 0
+
+
+def test_a_coefficient_is_valued_as_sympy_values_it():
+    """``_coefficient_value`` reads an integer a double holds as itself, and anything else as SymPy's
+    ``complex`` does: for a fraction that is not always the correctly rounded quotient (evalf's digits)."""
+    from graspsym.algebra.fourier import _coefficient_value
+    x = sp.Symbol("x")
+    rng = random.Random(3)
+    rounded_otherwise = 0
+    for _ in range(300):
+        n = rng.randint(-2**53, 2**53) if rng.random() < 0.5 else rng.randint(-10**30, 10**30)
+        for c in (sp.Integer(n), sp.Rational(n, rng.randint(1, 10**rng.randint(1, 30)))):
+            assert _coefficient_value(c * x) == complex(c)
+            rounded_otherwise += complex(c) != complex(c.p / c.q)
+    assert rounded_otherwise                   # why fractions are left to SymPy
+    assert _coefficient_value(sp.Rational(-3, 7) * sp.sqrt(2) * x) == complex(sp.Rational(-3, 7)) * complex(sp.sqrt(2))

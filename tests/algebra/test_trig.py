@@ -48,3 +48,28 @@ def test_constants_reduce_modulo_their_minimal_polynomials():
 def test_ring_without_generators_is_QQ():
     ctx = TrigContext()
     assert ctx.ring() == sp.QQ and ctx.gens == []
+
+
+def test_powers_are_ranked_in_sympys_order_whatever_order_they_come_in():
+    """``to_expr`` places each new power by bisection: the ranks are ``_mulsort``'s order of all of them,
+    and the expressions are SymPy's own (``Mul`` of the factors)."""
+    import random
+    from sympy.core.mul import _mulsort
+    qs = sp.symbols("q1:7", real=True)
+    b = sp.Symbol("b", positive=True)
+    atoms = [sp.sin(x) for x in qs] + [sp.cos(x) for x in qs] + [b, sp.sqrt(3)]
+    ctx, pairs = from_exprs([sum(atoms)])
+    R = ctx.ring()
+    rng = random.Random(5)
+    for _ in range(40):
+        m = [0] * R.ngens
+        for i in rng.sample(range(R.ngens), 3):
+            m[i] = rng.randint(1, 3)
+        p = R({tuple(m): sp.QQ(rng.randint(-5, 5) or 1, rng.randint(1, 4))})
+        p = ctx.reduce(p)
+        assert ctx.to_expr(p) == sp.Add(*[sp.Mul(R.domain.to_sympy(c), *[a ** e for a, e in zip(ctx._atoms, mm)])
+                                          for mm, c in p.iterterms()])
+    ordered = list(ctx._by_rank)
+    _mulsort(ordered)
+    assert ordered == ctx._by_rank and len(ordered) > 20
+    assert all(ctx._by_rank[r] == ctx._powers[k] for k, r in ctx._ranks.items())
