@@ -290,7 +290,8 @@ def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:
     for vec in k.vectors:
         entries = []
         for num, d in vec:
-            if not num if isinstance(num, flintring.Pending) else not isinstance(num, Unexpanded) and num == R.zero:
+            zero = not num if isinstance(num, flintring.Pending) else not isinstance(num, Unexpanded) and num == R.zero
+            if zero:                                # (an entry held in FLINT is shown from there: not converted)
                 entries.append(sp.Integer(0))
                 continue
             entries.append(shown(num) if is_one(d) else shown(num) / shown(d))
