@@ -14,7 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from .factor import cancel_in, content_free_in
-from .flintring import pending
+from .flintring import FlintRing, pending
 from .kernel import Kernel, kernel, spot_check
 from .minors import Unexpanded
 from .polymatrix import PolyMatrix
@@ -36,12 +36,24 @@ class _Block:
     den_in: object = None          # den in that arithmetic
     converted: dict = field(default_factory=dict, repr=False)
 
-    def entry(self, a, b):
-        """X[a][b] as a ring element (converted only where one is needed, and once: every shared motion
-        reads the same entries, and a spot check evaluates each element once per point)."""
+    def held(self, a, b):
+        """X[a][b] as a leaf of an unexpanded entry: still in the block's arithmetic (a
+        :class:`~graspsym.algebra.flintring.Pending` when FLINT is on), one object for every shared motion
+        (a spot check evaluates each leaf once per point, from its FLINT form; showing factors it there)."""
         out = self.converted.get((a, b))
         if out is None:
-            out = self.converted[(a, b)] = self.arith.back(self.X[a][b])
+            out = self.converted[(a, b)] = pending(self.arith, self.X[a][b])
+        return out
+
+    def entry_in(self, a, b, G):
+        """X[a][b] in the arithmetic G, the full ring's that the block's ring is cut from (relabelled in C
+        under FLINT, no PolyElement between), once for every shared motion."""
+        key = (a, b, "full")
+        out = self.converted.get(key)
+        if out is None:
+            x = self.X[a][b]
+            out = G.relabel(self.arith, x) if isinstance(G, FlintRing) else G.to(self.arith.back(x))
+            self.converted[key] = out
         return out
 
 
@@ -106,7 +118,7 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
         nf = len(blk.free)
         if lazy:                  # N_k = Σ_b X_k[a, b] s_b, with the s_b trees shared
             for a, c in enumerate(blk.cols):
-                terms = [(1, (blk.entry(a, nf + b), x)) for b, x in enumerate(s)
+                terms = [(1, (blk.held(a, nf + b), x)) for b, x in enumerate(s)
                          if blk.X[a][nf + b] and (isinstance(x, Unexpanded) or x)]
                 vec[c] = (Unexpanded(terms) if terms else R.zero, blk.den)
             continue
@@ -117,7 +129,7 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
             acc = G.zero
             for b, x in enumerate(s):
                 if x and blk.X[a][nf + b]:
-                    xab = blk.X[a][nf + b] if G is F else G.to(blk.entry(a, nf + b))
+                    xab = blk.X[a][nf + b] if G is F else blk.entry_in(a, nf + b, G)
                     acc += xab * sb[b]
             Nk.append(acc if constant else G.normal(acc))
         if constant and ctx.gens:

@@ -121,11 +121,13 @@ def value_at(p, point):
 
 
 class Pending:
-    """A kernel entry still in FLINT: converted to a PolyElement when first read (:func:`force`).
+    """A kernel entry (or a leaf of an unexpanded one) still in FLINT: converted to a PolyElement when
+    first read as one (:func:`force`).
 
-    Most of a large kernel's entries are only evaluated (spot checks: in C, from the FLINT
-    form) before they are shown, and showing is deferred: the conversion, a Python loop
-    over every exponent of every term, is paid only then.
+    A large kernel's entries are evaluated (spot checks: in C, from the FLINT form) and, when
+    the basis is read, factored (``factor.trig_factors_in``: in FLINT too), so the conversion,
+    a Python loop over every exponent of every term, is paid only by what needs the element
+    itself: an exact check expanding a tree, the pure-SymPy showing.
     """
 
     __slots__ = ("arith", "f", "_p")
@@ -340,7 +342,7 @@ class FlintRing:
         return coeff, [(self.back(g), e) for g, e in fs]
 
     def factor_in(self, f) -> tuple:
-        """:meth:`factor_list` of a FLINT element: the factors stay FLINT elements; ``coeff`` is in the ring's domain."""
+        """:meth:`factor_list` of a FLINT element: the factors stay FLINT elements, ``coeff`` in the ring's domain."""
         c, fs = f.factor()
         K = self.P.domain
         coeff, out = K.convert(c), []

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .flintring import force
+
 __all__ = ["Unexpanded", "det_tree", "TooBig", "EXPAND_LIMIT"]
 
 #: an expanded minor with more terms than this is not worth expanding (factoring, showing and
@@ -27,8 +29,9 @@ class Unexpanded:
     """An unexpanded sum of products over ring elements: ``Σ c · Π factors``.
 
     ``terms`` is a list of ``(int, tuple of factors)``; a factor is a ring
-    element (a small polynomial, kept factored when shown) or another
-    ``Unexpanded``; subtrees are shared, never copied.
+    element (a small polynomial, kept factored when shown; or such an element still held in
+    FLINT, :class:`~graspsym.algebra.flintring.Pending`) or another ``Unexpanded``; subtrees
+    are shared, never copied.
     """
 
     __slots__ = ("terms",)
@@ -88,7 +91,7 @@ class Unexpanded:
             if limit is not None and len(out) > limit:
                 raise TooBig
             return out
-        return self._walk(lambda f: f, add, mul, {} if memo is None else memo)
+        return self._walk(force, add, mul, {} if memo is None else memo)      # a leaf held in FLINT converted
 
 
 def det_tree(M):

@@ -170,7 +170,8 @@ class _Deferred(Nullspace):
                 memo[id(x)] = sum(1 + sum(size(f) for f in fs) for _, fs in x.terms)
             return memo[id(x)]
         k = self._source[1]
-        return sum(size(flintring.force(num)) + size(d) for vec in k.vectors for num, d in vec)
+        # an entry held in FLINT counts one, unconverted
+        return sum(size(num) + size(d) for vec in k.vectors for num, d in vec)
 
     def _full(self) -> Nullspace:
         if self._shown is None:

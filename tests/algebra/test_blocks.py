@@ -1,6 +1,7 @@
 """Block-angular kernels: finger by finger, with unexpanded coupling minors."""
 import random
 
+import pytest
 import sympy as sp
 
 from graspsym import models, nullspace, rank
@@ -64,3 +65,32 @@ def test_block_and_whole_matrix_solves_agree():
     by_block, whole = nullspace(Aw, blocks=blocks), nullspace(Aw)
     assert by_block.nullity == whole.nullity
     assert rank(by_block.matrix().row_join(whole.matrix())) == whole.nullity
+
+
+def test_unexpanded_entries_hold_their_leaves_in_flint_once():
+    """A soft-finger grasp's shared motions are unexpanded: their leaves X_k[a, b] stay in the block's
+    FLINT ring (no conversion), one object however many shared motions read them; expanding a tree
+    (``to_ring``) converts them, and the result is the kernel vector (A_w · v = 0 exactly)."""
+    from graspsym.algebra import flintring
+    from graspsym.algebra.kernel import verify
+    if not flintring.enabled():
+        pytest.skip("the FLINT path is off")
+    g = models.fingers_on_sphere(3, "SF", symbolic=True)
+    Aw, blocks = world_constraints(g)
+    pm = PolyMatrix.from_matrix(Aw)
+    k = block_kernel(pm, blocks, 3, 0)
+    trees = [num for vec in k.vectors for num, _ in vec if isinstance(num, Unexpanded)]
+    leaves = {}
+    for t in trees:
+        for _, factors in t.terms:
+            for f in factors:
+                if not isinstance(f, Unexpanded):
+                    leaves.setdefault(id(f), f)
+    held = [f for f in leaves.values() if isinstance(f, flintring.Pending)]
+    assert len(trees) >= 9 and len(held) >= 9
+    # the same leaf object in the trees of different shared motions
+    per_tree = [{id(f) for _, fs in t.terms for f in fs if isinstance(f, flintring.Pending)} for t in trees]
+    assert any(a & b for i, a in enumerate(per_tree) for b in per_tree[i + 1:])
+    R = pm.ring
+    assert all(type(t.to_ring(R)) is type(R.zero) for t in trees)      # PolyElements, the leaves converted
+    assert verify(pm, k.vectors)                                       # exact, through to_ring
