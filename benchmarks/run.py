@@ -78,6 +78,7 @@ def build(name):
         "spatial 3x3R mixed": lambda: models.fingers_on_sphere(3, ["HF", "SF", "PwoF"], symbolic=True),
         "spatial 3x3R HF, lengths symbolic": lambda: models.fingers_on_sphere(3, "HF", True, symbolic_lengths=True),
         "spatial 3x3R SF, lengths symbolic": lambda: models.fingers_on_sphere(3, "SF", True, symbolic_lengths=True),
+        "spatial 5x4R HF": lambda: models.fingers_on_sphere(5, "HF", True, joints=4, directions=five),
         "spatial 5x4R SF": lambda: models.fingers_on_sphere(5, "SF", True, joints=4, directions=five),
         "palm, 5 HF, rational normals": palm_rational,
         "3x3R + palm, 8 HF, rational normals": eight_rational,
@@ -89,7 +90,7 @@ def build(name):
 
 CASES = ["planar 2x2R", "planar 2x2R, lengths symbolic", "planar 3x3R", "planar 3x3R, 6 contacts",
          "spatial 3x3R HF", "spatial 3x3R SF", "spatial 3x3R mixed", "spatial 3x3R HF, lengths symbolic",
-         "spatial 3x3R SF, lengths symbolic", "spatial 5x4R SF", "palm, 5 HF, rational normals",
+         "spatial 3x3R SF, lengths symbolic", "spatial 5x4R HF", "spatial 5x4R SF", "palm, 5 HF, rational normals",
          "3x3R + palm, 8 HF, rational normals", "spatial 5x3R HF, cos 2pi/5", "spatial 5x4R SF, cos 2pi/5"]
 
 
