@@ -48,7 +48,7 @@ import numpy as np
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
-__all__ = ["c_source", "compile_c", "compiler", "CompilerMissing"]
+__all__ = ["c_source", "compile_c", "compiler", "output_array", "CompilerMissing"]
 
 
 class CompilerMissing(RuntimeError):
@@ -426,11 +426,36 @@ def _build(M, symbols, lanes: bool | int = False) -> tuple:
     return module, ctypes.CDLL(str(path))
 
 
+def output_array(out, shape: tuple) -> np.ndarray:
+    """``out`` checked to be a writeable C-contiguous float64 array of ``shape`` (a new one when None).
+
+    >>> output_array(None, (2, 1, 3)).shape
+    (2, 1, 3)
+    >>> output_array(np.zeros((2, 3)), (2, 1, 3))
+    Traceback (most recent call last):
+    ...
+    ValueError: out: expected a writeable C-contiguous float64 array of shape (2, 1, 3); got float64 of shape (2, 3)
+    """
+    if out is None:
+        return np.empty(shape)
+    if not (isinstance(out, np.ndarray) and out.shape == shape and out.dtype == np.float64
+            and out.flags.c_contiguous and out.flags.writeable):
+        got = f"{out.dtype} of shape {out.shape}" if isinstance(out, np.ndarray) else type(out).__name__
+        if isinstance(out, np.ndarray) and out.shape == shape and out.dtype == np.float64:
+            got += " (not C-contiguous)" if not out.flags.c_contiguous else " (read-only)"
+        raise ValueError(f"out: expected a writeable C-contiguous float64 array of shape {shape}; got {got}")
+    return out
+
+
 def compile_c(M, symbols, lanes: bool | int = False) -> tuple:
     """``(one, many)`` for the matrix M of expressions in ``symbols``, compiled to C.
 
     ``one(*values)`` → (rows, cols) array at one configuration; ``many(V)`` → (N, rows,
-    cols) for V of shape (N, len(symbols)).  ``lanes``: ``many`` evaluates several
+    cols) for V of shape (N, len(symbols)); ``many(V, out=A)`` writes into A (C-contiguous
+    float64 of that shape) and returns it: a batch evaluated again and again needs no fresh
+    array (a fresh one past glibc's 32 MB mmap threshold is new pages each call, which the
+    kernel faults in and zeroes: 0.2 µs a configuration of 286 doubles here, as much as
+    evaluating them).  ``lanes``: ``many`` evaluates several
     configurations at once where it can (True: as many as this machine's :func:`lane_width`;
     or a width of :data:`WIDTHS`; see the module's text; ``many.lanes`` says how many it
     does: 8 or 4, or 1 for the scalar loop); a larger source, which takes the compiler about
@@ -444,12 +469,12 @@ def compile_c(M, symbols, lanes: bool | int = False) -> tuple:
     shape, n_in = M.shape, len(symbols)
     dummy = (ctypes.c_double * 1)()
 
-    def many(values):
+    def many(values, out=None):
         V = np.ascontiguousarray(values, dtype=float)
         if V.ndim != 2 or V.shape[1] != n_in:
             raise ValueError(f"values: expected an array of shape (N, {n_in}) (one configuration per row, "
                              f"symbols {symbols}); got shape {V.shape}")
-        out = np.empty((V.shape[0],) + shape)
+        out = output_array(out, (V.shape[0],) + shape)
         if V.shape[0]:
             lib.eval_many(V.ctypes.data_as(dbl) if n_in else dummy, V.shape[0], out.ctypes.data_as(dbl))
         return out

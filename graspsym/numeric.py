@@ -133,7 +133,9 @@ def compile_matrix(M, symbols=None, backend: str = "numpy") -> tuple:
 def compile_batch(M, symbols=None, chunk: int = 2048, backend: str = "numpy") -> tuple:
     """``(f, symbols)``: f(values) → array (N, rows, cols) of M at N configurations at once.
 
-    ``values`` has shape (N, len(symbols)), one configuration per row.  The
+    ``values`` has shape (N, len(symbols)), one configuration per row; ``f(values, out=A)``
+    writes into A (a C-contiguous float64 array of that shape) and returns it, so a batch
+    evaluated repeatedly reuses its memory instead of a fresh array each call.  The
     non-zero entries are compiled together with common subexpressions shared
     (``lambdify(..., cse=True)``) and evaluated on whole columns of
     configurations, so the interpreter's cost per operation is paid once per
@@ -163,12 +165,17 @@ def compile_batch(M, symbols=None, chunk: int = 2048, backend: str = "numpy") ->
     cols_idx = np.array([j for _, j in where], dtype=int)
     shape = M.shape
 
-    def f(values):
+    def f(values, out=None):
         V = np.asarray(values, dtype=float)
         if V.ndim != 2 or V.shape[1] != len(syms):
             raise ValueError(f"values: expected an array of shape (N, {len(syms)}) (one configuration per "
                              f"row, symbols {syms}); got shape {V.shape}")
-        out = np.zeros((V.shape[0],) + shape)
+        if out is None:
+            out = np.zeros((V.shape[0],) + shape)
+        else:
+            from .codegen import output_array
+            out = output_array(out, (V.shape[0],) + shape)
+            out.fill(0.0)
         if where:
             # in chunks: every shared subexpression is an array alive until the call returns
             for a in range(0, V.shape[0], chunk):

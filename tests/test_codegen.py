@@ -184,3 +184,28 @@ def test_sines_and_cosines_are_computed_first_with_the_same_results(monkeypatch)
     assert codegen.c_source(B, syms, lanes=4) != src           # the calls where cse first needs them
     _, in_cse_order = codegen.compile_c(B, syms, lanes=4)
     assert np.array_equal(many(V), in_cse_order(V))
+
+
+@pytest.mark.parametrize("backend", ["c", "numpy"])
+def test_a_batch_writes_into_the_array_given(backend):
+    """``out=``: the batch is written into the caller's array (the same values as a fresh one, the array
+    returned), so a sweep in chunks reuses one buffer; a wrong array is refused, naming ``out``."""
+    q, r = sp.symbols("q r")
+    M = sp.Matrix([[sp.cos(q) * sp.sin(r), 0], [sp.Rational(1, 3), sp.sin(q + r) ** 2]])
+    many, _ = compile_batch(M, [q, r], backend=backend)
+    V = np.random.default_rng(2).uniform(-3, 3, (11, 2))
+    fresh = many(V)
+    out = np.full((11, 2, 2), np.nan)
+    assert many(V, out=out) is out and np.array_equal(out, fresh)
+    assert many(V[:0], out=np.empty((0, 2, 2))).shape == (0, 2, 2)
+    for bad, why in ((np.empty((11, 4)), r"got float64 of shape \(11, 4\)"),
+                     (np.empty((11, 2, 2), dtype=np.float32), "got float32"),
+                     (np.empty((2, 2, 11)).transpose(2, 0, 1), r"got float64 of shape \(11, 2, 2\) \(not C-contiguous\)"),
+                     ([[0.0]], "got list")):
+        with pytest.raises(ValueError, match=r"out: expected a writeable C-contiguous float64 array of shape "
+                                             r"\(11, 2, 2\); " + why):
+            many(V, out=bad)
+    ro = np.empty((11, 2, 2))
+    ro.flags.writeable = False
+    with pytest.raises(ValueError, match=r"\(read-only\)"):
+        many(V, out=ro)
