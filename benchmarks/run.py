@@ -8,9 +8,11 @@ For each case, in a fresh subprocess (own timer, own peak memory):
 and for ours: basis size (count_ops of the factored basis), SVD agreement at random configurations,
 and the time to evaluate the compiled basis vs a numpy SVD nullspace, in µs per configuration:
 at one configuration ("1 eval": ``compile_matrix(backend="math")``; "1 C": ``backend="c"``, generated C; vs "1 svd")
-and over N = 20000 configurations at once ("N eval": ``compile_batch`` on arrays; "N C": its C loop; vs "N svd":
-numpy's batched SVD of the stacked A; "N C" evaluates eight configurations at once in AVX-512 lanes, or
-four in AVX2 lanes, where the machine has them). Each µs figure is the fastest of five timings, and "ours s" and "rank s" the
+and over N = 20000 configurations at once ("N eval": ``compile_batch`` on arrays; "N C": its C loop, writing
+into one output array (``out=``), and "new": the same into a new array each call — past glibc's 32 MB mmap
+threshold new pages, which the kernel faults in and zeroes; vs "N svd": numpy's batched SVD of the stacked A;
+the C loop evaluates eight configurations at once in AVX-512 lanes, or four in AVX2 lanes, where the machine
+has them). Each µs figure is the fastest of five timings, and "ours s" and "rank s" the
 fastest of ``--repeats`` fresh processes (default 3; this machine's speed varies by 1.5-2x).
 "MB" is the peak resident memory of building the grasp and analysing it (the compiled
 evaluations and this script's own count_ops/cse come after; "peak_mb_all" in the JSON).
@@ -204,10 +206,12 @@ def _ours(name, q):
     Bb, batch_us = _fastest(lambda: fBb(V), N)
     Ab = fAb(V)
     _, batch_svd_us = _fastest(lambda: np.linalg.svd(Ab), N)
-    c_batch_us = None
+    c_batch_us = c_fresh_us = None
     if fCb is not None:
         fCb(V[:10])
-        Bc, c_batch_us = _fastest(lambda: fCb(V), N)
+        Bc = np.empty((N,) + B.shape)        # into one array, as a sweep in chunks would (``out=``) ...
+        _, c_batch_us = _fastest(lambda: fCb(V, out=Bc), N)
+        _, c_fresh_us = _fastest(lambda: fCb(V), N)     # ... and into a new array each call
         c_err = max(c_err, float(np.max(np.abs(Bc - Bb), initial=0.0)))
     batch_resid = float(np.max(np.linalg.norm(Ab @ Bb, axis=(1, 2))
                                / (np.linalg.norm(Ab, axis=(1, 2)) * np.linalg.norm(Bb, axis=(1, 2))))) if B.cols else 0.0
@@ -217,7 +221,7 @@ def _ours(name, q):
            "ops": int(sum(sp.count_ops(v) for v in ns.basis)), "cse_ops": int(cse_ops),
            "residual": check["max_residual"], "svd_agrees": check["nullity_agrees"],
            "eval_us": eval_us, "svd_us": svd_us, "batch_us": batch_us, "batch_svd_us": batch_svd_us,
-           "c_eval_us": c_us, "c_batch_us": c_batch_us, "c_max_difference": c_err,
+           "c_eval_us": c_us, "c_batch_us": c_batch_us, "c_batch_fresh_us": c_fresh_us, "c_max_difference": c_err,
            "batch_residual": batch_resid, "shape": list(g.A.shape),
            "peak_mb": analysis_mb, "peak_mb_all": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024})
 
@@ -290,7 +294,8 @@ def main(argv=None):
     rows = []
     speed = [say_machine("before the run")]
     head = (f"{'case':<36} {'A':>6} {'naive s':>8} {'ours s':>7} {'ratio':>7} {'rank s':>6} {'ops ours/naive':>15} "
-            f"{'cse':>5} {'resid':>7} {'1 eval':>7} {'1 C':>5} {'1 svd':>6} {'N eval':>7} {'N C':>5} {'N svd':>6} {'MB':>4}")
+            f"{'cse':>5} {'resid':>7} {'1 eval':>7} {'1 C':>5} {'1 svd':>6} {'N eval':>7} {'N C':>5} {'new':>5} {'N svd':>6} "
+            f"{'MB':>4}")
     print(head)
     print("-" * len(head))
     for name in names:
@@ -306,7 +311,7 @@ def main(argv=None):
             print(f"{name:<36} {'x'.join(map(str, ours['shape'])):>6} {n_s:>8} {ours['seconds']:>7.2f} {ratio:>7} "
                   f"{ours['rank_seconds']:>6.2f} {ops:>15} {ours['cse_ops']:>5} {max(ours['residual'], ours['batch_residual']):>7.1e} "
                   f"{ours['eval_us']:>7.1f} {_us(ours['c_eval_us']):>5} {ours['svd_us']:>6.1f} {ours['batch_us']:>7.2f} "
-                  f"{_us(ours['c_batch_us']):>5} {ours['batch_svd_us']:>6.2f} "
+                  f"{_us(ours['c_batch_us']):>5} {_us(ours['c_batch_fresh_us']):>5} {ours['batch_svd_us']:>6.2f} "
                   f"{ours['peak_mb']:>4.0f}", flush=True)
         else:
             print(f"{name:<36} {'':>6} {n_s:>8} {'> ' + str(int(args.ours_cap)):>7}  (graspsym did not finish within its cap)", flush=True)
