@@ -4,10 +4,12 @@
 
 On this VM one case's wall clock differs up to 2-3x between fresh processes (the machine's speed
 drifts on a scale of seconds; ``run.py`` prints its gauge), so a 10 % change is invisible in a
-timing.  The count of instructions executed is steady: valgrind's cachegrind counts them for the
+timing.  The count of instructions executed is steadier: valgrind's cachegrind counts them for the
 same analysis the other benchmarks time (``world_constraints`` + ``nullspace(blocks=...)``),
-less the same process that only builds the grasp (Python, SymPy and the model).  With
-``PYTHONHASHSEED=0`` one count repeats to about 1-2 % (addresses still differ between processes).
+less the same process that only builds the grasp (Python, SymPy and the model).  Even with
+``PYTHONHASHSEED=0`` addresses differ between processes, and what is ordered or remembered by ``id``
+with them: the same code read 103-135 million instructions for "spatial 3x3R HF" and 584-696 for
+"fingers:3:HF:8" in separate runs (2026-12-21), so a difference of under 10-15 % needs reruns.
 The base commit is checked out in a temporary git worktree; the working tree is the new side.
 Both run at once (two processes: one each), roughly 40x slower than natively (a minute or two a case).
 
