@@ -4,14 +4,18 @@
 
 On this VM one case's wall clock differs up to 2-3x between fresh processes (the machine's speed
 drifts on a scale of seconds; ``run.py`` prints its gauge), so a 10 % change is invisible in a
-timing.  The count of instructions executed is steadier: valgrind's cachegrind counts them for the
-same analysis the other benchmarks time (``world_constraints`` + ``nullspace(blocks=...)``),
-less the same process that only builds the grasp (Python, SymPy and the model).  Even with
-``PYTHONHASHSEED=0`` addresses differ between processes, and what is ordered or remembered by ``id``
-with them: the same code read 103-135 million instructions for "spatial 3x3R HF" and 584-696 for
-"fingers:3:HF:8" in separate runs (2026-12-21), so a difference of under 10-15 % needs reruns.
+timing.  The count of instructions executed is steady when it counts the analysis alone: valgrind's
+callgrind runs the process uninstrumented (``--instr-atstart=no``) until a marker function, compiled
+here from callgrind's client requests (``valgrind/callgrind.h``, in Debian's valgrind package), starts
+the count just before the analysis the other benchmarks time (``world_constraints`` +
+``nullspace(blocks=...)``, after a full ``gc.collect()`` as ``run.start_clock`` does) and stops it after.
+The same commit then repeats to about 0.05 % (3x3R HF: 123.79, 123.82, 123.83 million on 2026-12-21).
+Counting whole processes instead (cachegrind, the analysing process less one that only builds the
+grasp) left Python's start, the imports and the build in both counts, about 2.9 billion instructions
+that vary by 1-2 % between processes (addresses differ, and with them the probing of dictionaries keyed
+by them): the same code read 103-135 million for "spatial 3x3R HF" that way.
 The base commit is checked out in a temporary git worktree; the working tree is the new side.
-Both run at once (two processes: one each), roughly 40x slower than natively (a minute or two a case).
+Both run at once (two processes: one each), the analysis roughly 50x slower than natively.
 
 A case is a name from ``run.py`` (``"spatial 3x3R SF"``) or ``fingers:N:MODEL:JOINTS`` for
 ``models.fingers_on_sphere(N, MODEL, True, joints=JOINTS)`` (``fingers:20:HF:3``).  Fewer
@@ -36,39 +40,56 @@ CASES = ["spatial 3x3R HF", "spatial 3x3R SF, lengths symbolic", "spatial 5x4R S
          "fingers:20:HF:3"]
 
 _CHILD = """
-import sys
+import ctypes, gc, sys
 sys.path.insert(0, sys.argv[1] + "/benchmarks")
 import run as RUN
 from graspsym import models
 from graspsym.analysis import world_constraints
 from graspsym.algebra import nullspace
 name = sys.argv[2]
+mark = ctypes.CDLL(sys.argv[3])
 if name.startswith("fingers:"):
     _, n, m, j = name.split(":")
     g = models.fingers_on_sphere(int(n), m, True, joints=int(j))
 else:
     g = RUN.build(name)
-if sys.argv[3] == "1":
-    Aw, blocks = world_constraints(g)
-    nullspace(Aw, blocks=blocks)
+gc.collect()
+mark.graspsym_count_start()
+Aw, blocks = world_constraints(g)
+nullspace(Aw, blocks=blocks)
+mark.graspsym_count_stop()
+"""
+
+_MARKER = """
+#include <valgrind/callgrind.h>
+void graspsym_count_start(void) { CALLGRIND_ZERO_STATS; CALLGRIND_START_INSTRUMENTATION; }
+void graspsym_count_stop(void) { CALLGRIND_STOP_INSTRUMENTATION; }
 """
 
 
-def _count(tree: Path, case: str, analyse: bool) -> int:
-    """Instructions valgrind counts for building the case (and analysing it, with ``analyse``) in ``tree``."""
+def marker(folder: Path) -> Path:
+    """The marker library (start and stop callgrind's count), compiled into ``folder``."""
+    src, lib = folder / "marker.c", folder / "libmarker.so"
+    src.write_text(_MARKER)
+    cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
+    done = subprocess.run([cc or "cc", "-shared", "-fPIC", "-O1", "-o", str(lib), str(src)],
+                          capture_output=True, text=True)
+    if done.returncode:
+        sys.exit("instructions.py: could not build the marker from valgrind/callgrind.h (Debian: apt-get install "
+                 f"valgrind gcc):\n{done.stderr[-1500:]}")
+    return lib
+
+
+def analysis_instructions(tree: Path, case: str, lib: Path) -> int:
+    """Instructions of the analysis alone in ``tree`` (between the marker's start and stop)."""
     env = dict(os.environ, PYTHONPATH=str(tree), PYTHONHASHSEED="0", MPLBACKEND="Agg")
-    out = subprocess.run(["valgrind", "--tool=cachegrind", "--cache-sim=no", "--cachegrind-out-file=/dev/null",
-                          sys.executable, "-c", _CHILD, str(tree), case, "1" if analyse else "0"],
+    out = subprocess.run(["valgrind", "--tool=callgrind", "--instr-atstart=no", "--callgrind-out-file=/dev/null",
+                          sys.executable, "-c", _CHILD, str(tree), case, str(lib)],
                          capture_output=True, text=True, env=env, cwd=tempfile.gettempdir())
-    hit = re.search(r"I\s+refs:\s+([\d,]+)", out.stderr)
+    hit = re.search(r"Collected\s*:\s*(\d+)", out.stderr)
     if out.returncode or not hit:
         raise RuntimeError(f"{case} in {tree}: valgrind failed\n{out.stderr[-2000:]}")
-    return int(hit.group(1).replace(",", ""))
-
-
-def analysis_instructions(tree: Path, case: str) -> int:
-    """Instructions of the analysis alone: the process that analyses, less the one that only builds."""
-    return _count(tree, case, True) - _count(tree, case, False)
+    return int(hit.group(1))
 
 
 def main(argv=None):
@@ -83,6 +104,7 @@ def main(argv=None):
                           check=True).stdout.strip()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
+        lib = marker(Path(tmp))
         old = Path(tmp) / "base"
         subprocess.run(["git", "worktree", "add", "--detach", str(old), base], cwd=ROOT, check=True,
                        capture_output=True)
@@ -90,7 +112,7 @@ def main(argv=None):
             print(f"{'case':<36} {'base ' + base:>14} {'working tree':>13} {'new/base':>9}   (millions of instructions)")
             for case in args.cases:
                 with ThreadPoolExecutor(2) as pool:
-                    a, b = pool.map(lambda tree: analysis_instructions(tree, case), [old, ROOT])
+                    a, b = pool.map(lambda tree: analysis_instructions(tree, case, lib), [old, ROOT])
                 rows.append({"case": case, "base": base, "base_instructions": a, "new_instructions": b})
                 print(f"{case:<36} {a / 1e6:>14.0f} {b / 1e6:>13.0f} {b / a:>9.3f}", flush=True)
         finally:
