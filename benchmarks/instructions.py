@@ -1,6 +1,6 @@
 """Instructions, not seconds: graspsym's analysis of one case at two commits, counted by valgrind, side by side.
 
-    python benchmarks/instructions.py [--base REV] [--cases CASE ...] [--json FILE]
+    python benchmarks/instructions.py [--base REV] [--cases CASE ...] [--json FILE] [--show]
 
 On this VM one case's wall clock differs up to 2-3x between fresh processes (the machine's speed
 drifts on a scale of seconds; ``run.py`` prints its gauge), so a 10 % change is invisible in a
@@ -8,7 +8,8 @@ timing.  The count of instructions executed is steady when it counts the analysi
 callgrind runs the process uninstrumented (``--instr-atstart=no``) until a marker function, compiled
 here from callgrind's client requests (``valgrind/callgrind.h``, in Debian's valgrind package), starts
 the count just before the analysis the other benchmarks time (``world_constraints`` +
-``nullspace(blocks=...)``, after a full ``gc.collect()`` as ``run.start_clock`` does) and stops it after.
+``nullspace(blocks=...)``, after a full ``gc.collect()`` as ``run.start_clock`` does) and stops it after
+(``--show``: around building the shown basis, ``Nullspace.basis``, after the analysis).
 The same commit then repeats to about 0.05 % (3x3R HF: 123.79, 123.82, 123.83 million on 2026-12-21).
 Counting whole processes instead (cachegrind, the analysing process less one that only builds the
 grasp) left Python's start, the imports and the build in both counts, about 2.9 billion instructions
@@ -53,10 +54,17 @@ if name.startswith("fingers:"):
     g = models.fingers_on_sphere(int(n), m, True, joints=int(j))
 else:
     g = RUN.build(name)
+show = sys.argv[4] == "show"
+if show:                         # the showing counted: the analysis first, uncounted
+    Aw, blocks = world_constraints(g)
+    ns = nullspace(Aw, blocks=blocks)
 gc.collect()
 mark.graspsym_count_start()
-Aw, blocks = world_constraints(g)
-nullspace(Aw, blocks=blocks)
+if show:
+    ns.basis
+else:
+    Aw, blocks = world_constraints(g)
+    nullspace(Aw, blocks=blocks)
 mark.graspsym_count_stop()
 """
 
@@ -80,11 +88,12 @@ def marker(folder: Path) -> Path:
     return lib
 
 
-def analysis_instructions(tree: Path, case: str, lib: Path) -> int:
-    """Instructions of the analysis alone in ``tree`` (between the marker's start and stop)."""
+def analysis_instructions(tree: Path, case: str, lib: Path, what: str = "analysis") -> int:
+    """Instructions of the analysis alone in ``tree`` (between the marker's start and stop); with
+    ``what="show"``, of building the shown basis after it (``Nullspace.basis``)."""
     env = dict(os.environ, PYTHONPATH=str(tree), PYTHONHASHSEED="0", MPLBACKEND="Agg")
     out = subprocess.run(["valgrind", "--tool=callgrind", "--instr-atstart=no", "--callgrind-out-file=/dev/null",
-                          sys.executable, "-c", _CHILD, str(tree), case, str(lib)],
+                          sys.executable, "-c", _CHILD, str(tree), case, str(lib), what],
                          capture_output=True, text=True, env=env, cwd=tempfile.gettempdir())
     hit = re.search(r"Collected\s*:\s*(\d+)", out.stderr)
     if out.returncode or not hit:
@@ -97,23 +106,24 @@ def main(argv=None):
     ap.add_argument("--base", default="HEAD", help="the commit to compare the working tree with (default HEAD)")
     ap.add_argument("--cases", nargs="*", default=CASES)
     ap.add_argument("--json", default=None, help="write the counts to this file")
+    ap.add_argument("--show", action="store_true", help="count building the shown basis instead (after the analysis)")
     args = ap.parse_args(argv)
     if shutil.which("valgrind") is None:
         sys.exit("instructions.py: valgrind is not installed (Debian: apt-get install valgrind)")
     base = subprocess.run(["git", "rev-parse", "--short", args.base], cwd=ROOT, capture_output=True, text=True,
                           check=True).stdout.strip()
-    rows = []
+    rows, what = [], "show" if args.show else "analysis"
     with tempfile.TemporaryDirectory() as tmp:
         lib = marker(Path(tmp))
         old = Path(tmp) / "base"
         subprocess.run(["git", "worktree", "add", "--detach", str(old), base], cwd=ROOT, check=True,
                        capture_output=True)
         try:
-            print(f"{'case':<36} {'base ' + base:>14} {'working tree':>13} {'new/base':>9}   (millions of instructions)")
+            print(f"{'case':<36} {'base ' + base:>14} {'working tree':>13} {'new/base':>9}   (millions of instructions{', showing' if args.show else ''})")
             for case in args.cases:
                 with ThreadPoolExecutor(2) as pool:
-                    a, b = pool.map(lambda tree: analysis_instructions(tree, case, lib), [old, ROOT])
-                rows.append({"case": case, "base": base, "base_instructions": a, "new_instructions": b})
+                    a, b = pool.map(lambda tree: analysis_instructions(tree, case, lib, what), [old, ROOT])
+                rows.append({"case": case, "counted": what, "base": base, "base_instructions": a, "new_instructions": b})
                 print(f"{case:<36} {a / 1e6:>14.0f} {b / 1e6:>13.0f} {b / a:>9.3f}", flush=True)
         finally:
             subprocess.run(["git", "worktree", "remove", "--force", str(old)], cwd=ROOT, capture_output=True)
