@@ -70,7 +70,8 @@ def _fourier(p, ctx: TrigContext) -> tuple:
     (−i)^(its total degree in the sines): real arithmetic, the phase applied once.
     """
     k = len(ctx.pairs)
-    used = [j for j in range(k) if any(m[j] or m[k + j] for m in p.itermonoms())]
+    top = list(map(max, zip(*p.itermonoms()))) if p else [0] * (2 * k)      # each generator's top exponent, in C
+    used = [j for j in range(k) if top[j] or top[k + j]]
     harm = _Harmonics()
     parts = ({}, {})                                   # real and imaginary parts
     for monom, coeff in p.iterterms():
