@@ -285,6 +285,11 @@ class FlintRing:
         used = used_generators(polys)
         if together is not None:
             used |= together(used)
+        return self.ring_of(used)
+
+    def ring_of(self, used) -> "FlintRing":
+        """The ring cut to the generators ``used`` (:meth:`sub`), or this ring when there are none or they
+        are more than half of its generators (the cut would save little)."""
         if 2 * len(used) > len(self.gens_idx) or not used:
             return self
         return self.sub(used)
@@ -360,12 +365,7 @@ class FlintRing:
     def cut_to_used(self, f) -> tuple:
         """``(ring, g)``: f, an element of this ring, in the ring of the generators it uses (as :meth:`used_by`
         cuts: kept whole when f uses more than half of the full ring's generators)."""
-        used = [self.gens_idx[i] for i, d in enumerate(f.degrees()) if d]
-        full = self.root()
-        if not used or 2 * len(used) > len(full.gens_idx):
-            ring = full
-        else:
-            ring = full.sub(used)
+        ring = self.root().ring_of([self.gens_idx[i] for i, d in enumerate(f.degrees()) if d])
         return (self, f) if ring is self else (ring, ring.relabel(self, f))
 
 
