@@ -169,6 +169,12 @@ def factor(p) -> tuple:
     return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key()))
 
 
+def _preference(factors, constant) -> tuple:
+    """How a representative splits, smaller first: more non-constant factors (``constant(f)`` tells), then
+    fewer terms in all of them (the rule :func:`trig_factors` and :func:`trig_factors_in` choose by)."""
+    return (-sum(e for f, e in factors if not constant(f)), sum(len(f) for f, _ in factors))
+
+
 def trig_factors(p, ctx) -> tuple:
     """Irreducible factors of ``p`` from whichever representative factors further.
 
@@ -185,7 +191,7 @@ def trig_factors(p, ctx) -> tuple:
         if fold_cos and q == p:                  # no c² to fold: the same polynomial, factored already
             break
         coeff, fs = factor(q)
-        key = (-sum(e for f, e in fs if not f.is_ground), sum(len(f) for f, _ in fs))
+        key = _preference(fs, lambda f: f.is_ground)
         if best is None or key < best[0]:
             best = (key, (coeff, fs))
     return best[1]
@@ -207,7 +213,7 @@ def trig_factors_in(F, f, ctx) -> tuple:
             break
         ring, g = F.cut_to_used(q)
         coeff, fs = ring.factor_in(g)
-        key = (-sum(e for h, e in fs if not h.is_constant()), sum(len(h) for h, _ in fs))
+        key = _preference(fs, lambda h: h.is_constant())
         if best is None or key < best[0]:
             best = (key, (coeff, ring, fs))
     return best[1]
