@@ -285,14 +285,12 @@ def _unsigned(g) -> tuple:
 
 def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:
     """The ring kernel as a :class:`Nullspace` of SymPy expressions."""
-    R = pm.ring
     shown = _Shown(pm, factor)
     basis = []
     for vec in k.vectors:
         entries = []
         for num, d in vec:
-            zero = not num if isinstance(num, flintring.Pending) else not isinstance(num, Unexpanded) and num == R.zero
-            if zero:                                # (an entry held in FLINT is shown from there: not converted)
+            if not num:                             # a ring element, a held one or a tree (never false)
                 entries.append(sp.Integer(0))
                 continue
             entries.append(shown(num) if is_one(d) else shown(num) / shown(d))
