@@ -36,6 +36,8 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from graspsym.codegen import compiler
+
 ROOT = Path(__file__).resolve().parent.parent
 CASES = ["spatial 3x3R HF", "spatial 3x3R SF, lengths symbolic", "spatial 5x4R SF, cos 2pi/5", "fingers:3:HF:8",
          "fingers:20:HF:3"]
@@ -79,7 +81,7 @@ def marker(folder: Path) -> Path:
     """The marker library (start and stop callgrind's count), compiled into ``folder``."""
     src, lib = folder / "marker.c", folder / "libmarker.so"
     src.write_text(_MARKER)
-    cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
+    cc = compiler()
     done = subprocess.run([cc or "cc", "-shared", "-fPIC", "-O1", "-o", str(lib), str(src)],
                           capture_output=True, text=True)
     if done.returncode:
