@@ -82,10 +82,12 @@ from .grasping.design_range import ImmobilityRange, immobility_range  # noqa: E4
 from .grasping.immobilisation import Immobilisation, Immobility, immobility  # noqa: E402
 from .grasping.second_order import MotionVerdict, SecondOrderMotion, second_order_motion  # noqa: E402
 from .grasping.statics import equilibrium, joint_torques, least_squeeze  # noqa: E402
+from .grasping.optimal_forces import optimal_forces  # noqa: E402
 from .hands import catalogue, urdf  # noqa: E402
 from .hands.fingers import Finger, dh_transform  # noqa: E402
 from .hands.hand import Hand  # noqa: E402
 from .hands.urdf import load_urdf  # noqa: E402
+from .hands.mjcf import load_mjcf  # noqa: E402
 from .kinematics import contacts, curvature, dof, joints, linkage, mechanism, mobility, spatial  # noqa: E402
 from .kinematics.curvature import Surface  # noqa: E402
 from .kinematics.contacts import CC, HF, SF, Contact, ContactModel, PwoF  # noqa: E402
@@ -107,6 +109,7 @@ __all__ = [
     "FrictionCone", "equilibrium", "joint_torques", "least_squeeze", "form_closure", "frictional_form_closure",
     "force_closure",
     "internal_forces", "friction_threshold", "friction_bounds", "squeeze_to_hold", "Undecided", "load_urdf",
+    "load_mjcf", "optimal_forces",
     "algebra", "compliance", "display", "errors", "quality", "spatial", "models", "numeric",
     "Surface", "immobility", "Immobility", "Immobilisation", "immobility_range", "ImmobilityRange",
     "second_order_motion", "SecondOrderMotion", "MotionVerdict", "curvature", "second_order", "immobilisation",

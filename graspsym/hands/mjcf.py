@@ -214,7 +214,12 @@ def _includes(root, label, base, depth=0):
             if base is None:
                 raise MjcfError(f"{label}: <include file={quoted(name)}>: an include is found beside the main file; "
                                 "give load_mjcf the file's path, not its text")
-            path = os.path.join(base, name or "")
+            if not name:
+                raise MjcfError(f"{label}: <include> without a file attribute (expected <include file=\"...\"/>)")
+            path = os.path.join(base, name)
+            if not os.path.isfile(path):
+                raise MjcfError(f"{label}: <include file={quoted(name)}>: no such file beside it (looked for "
+                                f"{quoted(path)})")
             sub_label, text = read_source(path, "MJCF", MjcfError)
             sub = _includes(parse(text, sub_label, "MJCF", MjcfError), sub_label, os.path.dirname(path), depth + 1)
             parent.remove(el)

@@ -228,5 +228,16 @@ def test_an_include_of_itself_is_refused_not_followed_forever(tmp_path):
         load_mjcf(main)
     gone = tmp_path / "gone.xml"
     gone.write_text("<mujoco><worldbody><include file='finger.xml'/></worldbody></mujoco>")
-    with pytest.raises(FileNotFoundError, match=r"no MJCF file at .*finger\.xml"):
+    with pytest.raises(MjcfError, match=r"gone\.xml: <include file='finger\.xml'>: no such file beside it"):
         load_mjcf(gone)
+    bare = tmp_path / "bare.xml"
+    bare.write_text("<mujoco><worldbody><include/></worldbody></mujoco>")
+    with pytest.raises(MjcfError, match="<include> without a file attribute"):
+        load_mjcf(bare)
+
+
+def test_the_loaders_and_optimal_forces_are_top_level_names():
+    import graspsym
+    from graspsym.grasping.optimal_forces import optimal_forces
+    assert graspsym.load_mjcf is load_mjcf and graspsym.optimal_forces is optimal_forces
+    assert {"load_mjcf", "load_urdf", "optimal_forces"} <= set(graspsym.__all__)
