@@ -353,6 +353,18 @@ def build(notebooks=None, root=".", out=None, paper: str = "a4", show_code: bool
     return results
 
 
+def _unique_ids(cells) -> None:
+    """Cell ids made unique in the course (two lectures may carry the same id; nbformat warns of a duplicate)."""
+    seen = set()
+    for k, cell in enumerate(cells):
+        cid = cell.get("id")
+        if cid is None:
+            continue
+        if cid in seen:
+            cid = cell["id"] = f"{cid[:50]}-c{k}"
+        seen.add(cid)
+
+
 def _lecture_start(stem: str):
     """A raw LaTeX cell that opens a lecture: its page is recorded (the checks), and in the course it starts a page."""
     import nbformat
@@ -389,6 +401,7 @@ def _build_variant(exporter, loaded, out: Path, paper: str, combined: bool, vari
         for path, nb in loaded:
             merged.cells += [_lecture_start(path.stem)] + _as_printed(_prepare(nb, False, variant, path.stem),
                                                                       exporter).cells
+        _unique_ids(merged.cells)
         res = _one(exporter, merged, Path(COURSE_NAME), COURSE_NAME + suffix, build_dir, out, paper, combined=True,
                    source=merged, variant=variant, lectures=tuple(p.stem for p, _ in loaded), parts=_parts(loaded))
         res.seconds = time.time() - t

@@ -428,3 +428,16 @@ def test_the_instructor_sheet_is_marked_and_paginates_like_the_student_sheet(bui
         return [line for line in t.splitlines() if line.strip() and "INSTRUCTOR" not in line
                 and not any(w in line for w in ("Solution", "SOLUTION", "Your answer", "edition", "Student sheet"))]
     assert [body(t)[:3] for t in student.page_texts] == [body(t)[:3] for t in teacher.page_texts]
+
+
+def test_the_course_gives_every_cell_its_own_id():
+    """Two lectures both have a cell "intro": the merged course renames the second (nbformat warns otherwise)."""
+    import nbformat
+    from graspsym.teaching.lectures import _unique_ids
+    cells = [nbformat.v4.new_markdown_cell("a"), nbformat.v4.new_markdown_cell("b"), nbformat.v4.new_code_cell("c")]
+    cells[0]["id"] = cells[2]["id"] = "intro"
+    _unique_ids(cells)
+    ids = [c["id"] for c in cells]
+    assert ids[0] == "intro" and len(set(ids)) == 3
+    nb = nbformat.v4.new_notebook(cells=cells)
+    nbformat.validate(nb)
