@@ -27,7 +27,7 @@ if TYPE_CHECKING:                      # pragma: no cover
 
 __all__ = ["check_pdf", "check_sheet", "check_result", "exercise_problems", "answer_leaks", "Problem", "Page",
            "Sheet", "CHECKS", "KEY_RESULTS", "OVERFULL_PT", "CODE_WIDTH", "MIN_FIGURE_PT", "MIN_EXERCISES",
-           "MARGIN_CM", "INSTRUCTOR_MARK", "COURSE_NAME"]
+           "MARGIN_CM", "INSTRUCTOR_MARK", "COURSE_NAME", "SOFTWARE_NAMES", "ALLOWED_CODE_WORDS", "code_words"]
 
 COURSE_NAME = "graspsym_course"
 #: on every page of an instructor sheet (foot and watermark)
@@ -377,9 +377,137 @@ def check_exercises(sheet: Sheet) -> list:
     return out
 
 
+#: software named in prose: the sheets speak about the mechanics, the code cells about the software
+SOFTWARE_NAMES = ("graspsym", "SymPy", "NumPy", "SciPy", "matplotlib", "Clarabel", "HiGHS", "Pinocchio",
+                  "python-flint", "Jupyter", "ROS")
+#: code-like words a sheet may print in its prose: names a data file gives (a URDF's links and joints)
+ALLOWED_CODE_WORDS = (re.compile(r"^(link|joint)_[\d.]+(_tip)?$"),)
+_SOFTWARE = re.compile(r"(?<![\w-])(%s)(?![\w-])" % "|".join(re.escape(n) for n in SOFTWARE_NAMES), re.I)
+#: (pattern, what) for code in prose, the first that matches a word names it
+_CODE_WORDS = [
+    (re.compile(r"(?<![\w.])[A-Za-z][A-Za-z0-9]*\.[A-Za-z_]\w*\("), "a method call"),
+    (re.compile(r"(?<![\w.])[A-Za-z_]\w*\(\)"), "a call"),
+    (re.compile(r"(?<![\w.])[A-Za-z_][A-Za-z0-9_]+=(?!=)"), "a keyword argument"),
+    (re.compile(r"(?<![\w\\])[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9.]*[A-Za-z0-9])+(?![\w])"), "a snake_case name"),
+]
+#: an inline code span in Markdown that is a Python name (`theta`, `r_o`, `g.show`): code, not prose
+_CODE_SPAN = re.compile(r"`([^`\n]+)`")
+_PY_NAME = re.compile(r"^[A-Za-z_][\w.]*(\(.*\))?(=.*)?$")
+
+
+def _prose_of_markdown(text: str, answers: bool) -> str:
+    """What of a Markdown text is prose: mathematics, fenced code, links' targets and (``answers`` False)
+    the worked solutions' boxes left out; an inline code span that is a Python name is kept marked."""
+    if not answers:
+        text = re.sub(r"\\gsAnswerBegin.*?\\gsAnswerEnd", " ", text, flags=re.S)
+    text = re.sub(r"```.*?```", " ", text, flags=re.S)
+    text = re.sub(r"\$\$.*?\$\$", " ", text, flags=re.S)
+    text = re.sub(r"(?<!\\)\$.*?(?<!\\)\$", " ", text, flags=re.S)
+    text = re.sub(r"\]\([^)]*\)|<https?://[^>]*>|https?://\S+", " ", text)
+    text = re.sub(r"\\begin\{[^}]*\}|\\end\{[^}]*\}|\\(gsAnswerBegin|gsAnswerEnd)\b", " ", text)
+    return _CODE_SPAN.sub(lambda m: " `%s` " % m.group(1) if _PY_NAME.match(m.group(1).strip()) else " %s "
+                          % m.group(1), text)
+
+
+def _text_of_latex(latex: str) -> str:
+    """The words of a LaTeX output: the contents of its ``\\text{…}`` (``\\texttt``, ``\\textrm`` …) and
+    what stands outside its mathematics (a check's verdict, ``$\\cdot$ The margin …``), unescaped."""
+    out = []
+    for m in re.finditer(r"\\text(tt|rm|it|bf)?\{", latex):
+        depth, k = 1, m.end()
+        while k < len(latex) and depth:
+            depth += {"{": 1, "}": -1}.get(latex[k], 0) if latex[k - 1] != "\\" else 0
+            k += 1
+        out.append(latex[m.end():k - 1])
+    outside = re.sub(r"\$\$.*?\$\$|(?<!\\)\$.*?(?<!\\)\$", " ", latex, flags=re.S)
+    outside = re.sub(r"\\begin\{(\w+\*?)\}.*?\\end\{\1\}", " ", outside, flags=re.S)
+    return re.sub(r"\\([_&%#$])", r"\1", " ".join(out + [outside]))
+
+
+def _unwrapped(word: str) -> str:
+    """A word without the punctuation around it, its own brackets kept: "(analyze()," is "analyze()"."""
+    word = word.strip(",;:!?.\"'*_[]")
+    while word.startswith("(") and word.count("(") > word.count(")"):
+        word = word[1:].strip(",;:!?.\"'*_[]")
+    while word.endswith(")") and word.count(")") > word.count("("):
+        word = word[:-1].strip(",;:!?.\"'*_[]")
+    return word
+
+
+def code_words(text: str) -> list:
+    """``[(what, word)]``: the code in a prose text — software named, snake_case names, ``name=``,
+    calls, and inline code spans that are Python names (the allowed words apart).
+
+    >>> code_words("graspsym reads it (`exact_pi=False` keeps the decimals); the tip link_3.0_tip")
+    [('software named', 'graspsym'), ('code in backticks', 'exact_pi=False')]
+    >>> code_words("the normal force f_n, the rule of lecture 3 (Rimon and Burdick), d(θ) = 0")
+    [('a snake_case name', 'f_n')]
+    """
+    out = [("software named", m.group(1)) for m in _SOFTWARE.finditer(text)]
+    spans = [m.group(1).strip() for m in _CODE_SPAN.finditer(text)]
+    out += [("code in backticks", s) for s in spans if _PY_NAME.match(s)]
+    rest = _CODE_SPAN.sub(" ", text)
+    for word in rest.split():
+        word = _unwrapped(word)
+        if not word or any(a.match(word) for a in ALLOWED_CODE_WORDS):
+            continue
+        what = next((w for pattern, w in _CODE_WORDS if pattern.search(word)), None)
+        if what:
+            out.append((what, word))
+    return out
+
+
+def _located(sheet: Sheet, word: str, after: int | None) -> int | None:
+    """The page that prints ``word`` (pdftotext), at or after page ``after`` when it is known."""
+    texts = sheet.page_texts
+    first = after or 1
+    for number in list(range(first, len(texts) + 1)) + list(range(1, first)):
+        if word in texts[number - 1]:
+            return number
+    return after
+
+
+def check_code_in_prose(sheet: Sheet) -> list:
+    """Code in the prose of a sheet: software named (:data:`SOFTWARE_NAMES`), snake_case names, ``name=``,
+    calls and inline code spans that are Python names, in the Markdown cells, the Markdown and LaTeX
+    (``\\text``) outputs and the figures.  Code cells' sources are code and are not read; a student sheet's
+    worked solutions (not printed) are left out, an instructor sheet's are read."""
+    if sheet.notebook is None:
+        return []
+    out, seen, page = [], set(), None
+    answers = sheet.variant == "instructor"
+    for cell in sheet.notebook.cells:
+        texts = []
+        if cell.cell_type == "markdown":
+            texts.append(_prose_of_markdown(cell.source, answers))
+        elif cell.cell_type == "code":
+            page = sheet.page_of(cell) or page
+            for o in cell.get("outputs", []):
+                kind, text = _shown_output(o) if o.output_type != "stream" else ("plain", "")
+                if kind == "markdown":
+                    texts.append(_prose_of_markdown(text, answers))
+                elif kind == "latex":
+                    texts.append(_text_of_latex(text))
+        for text in texts:
+            for what, word in code_words(text):
+                where = page if cell.cell_type == "code" else _located(sheet, word.rstrip("=("), page)
+                key = (what, word, where)
+                if key not in seen:
+                    seen.add(key)
+                    out.append(Problem(sheet.lecture_of(cell), where, f"{what} in the prose", word))
+    for p in sheet.pages:
+        text = "".join(t for t, _ in p.figure_chars)
+        for m in _SOFTWARE.finditer(text):
+            out.append(Problem(sheet.lecture_at(p.number), p.number, "software named in a figure", m.group(1)))
+        if "''" in text:                  # d'' typed as text beside typeset mathematics: mathtext writes d″
+            out.append(Problem(sheet.lecture_at(p.number), p.number, "ASCII primes in a figure (write $d''$)",
+                               _short(text[max(0, text.index("''") - 20):text.index("''") + 20], 40)))
+    return out
+
+
 #: The checks over a built sheet, each ``check(sheet) -> [Problem]``.
 CHECKS = [check_raw_output, check_raw_text, check_code_lines, check_figure_text, check_instructor_marks,
-          check_setup_cells, check_metadata, check_exercises]
+          check_setup_cells, check_metadata, check_exercises, check_code_in_prose]
 
 
 def check_sheet(sheet: Sheet, checks=None) -> list:

@@ -290,6 +290,41 @@ def test_checks_are_a_list_others_can_extend():
     assert str(lectures.Problem("04_x", 3, "what", "text")) == "04_x p. 3: what: text"
 
 
+def test_code_in_the_prose_fails_and_mathematics_and_code_cells_do_not():
+    md = nbformat.v4.new_markdown_cell
+    dirty = [md("graspsym reads the file (`exact_pi=False` keeps the decimals)."),
+             md("A point finger on a disk of radius $r_o$ (written `r_o`); `immobility_range` finds the radii."),
+             _code("x = 1", [_result({"text/latex": r"$\lambda \approx 1\quad \text{solved by Clarabel to } 10^{-8}$"})]),
+             md("Call g.show(\"A\") or analyze() to print it."),
+             md("Student sheet: " + lectures.answer_block("SymPy's $\\nu^T H \\nu$"))]
+    clean = [md("The normal force $f_{n,1}$ and $\\sigma_{\\mathrm{min}}(G)$ of lecture 4, §2; $d(\\theta) = 0$ "
+                "(Rimon and Burdick). Its URDF names the tip link_3.0_tip; a `<mimic>` joint."),
+             _code("sol = gs.immobility_range(g, r)  # code is code, exact_pi=False",
+                   [_result({"text/latex": r"$\displaystyle \text{immobilised at second order}\ r_{o} = 1$"})]),
+             md("$$\\sum_i \\lambda_i w_i = 0,\\quad \\text{exact\\_pi}$$")]
+
+    def sheet_of(cells, variant="student"):
+        nb = nbformat.v4.new_notebook()
+        nb.cells = cells
+        for k, c in enumerate(cells):
+            c.metadata["gs_src"] = f"04_x/{k}"
+        texts = ["page one", "graspsym reads the file (exact_pi=False keeps …) written r_o immobility_range",
+                 "solved by Clarabel g.show analyze()"]
+        return _sheet(nb, marks={"04_x/start": 1, "04_x/2": 3}, texts=texts, variant=variant)
+
+    found = lectures.check_code_in_prose(sheet_of(dirty))
+    assert [(p.page, p.what, p.text) for p in found] == [
+        (2, "software named in the prose", "graspsym"), (2, "code in backticks in the prose", "exact_pi=False"),
+        (2, "code in backticks in the prose", "r_o"), (2, "code in backticks in the prose", "immobility_range"),
+        (3, "software named in the prose", "Clarabel"), (3, "a method call in the prose", 'g.show("A")'),
+        (3, "a call in the prose", "analyze()")]
+    assert {p.lecture for p in found} == {"04_x"}
+    teacher = lectures.check_code_in_prose(sheet_of(dirty, "instructor"))      # its solutions are printed
+    assert len(teacher) == len(found) + 1 and teacher[-1].text == "SymPy"
+    assert lectures.check_code_in_prose(sheet_of(clean)) == []
+    assert lectures.check_code_in_prose in lectures.CHECKS
+
+
 def _pdf_with_a_figure(path: Path, scale: float):
     """A one-page PDF: body text, and a form XObject (an included figure) drawn at ``scale`` holding
     10 pt and 16 pt text: printed at 10·scale and 16·scale."""
