@@ -26,10 +26,10 @@ KEY_RESULTS = {
     "07_statics": ["equilibrium", "internal forces", "friction cone", "squeeze"],
     "08_closure": ["form closure", "force closure", "escape", "least μ", "closure is lost"],
     "09_quality_and_compliance": ["isotropy", "Ferrari", "stiffness", "synergy"],
-    "10_real_hands": ["product of exponentials", "Allegro", "Pinocchio", "catalogue", "singular"],
+    "10_real_hands": ["product of exponentials", "Allegro", "URDF", "catalogue", "singular"],
     "11_second_order_closure": ["relative curvature form", "immobilised at second order", "curved path",
                                 "inscribed disk", "fingertip"],
-    "12_optimal_contact_forces": ["least squeeze", "largest margin", "basketball", "three-fingered hand",
+    "12_optimal_contact_forces": ["least squeeze", "largest margin", "basketball", "three-finger hand",
                                   "joint torques"],
 }
 

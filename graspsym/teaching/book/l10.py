@@ -52,7 +52,7 @@ def _index_tip_explained(q) -> str:
             "turn by $\\phi$ about $\\hat y$ takes $\\hat x$ to $(\\cos\\phi, 0, -\\sin\\phi)$, and the angles add along "
             f"the chain: with $\\phi_2 = {sp.latex(q2)}$, $\\phi_3 = {sp.latex(q2 + q3)}$, $\\phi_4 = {sp.latex(q2 + q3 + q4)}$, "
             "the tip is $\\sum_j l_j (\\cos\\phi_j, 0, -\\sin\\phi_j)$ = "
-            f"${sp.latex(tip.T)}^T$ (graspsym's product of exponentials gives the same).")
+            f"${sp.latex(tip.T)}^T$ (the product of exponentials of §1 gives the same).")
 
 
 # -- 10.2 where finger 2 of the three-fingered hand loses a freedom ------------------------------------------
