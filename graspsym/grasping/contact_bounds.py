@@ -43,7 +43,7 @@ CONTACT_BOUNDS = (
                  "With second-order (curvature) effects three frictionless fingers immobilise planar bodies that "
                  "first order needs four for: three point fingers immobilise every polygon without parallel edges "
                  "(a parallelogram needs four). Two fingers never do when both contacts are convex "
-                 "(r_finger + r_object > 0 at each): the turns about every point of their common normal are free at "
+                 "(at each the fingertip's and the object's radii of curvature sum to more than 0): the turns about every point of their common normal are free at "
                  "first order, and the turns about distant points separate both contacts.",
                  "Czyzowicz, Stojmenovic & Urrutia, \"Immobilizing a shape\", Int. J. Comput. Geom. Appl. 9(2), 1999; "
                  "Rimon & Burdick, \"Mobility of bodies in contact I/II\", IEEE Trans. Robot. Autom. 14(5), 1998"),

@@ -35,13 +35,17 @@ from .second_order import hessians, normal_wrenches
 __all__ = ["ImmobilityRange", "immobility_range"]
 
 INCONSISTENT = "inconsistent (the surfaces would overlap)"
+#: K_obj + K_fgr singular and not indefinite: the finger fits the object (a cup of the tip's own radius), they
+#: touch along a curve, and the second-order model of a contact at a point does not apply
+CONFORMING = "conforming (the surfaces fit: second order does not apply)"
 
 
 class ImmobilityRange(ReadOnly, Printable):
     """The verdict of :func:`~graspsym.immobilisation.immobility` over the range of one parameter.
 
     ``pieces``: list of ``(Cell, verdict)`` in increasing order, a verdict being an
-    :class:`~graspsym.immobilisation.Immobilisation`, :data:`INCONSISTENT`, or None (a root not decided here).
+    :class:`~graspsym.immobilisation.Immobilisation`, :data:`INCONSISTENT`, :data:`CONFORMING`, or None (a root
+    not decided here).
     """
 
     def __init__(self, grasp, symbol, pieces):
@@ -178,8 +182,24 @@ def _verdict(grasp, symbol, cell: Cell, immobility):
         g = Grasp(grasp.hand, [c.subs({symbol: value}) for c in grasp.contacts],
                   p=grasp.p[:2 if grasp.planar else 3, :], shape=grasp.shape, name=grasp.name)
     except InputError:
-        return INCONSISTENT
+        return _inconsistency(grasp, symbol, value)
     try:
         return immobility(g).verdict
     except NotDecidable:
         return None
+
+
+def _inconsistency(grasp, symbol, value) -> str:
+    """Why the contacts at ``value`` are refused: some K_obj + K_fgr indefinite (the surfaces overlap), or
+    only singular (a finger fits its object exactly: :data:`CONFORMING`)."""
+    singular = False
+    for c in grasp.contacts:
+        forms = c.curvature_forms()
+        if forms is None or forms[0] is None or forms[1] is None:
+            continue
+        for m in leading_minors(forms[0] + forms[1]):
+            m = sp.cancel(sp.sympify(m).subs(symbol, value))
+            if m.is_negative:
+                return INCONSISTENT
+            singular = singular or m.is_zero
+    return CONFORMING if singular else INCONSISTENT

@@ -100,6 +100,18 @@ def _free_symbols(expected) -> set:
     return out
 
 
+def _names(expected) -> dict:
+    """The names an answer may give the expected answer's symbols: each symbol's own name and, for a Greek
+    letter, the letter itself (``mu`` or ``μ``, ``theta`` or ``θ``)."""
+    from sympy.printing.pretty.pretty_symbology import greek_unicode
+    names = {}
+    for s in sorted(_free_symbols(expected), key=str):
+        names[str(s)] = s
+        if greek_unicode.get(str(s)):
+            names.setdefault(greek_unicode[str(s)], s)
+    return names
+
+
 @lru_cache(maxsize=256)
 def _expected(key: str, seed: int | None):
     """An exercise's expected answer for a variant, computed once (exercises are deterministic)."""
@@ -133,7 +145,8 @@ def check(answer, expected, what: str | None = None, span: bool = False, seed=No
         if expected not in EXERCISES:
             raise NotFound(f"expected: no exercise {expected!r}; known: {sorted(EXERCISES)}")
         ex, seed = EXERCISES[expected], seed_of(seed)
-        what = what or ex.title[0].upper() + ex.title[1:] + ("" if seed is None else f" (variant {seed})")
+        first = ex.title[0].upper() if ex.title[0].isascii() else ex.title[0]       # "μ* and …" stays μ
+        what = what or first + ex.title[1:] + ("" if seed is None else f" (variant {seed})")
         params = ex.variant(seed)
         kind, expected = ex.compare, _expected(ex.key, seed)
         test = None if ex.test is None else (lambda a: ex.test(a, **params))
@@ -145,7 +158,7 @@ def check(answer, expected, what: str | None = None, span: bool = False, seed=No
         return Verdict(None, f"{what}: not given yet")
     typed = " ".join(answer.split()) if isinstance(answer, str) else None
     try:
-        value = read_answer(answer, {str(s): s for s in _free_symbols(expected)})
+        value = read_answer(answer, _names(expected))
     except BudgetExceeded as exc:
         return Verdict(False, f"{what}: too large to check: {str(exc).removeprefix('answer: ')}", "cannot check")
     except (TypeError, ValueError) as exc:

@@ -4,7 +4,7 @@ import sympy as sp
 
 from graspsym import Immobilisation, Surface, immobility, immobility_range, models
 from graspsym.errors import InputError, InputTypeError, NotDecidable
-from graspsym.grasping.design_range import INCONSISTENT
+from graspsym.grasping.design_range import CONFORMING, INCONSISTENT
 
 R = sp.Rational
 
@@ -18,7 +18,8 @@ def test_the_hollow_fingertip_that_immobilises_a_pinched_ellipse():
     assert rng.where(Immobilisation.IMMOBILISED) == sp.Interval.open(R(1, 2), 2)
     assert rng.where(Immobilisation.UNDECIDED) == sp.FiniteSet(2)
     assert rng.where(Immobilisation.MOBILE) == sp.Interval.open(2, sp.oo)
-    assert rng.where(INCONSISTENT) == sp.Interval.Lopen(0, R(1, 2))
+    assert rng.where(INCONSISTENT) == sp.Interval.open(0, R(1, 2))
+    assert rng.where(CONFORMING) == sp.FiniteSet(R(1, 2))             # the cup fits the tip: not overlapping
     assert [row[0] for row in rng.rows()][:2] == ["0 < R < 1/2", "R = 1/2"]
     for value in (R(3, 4), R(7, 4), 3):                                 # each cell agrees with a direct call
         expected = immobility(models.ellipse_pinch(Surface.hollow(value))).verdict

@@ -197,7 +197,8 @@ def test_no_verdict_reveals_the_answer():
         said = {}
         for key, ex in EXERCISES.items():
             v = check(probe, key)
-            assert v.status in STATUSES and v.message.startswith(ex.title[0].upper() + ex.title[1:] + ": ")
+            title = (ex.title[0].upper() if ex.title[0].isascii() else ex.title[0]) + ex.title[1:]   # μ* stays μ*
+            assert v.status in STATUSES and v.message.startswith(title + ": ")
             said.setdefault(v.status, set()).add(v.message.split(": ", 1)[1])
         for status, bodies in said.items():
             assert len(bodies) == 1, (probe, status, bodies)
@@ -232,3 +233,16 @@ def test_every_string_gets_a_verdict(text, key):
     v = check(text, key)
     assert isinstance(v, Verdict) and v.status in STATUSES - {"not given"}
     assert (v.ok is True) == (v.status == "correct")
+
+
+def test_a_symbol_is_the_exercises_symbol_of_its_name_whatever_its_assumptions():
+    """A student's sp.Symbol("mu") (or μ) is the exercise's positive μ; θ, ρ and r_o those of 11.2."""
+    mu, mu_greek = sp.Symbol("mu"), sp.Symbol("μ", real=True)
+    assert check((1, (mu + 1) / (mu - 1)), "12-equator-squeeze").ok
+    assert check((1, (mu_greek + 1) / (mu_greek - 1)), "12-equator-squeeze").ok
+    assert check("(1, (μ + 1)/(μ - 1))", "12-equator-squeeze").ok
+    assert not check((1, (mu + 2) / (mu - 1)), "12-equator-squeeze").ok
+    th, rho, ro = sp.symbols("θ ρ r_o")
+    assert check(sp.sqrt(ro**2 - 2 * rho * (ro - rho) * (1 - sp.cos(th))) - ro, "11-point-on-disk").ok
+    assert check(ro - ro * sp.cos(th), "11-point-on-disk").status == "incorrect"
+    assert check(None, "12-equator-squeeze").message.startswith("μ* and the least squeeze")

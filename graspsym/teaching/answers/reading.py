@@ -260,4 +260,8 @@ def read_answer(answer, names: dict):
         raise InputError(f"answer: {answer} is a floating-point number (inexact); type it as text, "
                          f"'{answer}', or exactly, sp.Rational(...)")
     estimate_all(tree, {})
-    return sp.sympify(answer, strict=True)
+    value = sp.sympify(answer, strict=True)
+    # a symbol is the expected answer's symbol of its name, whatever its assumptions (sp.Symbol("mu") for
+    # the exercise's positive μ), as for an answer typed as text
+    same = {x: names[x.name] for x in value.free_symbols if isinstance(x, sp.Symbol) and x.name in names}
+    return value.xreplace({x: y for x, y in same.items() if x != y}) if same else value

@@ -100,7 +100,7 @@ def _disk_distance_explained() -> str:
             "= r_o^2 - 2\\rho(r_o - \\rho)(1 - \\cos\\theta)$, and the finger is a point: "
             f"$d(\\theta) = {sp.latex(_disk_distance())}$. With $1 - \\cos\\theta \\approx \\theta^2/2$ and "
             "$\\sqrt{r_o^2 - x} \\approx r_o - x/(2r_o)$, $d \\approx -\\rho(r_o - \\rho)\\,\\theta^2/(2r_o)$; with "
-            f"$\\theta = \\omega t$, $d'' = {sp.latex(h)}\\,\\omega^2$ (graspsym's $\\nu^T H \\nu$ for the turn): the rule "
+            f"$\\theta = \\omega t$, $d'' = {sp.latex(h)}\\,\\omega^2$ (the contact's $\\nu^T H \\nu$ for the turn, §2): the rule "
             "with $r_f = 0$. The finger is pushed in for $0 < \\rho < r_o$ (the turn's centre between the contact and "
             "the disk's centre), $d'' = 0$ at $\\rho = r_o$ (the disk turns about its own centre) and the disk lifts "
             "off beyond.")
@@ -268,11 +268,11 @@ EXERCISES = [
     Exercise(
         key="11-point-on-disk", title="the distance of a point finger from a turning disk", kind="derive",
         compare="property",
-        question=("A point finger touches a disk of radius $r_o$ (written `r_o`) at $c$. The disk turns by $\\theta$ "
-                  "(`theta`) about the point $O$ at distance $\\rho$ (`rho`) from $c$ along the inward normal. Derive "
-                  "the distance $d(\\theta)$ between the finger and the turned disk exactly, expand it to second order "
-                  "in $\\theta$, and compare with Rimon and Burdick's rule. For which $\\rho$ does the turn push the "
-                  "finger in? (The check reads $d(\\theta)$.)"),
+        question=("A point finger touches a disk of radius $r_o$ at $c$. The disk turns by $\\theta$ about the point "
+                  "$O$ at distance $\\rho$ from $c$ along the inward normal. Derive the distance $d(\\theta)$ between "
+                  "the finger and the turned disk exactly, as a function of $\\theta$, $\\rho$ and $r_o$; expand it to "
+                  "second order in $\\theta$ and compare with Rimon and Burdick's rule. For which $\\rho$ does the "
+                  "turn push the finger in?"),
         expected=_disk_distance, explain=_disk_distance_explained, test=lambda answer: _disk_distance_test(answer)),
     Exercise(
         key="11-triangle-incircle", title="the triangle and its inscribed disk at second order", kind="interpret",

@@ -24,7 +24,8 @@ __all__ = ["draw_curvature", "plot_distances", "plot_design_range", "VERDICT_COL
 #: colours of the verdicts in the figures
 VERDICT_COLORS = {"immobilised at first order (form closure)": "#1e8449", "immobilised at second order": "#27ae60",
                   "undecided at second order": "#f39c12", "escapes at second order": "#c0392b",
-                  "escapes at first order": "#922b21", "inconsistent (the surfaces would overlap)": "#aaaaaa"}
+                  "escapes at first order": "#922b21", "inconsistent (the surfaces would overlap)": "#aaaaaa",
+                  "conforming (the surfaces fit: second order does not apply)": "#555555"}
 FINGER = "#5d6d7e"
 CENTRE_OBJ, CENTRE_FGR = "#8e44ad", "#34495e"
 
@@ -221,12 +222,13 @@ def plot_distances(grasp: Grasp, twist, acceleration=None, ax=None, t_max: float
         col = colours[k % len(colours)]
         s = _f(m.screw[i])
         lines["screw"].append(ax.plot(t, 0.5 * s * t**2, "-", color=col, lw=1.6, zorder=3)[0])
-        text = f"contact {i}: d'' = {sp.sstr(m.screw[i])} (screw)"      # no subscripts: readable at print size
+        # no subscripts (readable at print size); the double prime ″ of the text font, not mathtext's
+        text = f"contact {i}: $d″ = {sp.sstr(m.screw[i])}$ (screw)"
         low = min(low, 0.5 * s * t_max**2)
         if nd is not None:
             c = sp.cancel((W[:, i - 1].T * nd)[0] + m.curvature[i])
             lines["path"].append(ax.plot(t, 0.5 * _f(c) * t**2, "--", color=col, lw=1.6, zorder=3)[0])
-            text += f", {sp.sstr(c)} (path)"
+            text += f", ${sp.sstr(c)}$ (path)"
             low = min(low, 0.5 * _f(c) * t_max**2)
         handles.append(Line2D([], [], color=col, lw=2, label=text))
     handles.append(Line2D([], [], color="k", lw=1.4, label="along the screw"))
@@ -238,7 +240,9 @@ def plot_distances(grasp: Grasp, twist, acceleration=None, ax=None, t_max: float
     ax.axhspan(bottom, 0, color="#f5b7b1", alpha=0.35, zorder=0)
     ax.set_xlim(0, t_max)
     ax.set_xlabel("$t$")
-    ax.set_ylabel("$d_i(t)$ ≈ ½ $d_i$'' $t^2$", fontsize=11)   # its sub- and superscripts ≥ 7 pt in print          # primes outside mathtext: its prime glyph's font has no date
+    # sub- and superscripts ≥ 7 pt in print; ″ (U+2033) is the text font's: mathtext's own prime is drawn
+    # from a font without a date, which the PDF writer warns about
+    ax.set_ylabel("$d_i(t) \\approx ½\\, d″_i\\, t^2$", fontsize=11)
     ax.legend(handles=handles, fontsize=8, frameon=False, loc="upper center", bbox_to_anchor=(0.5, -0.22))
     ax.text(0.03, 0.03, "penetration", transform=ax.transAxes, ha="left", va="bottom", fontsize=8, color="#922b21")
     return lines

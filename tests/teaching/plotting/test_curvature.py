@@ -39,7 +39,8 @@ def test_the_design_range_is_coloured_by_verdict():
     R = sp.Symbol("R", positive=True)
     out = plot_design_range(immobility_range(models.ellipse_pinch(Surface.hollow(R)), R), upper=3)
     assert set(out["verdicts"]) == {"inconsistent (the surfaces would overlap)", "immobilised at second order",
-                                    "undecided at second order", "escapes at second order"}
+                                    "undecided at second order", "escapes at second order",
+                                    "conforming (the surfaces fit: second order does not apply)"}
 
 
 def test_refusals():
