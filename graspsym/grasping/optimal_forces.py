@@ -105,8 +105,8 @@ class OptimalForces(ReadOnly, Printable):
         mantissa, exponent = f"{self.tolerance:.0e}".split("e")
         tol = (r"10^{%d}" % int(exponent)) if mantissa == "1" else r"%s \cdot 10^{%d}" % (mantissa, int(exponent))
         return (r"\begin{gathered}\lambda^{\star T} \approx %s \\ t^\star \approx %s,\quad \textstyle\sum_i f_{n,i} "
-                r"\approx %s\quad \text{solved by %s to } %s\end{gathered}"
-                % (row, num(self.margin), num(self.total), self.solver, tol))
+                r"\approx %s\quad \text{numerical, to } %s\end{gathered}"
+                % (row, num(self.margin), num(self.total), tol))      # the solver is in str() and .solver
 
 
 def optimal_forces(grasp: Grasp, w_ext, mu, objective: str = "margin", f_max=1, margin=0, mu_torsion=None,

@@ -162,4 +162,5 @@ def test_a_numeric_optimum_carries_float_torques_and_shows_rounded_numbers():
     assert all(isinstance(x, sp.Float) for x in r.torques)
     assert np.allclose(tau, np.array(g.J.evalf(), float).T @ np.array(r.forces, float).ravel())
     text = r._repr_latex_()
-    assert "0.3333" in text and "0.33333" not in text and "e-17" not in text and "10^{-8}" in text and "solved by Clarabel" in text
+    assert "0.3333" in text and "0.33333" not in text and "e-17" not in text and "10^{-8}" in text and "numerical" in text
+    assert "Clarabel" not in text and "Clarabel" in str(r)             # the page states a fact, str() the solver

@@ -50,7 +50,7 @@ def _push_margin(p):
 
 
 def _push_question(p) -> str:
-    return (f"The three-fingered hand holds its weight $mg = 1$ and a horizontal push along $x$, "
+    return (f"Lecture 6's three-finger hand (§4) holds its weight $mg = 1$ and a horizontal push along $x$, "
             f"$w_\\mathrm{{ext}} = ({sp.latex(p)}, 0, -1, 0, 0, 0)$, with $\\mu = \\tfrac12$ and "
             "$f_\\mathrm{max} = 1$. "
             "Compute the largest margin $t^\\star$ with the round cones and the optimal forces. Which force "
@@ -63,12 +63,12 @@ def _push_explained(p) -> str:
     ft = sp.radsimp(p / sp.sqrt(3))
     return ("Finger 1's tangent $\\hat t_1 = (0, -1, 0)$ is perpendicular to the push; fingers 2 and 3 have "
             "$\\hat t_2 = (\\tfrac{\\sqrt3}{2}, \\tfrac12, 0)$, $\\hat t_3 = (-\\tfrac{\\sqrt3}{2}, \\tfrac12, 0)$. "
-            f"The solver returns $f_{{t,2}} = -f_{{t,3}} \\approx {float(r.forces[4]):.4f}$, that is "
+            f"The numerical optimum has $f_{{t,2}} = -f_{{t,3}} \\approx {float(r.forces[4]):.4f}$, that is "
             f"$f_{{t,2}} = -{sp.latex(ft)}$: the two add ${sp.latex(-p)}$ along $x$, cancel along $y$, and their moments about the "
             "centre cancel; every finger still carries a third of the weight along $\\hat o_k$, "
             "$f_{o,k} = \\tfrac13$, and pushes $f_{n,k} = f_\\mathrm{max} = 1$. Fingers 2 and 3 limit the margin: "
             f"$\\mu(1 - t) \\ge \\sqrt{{\\tfrac19 + {sp.latex(ft ** 2)}}}$, so "
-            f"$t^\\star = {sp.latex(t)} \\approx {float(t):.5f}$ (the solver: ${float(r.margin):.5f}$).")
+            f"$t^\\star = {sp.latex(t)} \\approx {float(t):.5f}$ (numerically: ${float(r.margin):.5f}$).")
 
 
 # 12.2 (derive): the basketball with the finger at the equator ------------------------------------------------
@@ -158,7 +158,7 @@ def _twist_mu(mz, t):
 
 
 def _twist_question(mz, t) -> str:
-    return (f"The three-fingered hand must hold its weight ($mg = 1$) and a twisting moment "
+    return (f"Lecture 6's three-finger hand (§4) must hold its weight ($mg = 1$) and a twisting moment "
             f"$m_z = {sp.latex(mz)}$ with a margin $t^\\star \\ge {sp.latex(t)}$, with $f_\\mathrm{{max}} = 1$. What "
             "friction coefficient must the fingertips have at least?")
 
@@ -171,13 +171,13 @@ def _twist_explained(mz, t) -> str:
             "the twist along $\\hat t_k$, with $f_{n,k} = f_\\mathrm{max}$: "
             f"$t^\\star = 1 - \\sqrt{{1 + m_z^2}}/(3\\mu)$. $t^\\star \\ge {sp.latex(t)}$ holds when "
             f"$\\mu \\ge \\sqrt{{1 + {sp.latex(mz ** 2)}}}/(3 \\cdot {sp.latex(1 - t)}) = {sp.latex(mu)} \\approx "
-            f"{float(mu):.4f}$. The solver confirms it: 2 % below this $\\mu$ the margin is ${float(lo):.4f}$, "
+            f"{float(mu):.4f}$. The numerical optimum confirms it: 2 % below this $\\mu$ the margin is ${float(lo):.4f}$, "
             f"2 % above it ${float(hi):.4f}$.")
 
 
 EXERCISES = [
     Exercise(
-        key="12-push-margin", title="the largest margin of the three-fingered hand under a horizontal push",
+        key="12-push-margin", title="the largest margin of the three-finger hand under a horizontal push",
         kind="compute", compare="value",
         question=_push_question, expected=_push_margin, explain=_push_explained,
         params={"p": sp.Rational(3, 10)},
@@ -192,7 +192,7 @@ EXERCISES = [
                   "keeping the palm at $c_1 = (0, 0, 1)$, $\\hat n_1 = (0, 0, -1)$ (both hard fingers, the load its "
                   "weight). Derive $\\mu^*$ and the least squeeze $\\sum_i f_{n,i}^\\star$ (in units of $mg$) as a "
                   "function of $\\mu$, "
-                  "and evaluate it at $\\mu = 2$. Answer: ($\\mu^*$, $\\sum_i f_{n,i}^\\star$ as a formula in mu)."),
+                  "and evaluate it at $\\mu = 2$. Answer: $\\mu^*$ and $\\sum_i f_{n,i}^\\star(\\mu)$, in that order."),
         expected=_equator, explain=_equator_explained),
     Exercise(
         key="12-ball-slip", title="which contact of the basketball is about to slip at the least squeeze",
