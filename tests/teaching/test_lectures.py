@@ -323,6 +323,12 @@ def test_code_in_the_prose_fails_and_mathematics_and_code_cells_do_not():
     assert len(teacher) == len(found) + 1 and teacher[-1].text == "SymPy"
     assert lectures.check_code_in_prose(sheet_of(clean)) == []
     assert lectures.check_code_in_prose in lectures.CHECKS
+    figures = [_page(4, figure=[(ch, 9.0) for ch in "ρ = 1/2: d'' = -1/3, by Clarabel"]),
+               _page(5, figure=[(ch, 9.0) for ch in "ρ = 1/2: d″ = −1/3, numerical"])]
+    sheet = sheet_of(clean)
+    sheet.pages = figures
+    assert [(p.page, p.what.split(" (")[0]) for p in lectures.check_code_in_prose(sheet)] == [
+        (4, "software named in a figure"), (4, "ASCII primes in a figure")]
 
 
 def _pdf_with_a_figure(path: Path, scale: float):
