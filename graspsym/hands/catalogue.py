@@ -21,8 +21,8 @@ Where a published table is not a proper rigid motion or not exact, graspsym says
 * ``SG3Fingered``'s bases of fingers 2 and 3 are reflections (det = −1).  graspsym uses the proper
   rotation with the same x̂ and ẑ (ŷ reversed) and twist −π/2 for +π/2: the fingertips are where
   SynGrasp puts them, with q₁ of those fingers counted the other way (tested).
-* ``SGDLRHandII`` gives its finger bases to six decimals, orthonormal only to 5e-7.  graspsym uses
-  a rational rotation near each through the Cayley map (entries within 1e-5 of the published
+* ``SGDLRHandII`` gives its finger bases to six decimals, orthonormal only to 7e-7 (the largest
+  entry of RᵀR − I).  graspsym uses a rational rotation near each through the Cayley map (entries within 1e-5 of the published
   ones, exactly orthogonal, det +1), so that everything stays exact and in ℚ; the signed
   permutation of the middle finger is kept as it is.
 

@@ -2,9 +2,9 @@
 
 :func:`check_sheet` runs :data:`CHECKS` over what a student sees (raw Python output, code lines wider
 than :data:`CODE_WIDTH`, figure text under :data:`MIN_FIGURE_PT` at print size, unmarked instructor
-pages, setup cells, metadata, and the exercises of :mod:`.exercisecheck`: too few, or an answer on the
-student sheet), each :class:`Problem` naming the lecture, the page and the text.  The pages are read
-with pdfminer.six (the ``pdf`` extra).  :func:`check_result` adds :func:`.pdfcheck.check_pdf` for one
+pages, setup cells, metadata, the exercises of :mod:`.exercisecheck`: too few, or an answer on the
+student sheet, and code in the prose, :mod:`.prosecheck`), each :class:`Problem` naming the lecture,
+the page and the text.  The pages are read with pdfminer.six (the ``pdf`` extra).  :func:`check_result` adds :func:`.pdfcheck.check_pdf` for one
 built sheet of :func:`graspsym.teaching.lectures.build`.
 """
 from __future__ import annotations
@@ -21,6 +21,8 @@ from typing import TYPE_CHECKING
 from ..errors import ToolMissing
 from .exercisecheck import MIN_EXERCISES, answer_leaks, exercise_problems  # noqa: F401  (re-exported)
 from .pdfcheck import KEY_RESULTS, OVERFULL_PT, check_pdf  # noqa: F401  (re-exported)
+from .prosecheck import (ALLOWED_CODE_WORDS, SOFTWARE_NAMES, code_words, prose_of_markdown,  # noqa: F401
+                         software_in, text_of_latex)
 
 if TYPE_CHECKING:                      # pragma: no cover
     from .lectures import LectureResult
@@ -377,86 +379,6 @@ def check_exercises(sheet: Sheet) -> list:
     return out
 
 
-#: software named in prose: the sheets speak about the mechanics, the code cells about the software
-SOFTWARE_NAMES = ("graspsym", "SymPy", "NumPy", "SciPy", "matplotlib", "Clarabel", "HiGHS", "Pinocchio",
-                  "python-flint", "Jupyter", "ROS")
-#: code-like words a sheet may print in its prose: names a data file gives (a URDF's links and joints)
-ALLOWED_CODE_WORDS = (re.compile(r"^(link|joint)_[\d.]+(_tip)?$"),)
-_SOFTWARE = re.compile(r"(?<![\w-])(%s)(?![\w-])" % "|".join(re.escape(n) for n in SOFTWARE_NAMES), re.I)
-#: (pattern, what) for code in prose, the first that matches a word names it
-_CODE_WORDS = [
-    (re.compile(r"(?<![\w.])[A-Za-z][A-Za-z0-9]*\.[A-Za-z_]\w*\("), "a method call"),
-    (re.compile(r"(?<![\w.])[A-Za-z_]\w*\(\)"), "a call"),
-    (re.compile(r"(?<![\w.])[A-Za-z_][A-Za-z0-9_]+=(?!=)"), "a keyword argument"),
-    (re.compile(r"(?<![\w\\])[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9.]*[A-Za-z0-9])+(?![\w])"), "a snake_case name"),
-]
-#: an inline code span in Markdown that is a Python name (`theta`, `r_o`, `g.show`): code, not prose
-_CODE_SPAN = re.compile(r"`([^`\n]+)`")
-_PY_NAME = re.compile(r"^[A-Za-z_][\w.]*(\(.*\))?(=.*)?$")
-
-
-def _prose_of_markdown(text: str, answers: bool) -> str:
-    """What of a Markdown text is prose: mathematics, fenced code, links' targets and (``answers`` False)
-    the worked solutions' boxes left out; an inline code span that is a Python name is kept marked."""
-    if not answers:
-        text = re.sub(r"\\gsAnswerBegin.*?\\gsAnswerEnd", " ", text, flags=re.S)
-    text = re.sub(r"```.*?```", " ", text, flags=re.S)
-    text = re.sub(r"\$\$.*?\$\$", " ", text, flags=re.S)
-    text = re.sub(r"(?<!\\)\$.*?(?<!\\)\$", " ", text, flags=re.S)
-    text = re.sub(r"\]\([^)]*\)|<https?://[^>]*>|https?://\S+", " ", text)
-    text = re.sub(r"\\begin\{[^}]*\}|\\end\{[^}]*\}|\\(gsAnswerBegin|gsAnswerEnd)\b", " ", text)
-    return _CODE_SPAN.sub(lambda m: " `%s` " % m.group(1) if _PY_NAME.match(m.group(1).strip()) else " %s "
-                          % m.group(1), text)
-
-
-def _text_of_latex(latex: str) -> str:
-    """The words of a LaTeX output: the contents of its ``\\text{…}`` (``\\texttt``, ``\\textrm`` …) and
-    what stands outside its mathematics (a check's verdict, ``$\\cdot$ The margin …``), unescaped."""
-    out = []
-    for m in re.finditer(r"\\text(tt|rm|it|bf)?\{", latex):
-        depth, k = 1, m.end()
-        while k < len(latex) and depth:
-            depth += {"{": 1, "}": -1}.get(latex[k], 0) if latex[k - 1] != "\\" else 0
-            k += 1
-        out.append(latex[m.end():k - 1])
-    outside = re.sub(r"\$\$.*?\$\$|(?<!\\)\$.*?(?<!\\)\$", " ", latex, flags=re.S)
-    outside = re.sub(r"\\begin\{(\w+\*?)\}.*?\\end\{\1\}", " ", outside, flags=re.S)
-    return re.sub(r"\\([_&%#$])", r"\1", " ".join(out + [outside]))
-
-
-def _unwrapped(word: str) -> str:
-    """A word without the punctuation around it, its own brackets kept: "(analyze()," is "analyze()"."""
-    word = word.strip(",;:!?.\"'*_[]")
-    while word.startswith("(") and word.count("(") > word.count(")"):
-        word = word[1:].strip(",;:!?.\"'*_[]")
-    while word.endswith(")") and word.count(")") > word.count("("):
-        word = word[:-1].strip(",;:!?.\"'*_[]")
-    return word
-
-
-def code_words(text: str) -> list:
-    """``[(what, word)]``: the code in a prose text — software named, snake_case names, ``name=``,
-    calls, and inline code spans that are Python names (the allowed words apart).
-
-    >>> code_words("graspsym reads it (`exact_pi=False` keeps the decimals); the tip link_3.0_tip")
-    [('software named', 'graspsym'), ('code in backticks', 'exact_pi=False')]
-    >>> code_words("the normal force f_n, the rule of lecture 3 (Rimon and Burdick), d(θ) = 0")
-    [('a snake_case name', 'f_n')]
-    """
-    out = [("software named", m.group(1)) for m in _SOFTWARE.finditer(text)]
-    spans = [m.group(1).strip() for m in _CODE_SPAN.finditer(text)]
-    out += [("code in backticks", s) for s in spans if _PY_NAME.match(s)]
-    rest = _CODE_SPAN.sub(" ", text)
-    for word in rest.split():
-        word = _unwrapped(word)
-        if not word or any(a.match(word) for a in ALLOWED_CODE_WORDS):
-            continue
-        what = next((w for pattern, w in _CODE_WORDS if pattern.search(word)), None)
-        if what:
-            out.append((what, word))
-    return out
-
-
 def _located(sheet: Sheet, word: str, after: int | None) -> int | None:
     """The page that prints ``word`` (pdftotext), at or after page ``after`` when it is known."""
     texts = sheet.page_texts
@@ -479,15 +401,15 @@ def check_code_in_prose(sheet: Sheet) -> list:
     for cell in sheet.notebook.cells:
         texts = []
         if cell.cell_type == "markdown":
-            texts.append(_prose_of_markdown(cell.source, answers))
+            texts.append(prose_of_markdown(cell.source, answers))
         elif cell.cell_type == "code":
             page = sheet.page_of(cell) or page
             for o in cell.get("outputs", []):
                 kind, text = _shown_output(o) if o.output_type != "stream" else ("plain", "")
                 if kind == "markdown":
-                    texts.append(_prose_of_markdown(text, answers))
+                    texts.append(prose_of_markdown(text, answers))
                 elif kind == "latex":
-                    texts.append(_text_of_latex(text))
+                    texts.append(text_of_latex(text))
         for text in texts:
             for what, word in code_words(text):
                 where = page if cell.cell_type == "code" else _located(sheet, word.rstrip("=("), page)
@@ -497,8 +419,8 @@ def check_code_in_prose(sheet: Sheet) -> list:
                     out.append(Problem(sheet.lecture_of(cell), where, f"{what} in the prose", word))
     for p in sheet.pages:
         text = "".join(t for t, _ in p.figure_chars)
-        for m in _SOFTWARE.finditer(text):
-            out.append(Problem(sheet.lecture_at(p.number), p.number, "software named in a figure", m.group(1)))
+        for name in software_in(text):
+            out.append(Problem(sheet.lecture_at(p.number), p.number, "software named in a figure", name))
         if "''" in text:                  # d'' typed as text beside typeset mathematics: mathtext writes d″
             out.append(Problem(sheet.lecture_at(p.number), p.number, "ASCII primes in a figure (write $d''$)",
                                _short(text[max(0, text.index("''") - 20):text.index("''") + 20], 40)))
