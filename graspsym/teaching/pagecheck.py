@@ -2,9 +2,9 @@
 
 :func:`check_sheet` runs :data:`CHECKS` over what a student sees (raw Python output, code lines wider
 than :data:`CODE_WIDTH`, figure text under :data:`MIN_FIGURE_PT` at print size, unmarked instructor
-pages, setup cells, metadata, and the exercises of :mod:`.exercisecheck`: too few, or an answer on the
-student sheet), each :class:`Problem` naming the lecture, the page and the text.  The pages are read
-with pdfminer.six (the ``pdf`` extra).  :func:`check_result` adds :func:`.pdfcheck.check_pdf` for one
+pages, setup cells, metadata, the exercises of :mod:`.exercisecheck`: too few, or an answer on the
+student sheet, and code in the prose, :mod:`.prosecheck`), each :class:`Problem` naming the lecture,
+the page and the text.  The pages are read with pdfminer.six (the ``pdf`` extra).  :func:`check_result` adds :func:`.pdfcheck.check_pdf` for one
 built sheet of :func:`graspsym.teaching.lectures.build`.
 """
 from __future__ import annotations
@@ -21,13 +21,15 @@ from typing import TYPE_CHECKING
 from ..errors import ToolMissing
 from .exercisecheck import MIN_EXERCISES, answer_leaks, exercise_problems  # noqa: F401  (re-exported)
 from .pdfcheck import KEY_RESULTS, OVERFULL_PT, check_pdf  # noqa: F401  (re-exported)
+from .prosecheck import (ALLOWED_CODE_WORDS, SOFTWARE_NAMES, code_words, prose_of_markdown,  # noqa: F401
+                         software_in, text_of_latex)
 
 if TYPE_CHECKING:                      # pragma: no cover
     from .lectures import LectureResult
 
 __all__ = ["check_pdf", "check_sheet", "check_result", "exercise_problems", "answer_leaks", "Problem", "Page",
            "Sheet", "CHECKS", "KEY_RESULTS", "OVERFULL_PT", "CODE_WIDTH", "MIN_FIGURE_PT", "MIN_EXERCISES",
-           "MARGIN_CM", "INSTRUCTOR_MARK", "COURSE_NAME"]
+           "MARGIN_CM", "INSTRUCTOR_MARK", "COURSE_NAME", "SOFTWARE_NAMES", "ALLOWED_CODE_WORDS", "code_words"]
 
 COURSE_NAME = "graspsym_course"
 #: on every page of an instructor sheet (foot and watermark)
@@ -377,9 +379,57 @@ def check_exercises(sheet: Sheet) -> list:
     return out
 
 
+def _located(sheet: Sheet, word: str, after: int | None) -> int | None:
+    """The page that prints ``word`` (pdftotext), at or after page ``after`` when it is known."""
+    texts = sheet.page_texts
+    first = after or 1
+    for number in list(range(first, len(texts) + 1)) + list(range(1, first)):
+        if word in texts[number - 1]:
+            return number
+    return after
+
+
+def check_code_in_prose(sheet: Sheet) -> list:
+    """Code in the prose of a sheet: software named (:data:`SOFTWARE_NAMES`), snake_case names, ``name=``,
+    calls and inline code spans that are Python names, in the Markdown cells, the Markdown and LaTeX
+    (``\\text``) outputs and the figures.  Code cells' sources are code and are not read; a student sheet's
+    worked solutions (not printed) are left out, an instructor sheet's are read."""
+    if sheet.notebook is None:
+        return []
+    out, seen, page = [], set(), None
+    answers = sheet.variant == "instructor"
+    for cell in sheet.notebook.cells:
+        texts = []
+        if cell.cell_type == "markdown":
+            texts.append(prose_of_markdown(cell.source, answers))
+        elif cell.cell_type == "code":
+            page = sheet.page_of(cell) or page
+            for o in cell.get("outputs", []):
+                kind, text = _shown_output(o) if o.output_type != "stream" else ("plain", "")
+                if kind == "markdown":
+                    texts.append(prose_of_markdown(text, answers))
+                elif kind == "latex":
+                    texts.append(text_of_latex(text))
+        for text in texts:
+            for what, word in code_words(text):
+                where = page if cell.cell_type == "code" else _located(sheet, word.rstrip("=("), page)
+                key = (what, word, where)
+                if key not in seen:
+                    seen.add(key)
+                    out.append(Problem(sheet.lecture_of(cell), where, f"{what} in the prose", word))
+    for p in sheet.pages:
+        text = "".join(t for t, _ in p.figure_chars)
+        for name in software_in(text):
+            out.append(Problem(sheet.lecture_at(p.number), p.number, "software named in a figure", name))
+        if "''" in text:                  # d'' typed as text beside typeset mathematics: mathtext writes d″
+            out.append(Problem(sheet.lecture_at(p.number), p.number, "ASCII primes in a figure (write $d''$)",
+                               _short(text[max(0, text.index("''") - 20):text.index("''") + 20], 40)))
+    return out
+
+
 #: The checks over a built sheet, each ``check(sheet) -> [Problem]``.
 CHECKS = [check_raw_output, check_raw_text, check_code_lines, check_figure_text, check_instructor_marks,
-          check_setup_cells, check_metadata, check_exercises]
+          check_setup_cells, check_metadata, check_exercises, check_code_in_prose]
 
 
 def check_sheet(sheet: Sheet, checks=None) -> list:
