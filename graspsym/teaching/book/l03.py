@@ -17,7 +17,7 @@ TITLE = "Contact models as selection matrices"
 r = sp.Rational
 
 #: rational unit normals for the default-frame exercise, none parallel to ẑ, and the rule each needs:
-#: ẑ × n̂ normalised when |ẑ × n̂| is rational, the Householder completion otherwise
+#: rule 2 (ẑ × n̂ normalised) when |ẑ × n̂| is rational, rule 3 (the reflected frame) otherwise
 _NORMALS = ((r(2, 7), r(6, 7), r(3, 7)), (r(6, 7), r(2, 7), r(3, 7)), (r(1, 3), r(2, 3), r(2, 3)),
             (r(2, 3), -r(2, 3), r(1, 3)), (r(3, 5), 0, r(4, 5)), (0, r(4, 5), -r(3, 5)),
             (r(3, 13), r(4, 13), r(12, 13)), (-r(2, 7), r(3, 7), r(6, 7)))
@@ -38,12 +38,12 @@ def _frame_explained(n):
     R = _frame(n)
     t, o = R[:, 1], R[:, 2]
     if sp.sqrt(norm2).is_rational:
-        how = (f"$\\hat z \\times \\hat n = {_inline(z_cross)}$ has length ${sp.latex(sp.sqrt(norm2))}$, rational: "
-               f"$\\hat t = {_inline(t)}$")
+        how = (f"$\\hat z \\times \\hat n = {_inline(z_cross)}$ has length ${sp.latex(sp.sqrt(norm2))}$, "
+               f"rational, so rule 2 (the horizontal tangent): $\\hat t = {_inline(t)}$")
     else:
         how = (f"$|\\hat z \\times \\hat n| = {sp.latex(sp.sqrt(norm2))}$ would bring in a new square root, so "
-               f"$\\hat t = \\hat y - (\\hat n - \\hat x)\\, n_y/(1 - n_x) = {_inline(t)}$ (the Householder "
-               "completion)")
+               f"$\\hat t = \\hat y - (\\hat n - \\hat x)\\, n_y/(1 - n_x) = {_inline(t)}$ (rule 3, the "
+               "reflected frame)")
     return f"{how}, and $\\hat o = \\hat n \\times \\hat t = {_inline(o)}$: $R_i = {sp.latex(R)}$."
 
 
