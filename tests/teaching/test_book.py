@@ -180,7 +180,7 @@ def test_the_lecture_check_counts_exercises_and_finds_leaks(tmp_path):
     problems = lectures.exercise_problems(nb, "08_closure")
     assert any("is not followed by its check cell" in p for p in problems)
     assert any("'08-nope', which the exercise book does not have" in p for p in problems)
-    assert any("the exercise book has 08-disk-threshold, 08-disk-threshold-formula, 08-ball-spin, 08-four-contacts "
+    assert any("the exercise book has 08-disk-threshold, 08-disk-threshold-formula, 08-soft-palm, 08-four-contacts "
                "for this lecture, not on its sheet" in p for p in problems)
     for path in sorted((ROOT / "notebooks").glob("[0-9]*.ipynb")):
         problems = lectures.exercise_problems(path, path.stem)

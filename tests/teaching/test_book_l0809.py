@@ -5,11 +5,17 @@ from graspsym.teaching.book import EXERCISES
 from graspsym.teaching.exercises import check
 
 
-def test_any_multiple_of_the_basketball_spin_is_accepted_and_a_resisted_twist_is_not():
-    nu = EXERCISES["08-ball-spin"].answer()
-    assert check(list(-2 * nu), "08-ball-spin").ok
-    assert not check([0, 0, 1, 0, 0, 0], "08-ball-spin").ok          # a lift: the fingers resist it
-    assert not check([0] * 6, "08-ball-spin").ok                     # no motion is no answer
+def test_a_soft_contact_closes_the_basketball_above_the_printed_thresholds_and_not_below():
+    from graspsym.grasping.closure import frictional_form_closure
+    from graspsym.teaching import models
+    ex = EXERCISES["08-soft-palm"]
+    for soft, contacts in (("palm", ("SF", "HF")), ("finger", ("HF", "SF"))):
+        mu, mu_t = ex.answer(params={"soft": soft})
+        assert (mu, mu_t) == (sp.sqrt(3), 0) and check(f"({mu}, {mu_t})", "08-soft-palm").ok
+        ball = models.basketball_palming(contacts)
+        assert frictional_form_closure(ball, 2, sp.Rational(1, 100)).holds            # any torsional friction
+        assert not frictional_form_closure(ball, sp.Rational(3, 2), 1).holds          # μ below √3: none
+    assert not check("(sqrt(3), 1)", "08-soft-palm").ok
 
 
 def test_four_contacts_in_closure_are_accepted_and_corners_or_a_pinwheel_refused():

@@ -157,7 +157,7 @@ ANSWERS = {
     "07-sphere-tips": ("[0, 0, -3/4, 3*sqrt(3)/4, -3/4, 0]", "[0, 0, -3/4, 0, 0, 0]"),
     "07-disk-no-base-torque": ("1/4", "1/2"),
     "08-disk-threshold": ("1/3", "sqrt(5)/5"), "09-disk-sigma": ("sqrt(2)", "1.41421356"),
-    "08-disk-threshold-formula": ("t", "2*t"), "08-ball-spin": ("[0, 3, 0, 3, 0, -sqrt(3)]", "[0, 1, 0, 1, 0, 1]"),
+    "08-disk-threshold-formula": ("t", "2*t"), "08-soft-palm": ("(sqrt(3), 0)", "(sqrt(3), 1)"),
     "08-four-contacts": ("(3/4, -1/4)", "(1/2, -1/2)"), "09-synergy-squeeze": ("4/41", "2/41"),
     "09-translate-wrench": ("[41, 0, -40]", "[1, 0, 0]"), "09-still-synergy": ("[-81, 1, 81, -1]", "[1, 0, -1, 0]"),
     "10-index-tip": ("[37*sqrt(3)/2, 0, -127/2]", "[37*sqrt(3)/2, 0, 127/2]"),

@@ -1,14 +1,15 @@
-"""Lecture 8, form and force closure: thresholds of friction, an escape no contact resists, four contacts."""
+"""Lecture 8, form and force closure: thresholds of friction, a soft contact on the basketball, four contacts."""
 from __future__ import annotations
 
 from functools import lru_cache
 
 import sympy as sp
 
+from ...algebra import nullspace, rank
 from ...grasping.closure import form_closure
 from ...grasping.friction import friction_threshold
 from .. import models
-from .core import Exercise, column_answer
+from .core import Exercise
 from .draw import choice, unit_point
 
 TITLE = "Form and force closure"
@@ -51,33 +52,75 @@ def _moving_explained() -> str:
             "contacts) any $\\mu > 0$ will do.")
 
 
-# -- 8.3: the basketball's spin --------------------------------------------------------------------------------
+# -- 8.3: a soft contact on the basketball ---------------------------------------------------------------------
+
+#: which contact of the basketball is the soft finger, and how the question names it
+_SOFT = {"palm": ("SF", "HF"), "finger": ("HF", "SF")}
+
 
 @lru_cache(maxsize=None)
-def _ball():
-    return models.basketball_palming(("HF", "HF"))
+def _soft_ball(soft):
+    return models.basketball_palming(_SOFT[soft])
 
 
-def _spin():
-    from ...algebra import nullspace
-    return nullspace(_ball().G.T).basis[0]
+@lru_cache(maxsize=None)
+def _soft_squeeze(soft):
+    """The one internal force of the grasp with a soft contact, and the index in λ of the soft torsion m_n."""
+    g = _soft_ball(soft)
+    basis = nullspace(g.G).basis
+    if len(basis) != 1:
+        raise AssertionError(f"the basketball with a soft {soft} has {len(basis)} internal forces, not one")
+    d = basis[0]
+    d = d if d[0] > 0 else -d
+    k = 0 if soft == "palm" else 3                      # contact 2's λ starts after the palm's components
+    return d, k + 3
 
 
-def _spin_test(answer):
-    nu = column_answer(answer, 6)
-    if nu is None or all(x == 0 for x in nu):
-        return None
-    return list(_ball().G.T * nu)
+def _soft_thresholds(soft):
+    d, torsion = _soft_squeeze(soft)
+    if d[torsion] != 0:
+        raise AssertionError("the squeeze of the basketball carries a torsion: the threshold is no longer a pair")
+    mu = friction_threshold(_soft_ball(soft), mu_torsion=sp.Integer(1)).mu
+    return (mu, sp.Integer(0))
 
 
-def _spin_explained() -> str:
-    nu = _spin()
-    return ("The grasp matrix of two hard fingers has rank 5 ($G$ is $6 \\times 6$ but the moments of forces at "
-            "$c_1$ and $c_2$ about the line $c_1 c_2$ all vanish), so $N(G^T) = \\mathrm{span}\\{\\nu\\}$ with "
-            f"$\\nu = {sp.latex(nu.T, mat_str='smallmatrix', mat_delim='[')}^T$ (any nonzero multiple): $G^T \\nu = 0$. This is the spin about the axis "
-            "through $c_1 = (0, 0, 1)$ and $c_2 = (\\sqrt 3/2, 0, 1/2)$: both contact points stand still, so "
-            "neither contact leaves or slides, and a hard finger transmits no moment. No friction coefficient "
-            "can stop it; a soft finger (torsional friction) at one contact would.")
+def _soft_question(soft) -> str:
+    other = "finger" if soft == "palm" else "palm"
+    return ("The basketball of lectures 5 and 7: the unit ball centred at $p = (0, 0, 0)$, the palm touching it at "
+            "$c_1 = (0, 0, 1)$ with $\\hat n_1 = -\\hat z$, the finger at $c_2 = (\\sqrt 3/2, 0, 1/2)$ with "
+            "$\\hat n_2 = -c_2$. With two hard fingers it is in force closure for no $\\mu$. Now make the "
+            f"{soft}'s contact a soft finger, with torsional friction $\\mu_\\tau$ (the cone of lecture 7, §2), and "
+            f"keep the {other}'s a hard finger, both with friction $\\mu$. Which twist that was free before does the "
+            "grasp now resist, and with which component of which contact force? For which $\\mu$ and $\\mu_\\tau$ "
+            "is it in force closure? Answer with $(\\mu^*, \\mu_\\tau^*)$: closure exactly when $\\mu > \\mu^*$ "
+            "and $\\mu_\\tau > \\mu_\\tau^*$.")
+
+
+def _soft_explained(soft) -> str:
+    g = _soft_ball(soft)
+    c1, c2 = (c.c for c in g.contacts)
+    i = 0 if soft == "palm" else 1
+    n = g.contacts[i].n
+    chord = c2 - c1
+    along = sp.expand(chord.dot(n)) / sp.sqrt(sp.expand(chord.dot(chord)))
+    d, torsion = _soft_squeeze(soft)
+    mu, mu_t = _soft_thresholds(soft)
+    j = 3 if soft == "palm" else 0                      # where the hard contact's (f_n, f_t, f_o) start
+    lean = sp.sqrt(d[j + 1] ** 2 + d[j + 2] ** 2) / d[j]
+    hard = rank(models.basketball_palming(("HF", "HF")).G)
+    k = i + 1
+    return (f"With two hard fingers $\\operatorname{{rank}} G = {hard}$: nothing resists the spin about the "
+            "line $c_1 c_2$ (lecture 5, §1), since forces at $c_1$ and $c_2$ have no moment about it. The soft "
+            f"contact adds its torsion $m_{{n,{k}}}$, a moment about $\\hat n_{k}$, and the unit vector along the "
+            f"chord has the component ${sp.latex(along)} \\ne 0$ along $\\hat n_{k}$: that spin would twist the "
+            f"soft contact, and $m_{{n,{k}}}$ resists it. Now $\\operatorname{{rank}} G = {rank(g.G)}$ with "
+            f"{g.G.cols} components, so $N(G)$ has one internal force, the squeeze along the chord, "
+            f"$\\lambda = {sp.latex(d.T, mat_str='smallmatrix', mat_delim='[')}$: its torsion is 0. It leans from "
+            f"both normals as before (tangential ${sp.latex(lean)}$ times normal), so it lies strictly inside the "
+            f"cones iff $\\mu > {sp.latex(mu)}$, and any $\\mu_\\tau > 0$ does for the torsion: "
+            f"$(\\mu^*, \\mu_\\tau^*) = ({sp.latex(mu)}, {sp.latex(mu_t)})$. With $\\mu_\\tau = 0$ the contact is a "
+            f"hard finger again and the spin is free; with $\\mu > {sp.latex(mu)}$ and $\\mu_\\tau > 0$ the grasp "
+            "resists every wrench, a moment about the chord included.")
 
 
 # -- 8.4: four contacts on the square ---------------------------------------------------------------------------
@@ -144,13 +187,10 @@ EXERCISES = [
                   "$\\mu^*(t)$ by hand, and say where on the circle closure is lost for a given $\\mu$."),
         expected=_moving_threshold, explain=_moving_explained),
     Exercise(
-        key="08-ball-spin", title="a twist of the basketball that no contact resists", kind="interpret",
-        compare="property", test=_spin_test,
-        question=("The basketball of lecture 7, held by two hard fingers at $c_1 = (0, 0, 1)$ and "
-                  "$c_2 = (\\sqrt 3/2, 0, 1/2)$ on the unit ball centred at $p = (0, 0, 0)$, is in force closure "
-                  "for no $\\mu$. Give a nonzero twist $\\nu = [v;\\ \\omega]$ (6 entries) that the contacts do "
-                  "not resist at all, and describe the motion: does either contact slide?"),
-        expected=_spin, explain=_spin_explained),
+        key="08-soft-palm", title="the friction a soft contact needs to hold the basketball in force closure",
+        kind="interpret", compare="ordered",
+        question=_soft_question, expected=_soft_thresholds, explain=_soft_explained,
+        params={"soft": "palm"}, draw=lambda rng: {"soft": choice(rng, ["palm", "finger"])}),
     Exercise(
         key="08-four-contacts", title="four frictionless contacts that hold the square", kind="design",
         compare="property", test=_four_test,
