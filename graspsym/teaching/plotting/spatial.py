@@ -258,6 +258,6 @@ def _frame_3d(ax, points, elev, azim, ticks: float = 6) -> None:
     for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
         axis.set_major_locator(MaxNLocator(3))
         axis.set_tick_params(labelsize=ticks, pad=0)
-        axis.set_label_text(name, fontsize=8)
+        axis.set_label_text(name, fontsize=max(8, ticks + 1))       # the name a point above its ticks
         if ticks >= 7:
             axis.labelpad = -2        # a handout's figure: the axis names close to their larger ticks
