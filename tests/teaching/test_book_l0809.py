@@ -12,6 +12,8 @@ def test_a_soft_contact_closes_the_basketball_above_the_printed_thresholds_and_n
     for soft, contacts in (("palm", ("SF", "HF")), ("finger", ("HF", "SF"))):
         mu, mu_t = ex.answer(params={"soft": soft})
         assert (mu, mu_t) == (sp.sqrt(3), 0) and check(f"({mu}, {mu_t})", "08-soft-palm").ok
+        worked = ex.solution(params={"soft": soft})
+        assert "(tangential $\\sqrt{3}$ times normal)" in worked and "infty" not in worked
         ball = models.basketball_palming(contacts)
         assert frictional_form_closure(ball, 2, sp.Rational(1, 100)).holds            # any torsional friction
         assert not frictional_form_closure(ball, sp.Rational(3, 2), 1).holds          # μ below √3: none

@@ -65,20 +65,22 @@ def _soft_ball(soft):
 
 @lru_cache(maxsize=None)
 def _soft_squeeze(soft):
-    """The one internal force of the grasp with a soft contact, and the index in λ of the soft torsion m_n."""
+    """The one internal force of the grasp with a soft contact, and where in λ the soft and the hard contact's
+    components start (the soft one's torsion m_n is its fourth)."""
     g = _soft_ball(soft)
     basis = nullspace(g.G).basis
     if len(basis) != 1:
         raise AssertionError(f"the basketball with a soft {soft} has {len(basis)} internal forces, not one")
     d = basis[0]
     d = d if d[0] > 0 else -d
-    k = 0 if soft == "palm" else 3                      # contact 2's λ starts after the palm's components
-    return d, k + 3
+    starts = [sum(c.l for c in g.contacts[:k]) for k in range(g.nc)]
+    i = 0 if soft == "palm" else 1
+    return d, starts[i], starts[1 - i]
 
 
 def _soft_thresholds(soft):
-    d, torsion = _soft_squeeze(soft)
-    if d[torsion] != 0:
+    d, at_soft, _ = _soft_squeeze(soft)
+    if d[at_soft + 3] != 0:
         raise AssertionError("the squeeze of the basketball carries a torsion: the threshold is no longer a pair")
     mu = friction_threshold(_soft_ball(soft), mu_torsion=sp.Integer(1)).mu
     return (mu, sp.Integer(0))
@@ -103,10 +105,9 @@ def _soft_explained(soft) -> str:
     n = g.contacts[i].n
     chord = c2 - c1
     along = sp.expand(chord.dot(n)) / sp.sqrt(sp.expand(chord.dot(chord)))
-    d, torsion = _soft_squeeze(soft)
+    d, _, j = _soft_squeeze(soft)
     mu, mu_t = _soft_thresholds(soft)
-    j = 3 if soft == "palm" else 0                      # where the hard contact's (f_n, f_t, f_o) start
-    lean = sp.sqrt(d[j + 1] ** 2 + d[j + 2] ** 2) / d[j]
+    lean = sp.sqrt(d[j + 1] ** 2 + d[j + 2] ** 2) / d[j]                 # at the hard contact: (f_n, f_t, f_o)
     hard = rank(models.basketball_palming(("HF", "HF")).G)
     k = i + 1
     return (f"With two hard fingers $\\operatorname{{rank}} G = {hard}$: nothing resists the spin about the "
