@@ -138,19 +138,36 @@ def real_cyclotomic(M: int) -> list:
 @dataclass
 class Cyclotomic:
     """The field Q(cos(2π/M)): the monic minimal polynomial ``psi`` of w = cos(2π/M) (rational
-    coefficients, low to high) and ``cos[k]`` = cos(2πk/M) as coefficients in w."""
+    coefficients, low to high) and ``cos[k]`` = cos(2πk/M) as coefficients in w.
+
+    ``angles`` (the rationals r of the angles rπ in the input's arguments), ``cosines`` (those of its nested
+    radicals recognised as cos(rπ): :mod:`.recognize`) and ``roots`` (the primes p of its √p inside the
+    field) say how its elements are shown (:meth:`forms`); they are no part of the field.
+    """
 
     M: int
     psi: list
     cos: list = field(default_factory=list)
+    angles: tuple = field(default=(), compare=False)
+    cosines: tuple = field(default=(), compare=False)
+    roots: tuple = field(default=(), compare=False)
+    _forms: object = field(default=None, compare=False, repr=False)
 
     @property
     def D(self) -> int:
         return len(self.psi) - 1
 
+    def forms(self):
+        """The :class:`~.cosforms.CosineForms` that show this field's elements (built once)."""
+        if self._forms is None:
+            from .cosforms import CosineForms          # (cosforms reads this module's tables)
+            self._forms = CosineForms(self)
+        return self._forms
 
-def cos_table(M: int) -> Cyclotomic:
-    """``Cyclotomic(M, ψ, cos)`` with ``cos[k]`` = cos(2πk/M) as coefficients (length D) in w = cos(2π/M).
+
+def cos_table(M: int, angles=(), cosines=(), roots=()) -> Cyclotomic:
+    """``Cyclotomic(M, ψ, cos)`` with ``cos[k]`` = cos(2πk/M) as coefficients (length D) in w = cos(2π/M);
+    ``angles``, ``cosines`` and ``roots`` are kept for showing its elements (:class:`Cyclotomic`).
 
     The degree is checked against ``MAX_CYCLOTOMIC_DEGREE`` first (:func:`cyclotomic_degree`).
     """
@@ -175,7 +192,7 @@ def cos_table(M: int) -> Cyclotomic:
     for k in range(2, M):                                     # c_{k+1} = 2w c_k − c_{k−1}
         shifted = [sp.Integer(0)] + [2 * c for c in cos[-1]]
         cos.append([a - b for a, b in zip(reduce(shifted), cos[-2])])
-    return Cyclotomic(M, psi, cos[:M])
+    return Cyclotomic(M, psi, cos[:M], tuple(angles), tuple(cosines), tuple(roots))
 
 
 def gauss_sum(p: int, cyc: Cyclotomic) -> list:

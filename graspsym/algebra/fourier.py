@@ -103,19 +103,20 @@ def _to_sum_of_angles(p, ctx: TrigContext, fourier=None) -> sp.Expr:
     k = len(ctx.pairs)
     if not k:
         return ctx.to_expr(p)
-    rest_atoms = ctx._atoms[2 * k:]
     groups = {}
     used, spectrum = fourier or _fourier(p, ctx)
     for (n, rest), (re, im) in spectrum.items():
         if not _positive(n):
             continue
-        factor = sp.Mul(*[a**e for a, e in zip(rest_atoms, rest) if e])
-        cos_c, sin_c = groups.get(n, (0, 0))
+        cos_t, sin_t = groups.setdefault(n, ([], []))
         scale = 1 if not any(n) else 2
-        groups[n] = (cos_c + sp.QQ.to_sympy(scale * re) * factor, sin_c - sp.QQ.to_sympy(scale * im) * factor)
+        if re:
+            cos_t.append((rest, scale * re))
+        if im:
+            sin_t.append((rest, -scale * im))
     terms = []
     for n in sorted(groups, key=lambda n: (sum(map(abs, n)), [-x for x in n])):
-        cos_c, sin_c = groups[n]
+        cos_c, sin_c = (ctx.rest_to_expr(t) for t in groups[n])       # its constants as cosforms shows them
         if not any(n):
             terms.append(cos_c)
             continue

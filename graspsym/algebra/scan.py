@@ -207,6 +207,8 @@ def ring_context(scan: Scan, exprs=()) -> tuple:
     # the radicands inside Q(ζ_M) are small primes (trial division found them: every prime of M is small)
     inside = {p for p in radicands if u is not None and ((p % 2 and M % p == 0) or (p == 2 and M % 8 == 0))}
     kept = sorted(radicands - inside)
+    if u is not None:                            # what the input names, for showing the field's elements
+        cyc.angles, cyc.cosines, cyc.roots = tuple(basis.pi_parts), tuple(cosines.values()), tuple(sorted(inside))
     radicals = [(sp.sqrt(p), sp.Dummy(f"r_{p}"), sp.Integer(p)) for p in kept]
     degree = (cyc.D if u is not None else 1) * 2 ** len(kept)
     algebraics, rational_atoms = [], {}

@@ -152,7 +152,7 @@ class TrigContext:
             return p.ring.to_sympy(p) if hasattr(p, "ring") else sp.sympify(p)
         parts = self.__dict__.setdefault("_parts", {})
         used_of = lambda monom: [(i, e) for i, e in enumerate(monom) if e]
-        return self._assembled(p.iterterms(), parts, used_of, p.ring.domain)
+        return self._assembled(self._shown_constants(p.iterterms(), self._u_at), parts, used_of, p.ring.domain)
 
     def to_expr_in(self, F, f) -> sp.Expr:
         """:meth:`to_expr` of an element held in FLINT: f in F, a ring of :meth:`arith` (its generators
@@ -163,7 +163,29 @@ class TrigContext:
         parts = self.__dict__.setdefault("_parts_in", {}).setdefault(F.gens_idx, {})
         idx = F.gens_idx
         used_of = lambda monom: [(idx[i], e) for i, e in enumerate(monom) if e]
-        return self._assembled(zip(f.monoms(), f.coeffs()), parts, used_of, self.ring().domain)
+        pos = idx.index(self._u_at) if self._u_at in idx else None
+        return self._assembled(self._shown_constants(zip(f.monoms(), f.coeffs()), pos), parts, used_of,
+                               self.ring().domain)
+
+    def rest_to_expr(self, terms) -> sp.Expr:
+        """The sum of ``terms`` (monomial over the generators after the angles' — the symbols and the
+        constants —, coefficient in QQ) as an expression, its constants shown as in :meth:`to_expr`."""
+        k = 2 * len(self.pairs)
+        parts = self.__dict__.setdefault("_parts_rest", {})
+        used_of = lambda monom: [(k + i, e) for i, e in enumerate(monom) if e]
+        pos = None if self._u_at is None else self._u_at - k
+        return self._assembled(self._shown_constants(terms, pos), parts, used_of, sp.QQ)
+
+    @cached_property
+    def _u_at(self):
+        """The index of the cyclotomic generator u among ``gens`` (None without one)."""
+        return None if self.u is None else self.gens.index(self.u)
+
+    def _shown_constants(self, terms, pos):
+        """``terms`` with their powers of u (at ``pos`` in a monomial) written as the cyclotomic constants a
+        reader knows (:mod:`.cosforms`): the exponent at ``pos`` becomes an atom's index there (read by
+        :meth:`_part`).  ``terms`` as they are without u."""
+        return terms if pos is None else self.cyclotomic.forms().regroup(terms, pos)
 
     def _assembled(self, terms, parts, used_of, domain) -> sp.Expr:
         """The sum of ``terms`` (monomial, coefficient): each monomial's part read from ``parts`` (made by
@@ -202,7 +224,10 @@ class TrigContext:
         for key in used:
             if key not in powers:
                 i, e = key
-                powers[key] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
+                if i == self._u_at:                    # u's exponent is an atom's index (_shown_constants)
+                    powers[key] = self.cyclotomic.forms().atoms[e]
+                else:
+                    powers[key] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
         if any(k not in ranks for k in used):
             self._rank(used)
         if sum(1 for i, _ in used if not plain[i]) > 1:

@@ -101,6 +101,9 @@ def _sums():
                 s1 ** 2 * c2 - s1 * c2 ** 2 + x - 1, -(r5 / 8 + sp.Rational(5, 8)) * s1 * s2 + c * c1 + s3 - 2,
                 r5 * x - c * x + s1 - 1,                                # two terms in x alone: SymPy decides
                 -r5 * x + c * x - s1 + 1, s1 * s2 * s3 - c1 * c2 - x ** 3 + sp.Rational(1, 2)]
+    # constants as the bases show them (cosforms): unevaluated cos/sin of rational multiples of π
+    k, l = sp.cos(3 * sp.pi / 10, evaluate=False), sp.sin(sp.pi / 10, evaluate=False)
+    yield from [k * s1 - l * c1 + 2 * l * s2 - c2, -k * s1 * c2 + l * c1 * c2 + 3 * k - 3 * l, k * x - l * x + s3 - 1]
 
 
 def test_a_sums_sign_is_decided_as_sympy_decides_it(monkeypatch):
@@ -123,7 +126,7 @@ def test_a_sums_sign_is_decided_as_sympy_decides_it(monkeypatch):
               models.three_fingered_on_sphere("SF"), models.fingers_on_sphere(5, "HF", True)):
         nullspace(g.A).basis
     ties = [g for g in seen if g.is_Add and 2 * sum(1 for t in g.args if t.could_extract_minus_sign()) == len(g.args)]
-    assert len([g for g in ties if len(g.args) > 2]) >= 5
+    assert len([g for g in ties if len(g.args) > 2]) >= 1      # (five before the constants were cosforms')
     assert evaluated                                       # terms sharing a monomial: cos(π/10)·x, cos(π/10)³·x
     assert all(ours(g) == g.could_extract_minus_sign() for g in seen)
 
