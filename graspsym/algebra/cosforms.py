@@ -184,7 +184,10 @@ class CosineForms:
 
         Remembered per element up to a rational factor (a basis repeats its constants in many entries).
         """
-        v = self._reduced([_qq(c) for c in coeffs])
+        return self._of(self._reduced([_qq(c) for c in coeffs]))
+
+    def _of(self, v) -> list:
+        """:meth:`combination` of D coordinates in QQ."""
         lead = next((c for c in v if c), None)
         if lead is None:
             return []
@@ -198,6 +201,8 @@ class CosineForms:
     def _reduced(self, v) -> list:
         """Coordinates of any length as D coordinates: w^e, e ≥ D, replaced by its remainder modulo ψ."""
         D, psi = self.D, self.cyc.psi
+        if len(v) == D:
+            return v
         v = v + [QQ(0)] * (D - len(v))
         for e in range(len(v) - 1, D - 1, -1):       # w^e = w^(e−D)·w^D, w^D = −Σ ψ_j w^j
             c = v.pop()
@@ -254,21 +259,28 @@ class CosineForms:
             if vec is None:
                 vec = groups[rest] = {}
             vec[monom[pos]] = coeff
-        out = []
+        out, D, zero = [], self.D, QQ(0)
         for rest, vec in groups.items():
             if len(vec) == 1 and 0 in vec:            # a rational coefficient: as it is
                 out.append((rest, vec[0]))
                 continue
-            vec = [vec.get(e, 0) for e in range(max(vec) + 1)]
+            top = max(vec)
+            if top < D:                               # a normal form's (the terms' coefficients are in QQ)
+                v = [zero] * D
+                for e, c in vec.items():
+                    v[e] = _qq(c)
+                comb = self._of(v)
+            else:
+                comb = self.combination([vec.get(e, 0) for e in range(top + 1)])
             head, tail = rest[:pos], rest[pos + 1:]
-            out.extend((head + (i,) + tail, c) for i, c in self.combination(vec))
+            out.extend((head + (i,) + tail, c) for i, c in comb)
         return out
 
 
 def _key(v) -> tuple:
     """A hashable key of a vector of rationals (numerators, then denominators: hashing an element of QQ
     itself goes through ``Fraction``, some thirty times slower)."""
-    return tuple([QQ.numer(c) for c in v] + [QQ.denom(c) for c in v])
+    return tuple([c.numerator for c in v] + [c.denominator for c in v])
 
 
 _QQ_TYPE = type(QQ(1))
