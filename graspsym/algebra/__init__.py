@@ -20,7 +20,8 @@ mapped into an explicit polynomial ring and:
 The modules, bottom up: :mod:`.primefield` (square roots, roots of unity and
 polynomial roots modulo a prime), :mod:`.constants` (algebraic constants as
 generators with their minimal polynomials; the primes of modular evaluation),
-:mod:`.recognize` (nested radicals recognised as cos(rπ)), :mod:`.angles` (the
+:mod:`.recognize` (nested radicals recognised as cos(rπ)), :mod:`.cosforms` (those
+constants shown as cos(7π/30), sin(7π/30), not as powers of cos(π/30)), :mod:`.angles` (the
 angle basis: directions independent over QQ), :mod:`.compound` (a chain's sums
 of angles as basis angles), :mod:`.flintring` (the FLINT mirror of a ring),
 :mod:`.factor` (gcd and factoring in subrings), :mod:`.trig` (the ring: sin/cos

@@ -103,6 +103,7 @@ class CosineForms:
             out.append(_atom(k, kind, M, table[k]))
 
         angles = [sp.Rational(r) for r in self.cyc.angles] + [_twist(r) for r in self.cyc.cosines]
+        angles = [r for r in angles if (r * M / 2).is_Integer]   # multiples of 2π/M (the field's; others unnamed)
         for j in range(1, M + 1):
             if len(named) >= quarter - 1:
                 break

@@ -147,6 +147,8 @@ class TrigContext:
         (√2·√3 = √6) go through ``Mul``.  The terms are handed to ``Add`` in the order of
         ``Basic.compare`` (nearly: Add's own sort checks it in about n comparisons).  Each monomial's
         factors are read once per context (a basis repeats a finger's monomials in many entries).
+        Cyclotomic constants are shown as the input names them (cos(7π/30), not powers of
+        cos(π/30)): :meth:`_shown_constants`.
         """
         if not self.gens:
             return p.ring.to_sympy(p) if hasattr(p, "ring") else sp.sympify(p)
