@@ -36,23 +36,25 @@ def _value(cyc, coeffs):
 @pytest.mark.parametrize("M, angles", [(60, (R(7, 30),)), (20, (R(2, 5),)), (28, (R(1, 7), R(3, 14))),
                                        (24, (R(1, 12),)), (120, (R(7, 30), R(1, 8)))])
 def test_every_combination_is_the_element_at_40_digits_and_not_longer(M, angles):
-    """Random elements (sparse sums of the input's harmonics, and dense ones): each combination equals its
-    element at 40 digits and has at most as many terms as its power form."""
+    """Random elements (sums of two cos(2πk/M), and dense ones): each combination equals its element at 40
+    digits and has at most as many terms as its power form; a sum of two cosines comes back in two terms."""
     cyc = cos_table(M, angles=angles)
     forms = cyc.forms()
     rng = random.Random(M)
     with mpmath.workdps(45):
         for _ in range(40):
-            if rng.random() < 0.5:
+            sparse = rng.random() < 0.5
+            if sparse:
                 ks = rng.sample(range(M), 2)
-                v = [sum(R(rng.randint(-9, 9), rng.randint(1, 9)) * c for c in col) for col in
-                     zip(*[cyc.cos[k] for k in ks])]
+                cs = [R(rng.randint(-9, 9) or 1, rng.randint(1, 9)) for _ in ks]
+                v = [sum(a * c for a, c in zip(cs, col)) for col in zip(*[cyc.cos[k] for k in ks])]
             else:
                 v = [R(rng.randint(-50, 50), rng.randint(1, 20)) for _ in range(cyc.D)]
             comb = forms.combination(v)
             shown = sum(sp.QQ.to_sympy(c) * forms.atoms[i] for i, c in comb)
             assert abs(sp.N(shown, 45) - _value(cyc, v)) < mpmath.mpf(10) ** -40
             assert len(comb) <= sum(1 for c in v if c)
+            assert len(comb) <= 2 or not sparse                   # two cosines found again (±, or one of them)
 
 
 def test_harmonics_of_the_input_angle_are_one_term_each():
