@@ -70,6 +70,30 @@ def dense_matrix(rows, cols, angles=4, seed=1):
                      + rng.randint(-2, 2))
 
 
+def dense_jacobian(rows, cols, angles=7, rank=None, product=False, seed=1):
+    """A dense matrix as a dense Jacobian's: entries a·cos q_i cos q_j + b·sin(q_i + q_k) + c·sin q_m + d (random
+    small integers, random angles of ``angles``), harder than :func:`dense_matrix`'s.  ``rank`` < rows makes it
+    rank-deficient: the last ``rows − rank`` rows are combinations of the first with trigonometric coefficients
+    (row_k = cos q_1 · row_0 + row_1 − 2 sin q_2 · row_2, a dependency among a few rows), or with ``product`` the
+    matrix is B·C (B rows × rank, C rank × cols: a dependency among all rows)."""
+    rng = random.Random(seed)
+    q = sp.symbols(f"q1:{angles + 1}", real=True)
+
+    def entry():
+        i, j, k, m = (rng.randrange(angles) for _ in range(4))
+        return (rng.choice([-3, -2, -1, 1, 2, 3]) * sp.cos(q[i]) * sp.cos(q[j]) + rng.randint(-3, 3) * sp.sin(q[i] + q[k])
+                + rng.randint(-2, 2) * sp.sin(q[m]) + rng.randint(-2, 2))
+    if rank is None:
+        return sp.Matrix(rows, cols, lambda i, j: entry())
+    if product:
+        B = sp.Matrix(rows, rank, lambda i, j: entry() if i == j or rng.random() < 0.5 else rng.randint(-2, 2))
+        return (B * sp.Matrix(rank, cols, lambda i, j: entry())).applyfunc(sp.expand)
+    A = sp.Matrix(rank, cols, lambda i, j: entry())
+    extra = [(sp.cos(q[(k + 0) % angles]) * A.row(k % rank) + A.row((k + 1) % rank)
+              - 2 * sp.sin(q[(k + 1) % angles]) * A.row((k + 2) % rank)).applyfunc(sp.expand) for k in range(rows - rank)]
+    return sp.Matrix.vstack(A, *extra)
+
+
 def disk_grasp(points):
     from graspsym import Contact, Grasp, Hand
     return Grasp(Hand([]), [Contact(p, [-x for x in p], "HF") for p in points], p=(0, 0))
@@ -93,6 +117,11 @@ CASES["BarrettHand HF"] = (_barrett, None, None)
 CASES["symbolic DH 1x6R HF"] = (lambda: chain_grasp(6, table="symbolic", fingers=1), None, None)
 CASES["symbolic DH 3x6R HF"] = (lambda: chain_grasp(6, table="symbolic"), None, None)
 CASES.update({f"dense {r}x{c}": (lambda r=r, c=c: dense_matrix(r, c), None, None) for r, c in ((4, 5), (5, 6), (6, 7))})
+CASES.update({f"dense J {r}x{c}": (lambda r=r, c=c: dense_jacobian(r, c), None, None) for r, c in ((4, 5), (5, 6), (6, 7))})
+CASES["dense J 6x7 rank 5"] = (lambda: dense_jacobian(6, 7, rank=5), None, None)
+CASES["dense J 6x7 rank 4"] = (lambda: dense_jacobian(6, 7, rank=4), None, None)
+CASES["dense J 4x5 = BC rank 3"] = (lambda: dense_jacobian(4, 5, rank=3, product=True), None, None)
+CASES["dense J 6x7 = BC rank 5"] = (lambda: dense_jacobian(6, 7, rank=5, product=True), None, None)
 CASES["friction 8 on a disk"] = (lambda: _circle(8), None, None)
 CASES["friction 12 on a disk"] = (lambda: _circle(12), None, None)
 CASES["friction 12 in an arc"] = (lambda: _circle(48, 12), None, None)
