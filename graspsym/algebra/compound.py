@@ -26,7 +26,7 @@ import sympy as sp
 
 from .angles import AngleBasis
 
-__all__ = ["compound_angles"]
+__all__ = ["compound_angles", "compound_rebase"]
 
 _P = (1 << 61) - 31         # a prime ≡ 1 (mod 4), so −1 has a square root _I modulo it
 _I = next(t for t in (pow(a, (_P - 1) // 4, _P) for a in range(2, 64)) if t * t % _P == _P - 1)
@@ -151,6 +151,87 @@ def compound_angles(exprs, basis: AngleBasis, seed: int = 0) -> list:
     Ordered for :meth:`AngleBasis.rebase`: more angles summed first (those save the most terms),
     then the more often met.  Vectors with one entry (the directions themselves) are left out.
     """
+    return _candidates(exprs, basis, seed)[0]
+
+
+def compound_rebase(exprs, basis: AngleBasis, seed: int = 0) -> bool:
+    """Rebase ``basis`` on :func:`compound_angles` of ``exprs``; False when that makes them longer (then the
+    caller discards the rebased basis and keeps the directions).
+
+    Sums of angles shorten a chain's entries (θ2 + θ3 + θ4 one generator), but in a dense matrix whose entries
+    mix many angles, alone and in pairs (a·cos q3 cos q6 + b·sin(q3 + q7)), a basis of pair sums writes each
+    single angle as a long combination of them: entries of 4 terms became 300.  So the entries' terms are
+    estimated over both bases (:func:`_estimate`, with the harmonics the search computed) and the sums kept
+    unless they cost more than twice as many (the estimate is rough: a grasp matrix's sums, 12 % over by it,
+    are kept as they were; the dense matrices of benchmarks/chains.py are 8-190x over).
+
+    >>> import sympy as sp
+    >>> q = sp.symbols("q1:5", real=True)
+    >>> dense = [sp.cos(q[0]) * sp.cos(q[1]) + sp.sin(q[0] + q[2]), sp.sin(q[1] + q[3]) + sp.cos(q[2]) * sp.cos(q[3]),
+    ...          sp.cos(q[0] + q[3]) + sp.sin(q[1]) * sp.sin(q[2])]
+    >>> compound_rebase(dense, AngleBasis(list(q) + [q[0] + q[2], q[1] + q[3], q[0] + q[3]]))
+    False
+    >>> t1, t2 = sp.symbols("theta1:3", real=True)
+    >>> compound_rebase([sp.cos(t1) * sp.cos(t2) - sp.sin(t1) * sp.sin(t2)], AngleBasis([t1, t2]))
+    True
+    """
+    vectors, spec = _candidates(exprs, basis, seed)
+    if not vectors:
+        return True
+    before = _estimate(exprs, spec, lambda v: dict(_unpacked(v)))
+    basis.rebase(vectors)
+    after = _estimate(exprs, spec, lambda v: basis._new_coordinates(dict(_unpacked(v))))
+    return after <= 2 * before
+
+
+def _estimate(exprs, spec, coordinates) -> int:
+    """The terms of ``exprs`` written out over a basis, estimated (a heuristic: it decides speed, never a result).
+
+    ``coordinates(v)``: the multiples ``{basis angle: n}`` of a packed harmonic vector v.  A sine or cosine of
+    ``Σ n_k θ_k`` is counted as ``2^(k−1) Π ⌈(|n_k| + 1)/2⌉`` terms.  A subexpression counts the lesser of its
+    spectrum's harmonics so counted (what it reduces to: sin(φ − θ1 − θ2) + sin(φ − θ1), written as products
+    of a chain's sines and cosines) and its structure's count (sums adding, products multiplying:
+    cos q1 cos q2 is one term, though its spectrum has two harmonics).
+    """
+    memo, cap = {}, 1 << 40
+
+    def harmonic(v) -> int:
+        mult = coordinates(v)
+        out = 1 << max(len(mult) - 1, 0)
+        for n in mult.values():
+            out *= (abs(n) + 2) // 2
+        return out
+
+    def terms(e) -> int:
+        out = memo.get(e)
+        if out is not None:
+            return out
+        if e.is_Atom:
+            out = 1
+        elif isinstance(e, (sp.sin, sp.cos)):
+            v = _packed(spec.basis.direction_parts(e.args[0])[0])
+            out = harmonic(v) if v else 1
+        else:
+            if e.is_Add:
+                out = sum(terms(a) for a in e.args)
+            elif e.is_Mul:
+                out = 1
+                for a in e.args:
+                    out = min(out * terms(a), cap)
+            elif e.is_Pow and e.exp.is_Integer and e.exp > 0:
+                out = min(terms(e.base) ** min(int(e.exp), 40), cap)
+            else:
+                out = sum(terms(a) for a in e.args) or 1
+            f = spec.memo.get(e)
+            if f is not None:
+                out = min(out, sum(harmonic(v) for v in f if v > 0) + (1 if 0 in f else 0))
+        memo[e] = out
+        return out
+    return sum(terms(e) for e in exprs)
+
+
+def _candidates(exprs, basis: AngleBasis, seed: int = 0) -> tuple:
+    """``(vectors, spectra)``: :func:`compound_angles` and the :class:`_Spectrum` that found them."""
     import random
     spec = _Spectrum(basis, random.Random(seed))
     vector, below, none = {}, {}, frozenset()
@@ -187,4 +268,4 @@ def compound_angles(exprs, basis: AngleBasis, seed: int = 0) -> list:
                 count[vector[x]] = count.get(vector[x], 0) + 1
     n = len(basis.directions)
     dense = lambda v: tuple(dict(v).get(k, 0) for k in range(n))
-    return [dense(v) for v in sorted(count, key=lambda v: (-len(v), -count[v], v))]
+    return [dense(v) for v in sorted(count, key=lambda v: (-len(v), -count[v], v))], spec

@@ -28,7 +28,7 @@ from math import gcd
 import sympy as sp
 
 from .angles import AngleBasis
-from .compound import compound_angles
+from .compound import compound_rebase
 from .constants import Radicands, algebraic_by_form, cos_table, degree_bound, minimal_poly
 from .entries import INVERSE_TRIG, float_in, shown_float, survey
 from .recognize import recognize_cos
@@ -185,11 +185,12 @@ def _classify_atoms(atoms, radicands) -> tuple:
 def ring_context(scan: Scan, exprs=()) -> tuple:
     """The ring's TrigContext from a scan, and the conversion tables: ``(ctx, basis, tables)``.
 
-    The angle basis takes the compound angles of ``exprs`` (:func:`.compound.compound_angles`).
+    The angle basis takes the compound angles of ``exprs`` (:func:`.compound.compound_angles`) when they
+    shorten them (:func:`.compound.compound_rebase`).
     """
     basis = AngleBasis(sorted(scan.args, key=sp.default_sort_key))
-    if len(basis.directions) > 1 and exprs:
-        basis.rebase(compound_angles(exprs, basis))
+    if len(basis.directions) > 1 and exprs and not compound_rebase(exprs, basis):
+        basis = AngleBasis(sorted(scan.args, key=sp.default_sort_key))     # the sums would lengthen the entries
     if scan.pi and basis.has_numeric:
         raise Refused("π enters polynomially beside numeric angles such as sin(1/3): their algebraic independence "
                        "is not a theorem; use symbols for the lengths or the angles")

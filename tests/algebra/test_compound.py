@@ -100,3 +100,24 @@ def test_a_products_spectrum_is_the_convolution_of_its_factors_spectra():
     zero = sp.sin(x) ** 2 + sp.cos(x) ** 2 - 1                     # identically zero: the empty spectrum
     assert spec(zero) == {} and spec(sp.Mul(a, zero, sp.cos(y), evaluate=False)) == {}
     assert spec(sp.Mul(*[sp.cos(x) + sp.cos(y)] * 5, evaluate=False)) is None     # 32 harmonics > the cap
+
+
+def _dense_entries(seed=3, n=24, angles=7):
+    """Entries of a dense Jacobian: a·cos q_i cos q_j + b·sin(q_i + q_k) + c (many pair sums, each met once or twice)."""
+    import random
+    rng = random.Random(seed)
+    q = sp.symbols(f"q1:{angles + 1}", real=True)
+    pick = lambda: q[rng.randrange(angles)]
+    return q, [rng.choice([-2, 1, 3]) * sp.cos(pick()) * sp.cos(pick()) + rng.choice([-1, 2]) * sp.sin(pick() + pick())
+               + rng.randint(-2, 2) for _ in range(n)]
+
+
+def test_a_dense_matrix_keeps_its_own_angles_where_pair_sums_would_lengthen_its_entries():
+    q, exprs = _dense_entries()
+    ctx, fractions = from_exprs(exprs, compound=True)
+    assert ctx.angles == list(q)                       # the directions, not a basis of pair sums
+    plain_ctx, plain = from_exprs(exprs)
+    assert [len(n) for n, _ in fractions] == [len(n) for n, _ in plain]
+    for e, (n, _) in zip(exprs, fractions):            # and exact
+        assert is_zero(sp.expand(ctx.to_expr(n) - e))
+
