@@ -17,19 +17,20 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass, field
 
-from ..errors import InternalError
+from ..errors import BudgetExceeded, InternalError
 from . import minors
 from .factor import content_free
 from .flintring import force, product_budget
 from .minors import TooBig, Unexpanded, det_tree
 from .polymatrix import PolyMatrix, is_one, mod_point
-from .rank import generic_rank
-from .solve import solve
+from .rank import generic_rank, independent
+from .solve import CRAMER_MAX, solve
 
 __all__ = ["Kernel", "kernel", "verify", "spot_check", "VERIFIED"]
 
 VERIFIED = ("exactly: the pivot rows by the adjugate identity (fraction-free solve in the ring), every "
-            "dependent row reduced to zero modulo sin²+cos²=1; all rows spot-checked at 2 random points mod p")
+            "dependent row reduced to zero modulo sin²+cos²=1 (or proven a combination of a few pivot rows, y·M "
+            "reduced to zero); all rows spot-checked at 2 random points mod p")
 
 
 @dataclass
@@ -152,6 +153,8 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
             vec[c] = det_tree(Ma)
         vectors.append(vec)
     dependent = [i for i in range(E.shape[0]) if i not in rows]
+    if dependent and combinations_proven(E, rows, cols, dependent, seed, salt):
+        return Kernel(vectors, piv.rank, rows, cols, [den])
     F = E.ctx.arith()                       # FLINT when it is on: the minors expanded there, not in SymPy's ring
     for vec in vectors if dependent else []:
         memo = {}
@@ -167,6 +170,83 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
             if F.normal(acc):
                 return None                 # the point missed the generic rank: try again
     return Kernel(vectors, piv.rank, rows, cols, [den])
+
+
+#: the most terms of a minor of a row combination (:func:`combinations_proven`; past it, the dependent rows are
+#: multiplied out with the kernel's minors instead): y = det B · y₀, the short null vector y₀ times a minor of
+#: the few rows it combines (3 x 3 minors of a dense Jacobian's entries: about 1,000 terms)
+COMBINATION_LIMIT = 20_000
+
+
+def combinations_proven(E: PolyMatrix, rows, cols, dependent, seed: int, salt: int = 0) -> bool:
+    """Is every dependent row proven a combination of the pivot rows, by a small left null vector?
+
+    Then every vector the pivot rows annihilate (Cramer's, by the Laplace identity) is annihilated by
+    every row, and the dependent rows need not be multiplied out with the kernel's minors: for a dense
+    matrix those are r x r minors of tens of thousands of terms each (the 6 x 7 of benchmarks/chains.py of
+    rank 5 asks 22 million terms), where a row that is ``cos q1 · row_0 + row_1`` has a null vector of
+    three short entries.  For each dependent row d: at a point over GF(P) row d is ``Σ λ_i row_i`` over
+    the pivot rows I; S, the rows with λ_i ≠ 0, give the block ``B = E[S, C']`` (C' columns independent
+    there); ``y_d = det B`` and ``y_S`` solve ``y_S B = −y_d E[d, C']`` fraction-free (minors of
+    ``|S| ≤ CRAMER_MAX`` rows, within ``COMBINATION_LIMIT`` terms), and ``y · E = 0`` is reduced exactly on
+    every column.
+    ``y_d`` is non-zero (B is non-singular at the point), so row d is a combination of the rows S over
+    the ring's fractions (a domain).  False, for the caller's expansion, when a support is missed at the
+    point, a minor is too large or a product past its budget: only speed depends on it.
+    """
+    point = mod_point(E.ctx, random.Random(seed + 104729), seed, salt)
+    P, M = point.P, E.at_mod(point)
+    coeffs = _row_coefficients([M[i] for i in rows], [M[d] for d in dependent], cols, P)
+    if coeffs is None:
+        return False
+    F = E.ctx.arith()
+    for d, lam in zip(dependent, coeffs):
+        S = [i for i, x in zip(rows, lam) if x]
+        if len(S) > CRAMER_MAX:
+            return False
+        picked = independent([[M[i][j] for i in S] for j in range(E.shape[1])], P)[:len(S)] if S else []
+        if len(picked) < len(S):                        # pragma: no cover - rows independent at the point
+            return False
+        block = [[E.rows[i][j] for i in S] for j in picked]          # Bᵀ: y_S solves Bᵀ y_S = −y_d E[d, C']ᵀ
+        try:
+            if S:
+                X, den = solve(block, [[-E.rows[d][j]] for j in picked], E.ctx, COMBINATION_LIMIT)
+            else:
+                X, den = [], E.ring.one
+            y = [(d, F.to(den))] + [(i, F.to(x[0])) for i, x in zip(S, X) if x[0]]
+            for j in range(E.shape[1]):
+                acc = F.zero
+                for i, yi in y:
+                    a = E.rows[i][j]
+                    if a:
+                        fa = F.to(a)
+                        product_budget(fa, yi, "checking a row combination")
+                        acc += fa * yi
+                if F.normal(acc):
+                    return False
+        except (minors.TooBig, BudgetExceeded):
+            return False
+    return True
+
+
+def _row_coefficients(pivots, others, cols, P):
+    """For each row of ``others``: λ with ``Σ λ_i pivots[i] = row`` modulo P (the pivot rows independent on
+    ``cols``, which decide λ), or None when the pivot block is singular there."""
+    r = len(pivots)
+    # Gauss-Jordan on [Bᵀ | rhs], B = pivots on cols (r x r): the unknowns are λ, the equations the columns
+    aug = [[pivots[i][c] for i in range(r)] + [row[c] for row in others] for c in cols]
+    for k in range(r):
+        piv = next((i for i in range(k, r) if aug[i][k] % P), None)
+        if piv is None:
+            return None
+        aug[k], aug[piv] = aug[piv], aug[k]
+        inv = pow(aug[k][k], -1, P)
+        aug[k] = [x * inv % P for x in aug[k]]
+        for i in range(r):
+            if i != k and aug[i][k]:
+                f = aug[i][k]
+                aug[i] = [(x - f * y) % P for x, y in zip(aug[i], aug[k])]
+    return [[aug[i][r + t] for i in range(r)] for t in range(len(others))]
 
 
 def verify(pm: PolyMatrix, vectors, only=None) -> bool:

@@ -65,3 +65,68 @@ def test_structured_kernel_refuses_a_point_that_missed_the_rank(monkeypatch):
     assert right is not None and right.rank == 2 and len(right.vectors) == 1
     monkeypatch.setattr(kmod, "generic_rank", lambda *args: Pivots(1, [2], [1]))    # rank 1 at an unlucky point
     assert kmod._structured_attempt(pm, 3, 0) is None
+
+
+def _dependent_dense(rows, cols, rank, seed):
+    """A dense trigonometric matrix whose last rows are combinations of a few of the first (trigonometric
+    coefficients): as benchmarks/chains.py's dense Jacobians, smaller."""
+    import random
+    rng = random.Random(seed)
+    t = sp.symbols("t1:6", real=True)
+    pick = lambda: t[rng.randrange(len(t))]
+    entry = lambda: (rng.choice([-2, 1, 3]) * sp.cos(pick()) * sp.cos(pick()) + rng.choice([-1, 2]) * sp.sin(pick() + pick())
+                     + rng.randint(-2, 2))
+    A = sp.Matrix(rank, cols, lambda i, j: entry())
+    extra = [(sp.cos(t[k]) * A.row(k % rank) - 2 * A.row((k + 1) % rank)).applyfunc(sp.expand) for k in range(rows - rank)]
+    return sp.Matrix.vstack(A, *extra)
+
+
+def _checked_at_40_digits(M, basis, nullity, seed):
+    """M·N ≈ 0 relative to 1e-30 at a random point, N of full column rank, nullity as M's SVD there."""
+    import mpmath
+    import random
+    rng = random.Random(seed)
+    with mpmath.workdps(40):
+        syms = sorted(M.free_symbols, key=str)
+        point = {s: sp.Rational(rng.randint(-150, 150), 100) for s in syms}
+        num = lambda X: mpmath.matrix([[sp.N(e.subs(point), 45) for e in X.row(i)] for i in range(X.rows)])
+        Mn, Nn = num(M), num(sp.Matrix.hstack(*basis))
+        sM, sN = mpmath.svd_r(Mn, compute_uv=False), mpmath.svd_r(Nn, compute_uv=False)
+        assert M.cols - sum(1 for x in sM if x > mpmath.mpf(10) ** -30 * max(sM)) == nullity == len(basis)
+        assert min(sN) > mpmath.mpf(10) ** -20 * max(sN)
+        assert mpmath.mnorm(Mn * Nn, "f") < mpmath.mpf(10) ** -30 * mpmath.mnorm(Mn, "f") * mpmath.mnorm(Nn, "f")
+
+
+def test_dependent_rows_are_proven_combinations_of_a_few_pivot_rows(monkeypatch):
+    """Unexpanded (Cramer) kernels of rank-deficient dense matrices: each dependent row is proven a combination
+    of the pivot rows by a short exact null vector, and the basis is the one the old route (every dependent row
+    multiplied out with the minors) gives; both checked at 40 digits."""
+    from graspsym.algebra import kernel as kmod
+    monkeypatch.setattr(minors, "EXPAND_LIMIT", 20)              # the unexpanded route, as a larger matrix takes
+    proofs = []
+    real = kmod.combinations_proven
+    monkeypatch.setattr(kmod, "combinations_proven", lambda *args: proofs.append(real(*args)) or proofs[-1])
+    for rows, cols, rank, seed in ((4, 5, 3, 1), (4, 5, 2, 2), (3, 5, 2, 3)):
+        M = _dependent_dense(rows, cols, rank, seed)
+        proofs.clear()
+        new = nullspace(M, seed=seed)
+        assert proofs and all(proofs) and new.rank == rank
+        monkeypatch.setattr(kmod, "combinations_proven", lambda *args: False)
+        old = nullspace(M, seed=seed)
+        monkeypatch.setattr(kmod, "combinations_proven", lambda *args: proofs.append(real(*args)) or proofs[-1])
+        assert old.rank == rank and new.pivot_rows == old.pivot_rows and new.pivot_cols == old.pivot_cols
+        assert sp.expand(new.matrix() - old.matrix()) == sp.zeros(cols, cols - rank)   # the same Cramer vectors
+        _checked_at_40_digits(M, new.basis, cols - rank, seed)
+
+
+def test_a_row_that_is_no_combination_is_not_proven_one():
+    """combinations_proven on rows that are independent (a pivot block one short, as an unlucky point would
+    give) or on a row changed by a term that vanishes at no point: False, never a proof."""
+    from graspsym.algebra.kernel import combinations_proven
+    M = _dependent_dense(4, 5, 3, 1)
+    pm = PolyMatrix.from_matrix(M)
+    assert combinations_proven(pm, [0, 1, 2], [0, 1, 2], [3], 0)
+    assert not combinations_proven(pm, [0, 1], [0, 1], [2, 3], 0)          # row 2 is independent of rows 0, 1
+    t1 = sp.Symbol("t1", real=True)
+    bent = PolyMatrix.from_matrix(M.row_insert(4, M.row(3) + sp.Matrix([[0, 0, 0, 0, sp.sin(t1) ** 2 / 10**12]])))
+    assert not combinations_proven(bent, [0, 1, 2], [0, 1, 2], [4], 0)
