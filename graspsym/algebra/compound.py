@@ -32,6 +32,7 @@ _P = (1 << 61) - 31         # a prime ≡ 1 (mod 4), so −1 has a square root _
 _I = next(t for t in (pow(a, (_P - 1) // 4, _P) for a in range(2, 64)) if t * t % _P == _P - 1)
 _HARMONICS_MAX = 8          # a subexpression with more than this many pairs ±n of harmonics is not followed up
 _BITS = 40                  # bits per direction of a packed harmonic vector
+_SAMPLE = 8                 # entries compound_rebase estimates the terms of
 
 
 def _packed(mult: dict) -> int:
@@ -178,9 +179,12 @@ def compound_rebase(exprs, basis: AngleBasis, seed: int = 0) -> bool:
     vectors, spec = _candidates(exprs, basis, seed)
     if not vectors:
         return True
-    before = _estimate(exprs, spec, lambda v: dict(_unpacked(v)))
+    # estimated on at most _SAMPLE entries, evenly spread (a hand's matrices have thousands, alike finger by finger)
+    entries = [e for e in exprs if not e.is_Atom]
+    sample = entries[::max(1, len(entries) // _SAMPLE)]
+    before = _estimate(sample, spec, lambda v: dict(_unpacked(v)))
     basis.rebase(vectors)
-    after = _estimate(exprs, spec, lambda v: basis._new_coordinates(dict(_unpacked(v))))
+    after = _estimate(sample, spec, lambda v: basis._new_coordinates(dict(_unpacked(v))))
     return after <= 2 * before
 
 
@@ -193,13 +197,16 @@ def _estimate(exprs, spec, coordinates) -> int:
     of a chain's sines and cosines) and its structure's count (sums adding, products multiplying:
     cos q1 cos q2 is one term, though its spectrum has two harmonics).
     """
-    memo, cap = {}, 1 << 40
+    memo, cap, widths = {}, 1 << 40, {}
 
     def harmonic(v) -> int:
-        mult = coordinates(v)
-        out = 1 << max(len(mult) - 1, 0)
-        for n in mult.values():
-            out *= (abs(n) + 2) // 2
+        out = widths.get(v)
+        if out is None:
+            mult = coordinates(v)
+            out = 1 << max(len(mult) - 1, 0)
+            for n in mult.values():
+                out *= (abs(n) + 2) // 2
+            widths[v] = out
         return out
 
     def terms(e) -> int:

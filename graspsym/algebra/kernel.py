@@ -24,12 +24,12 @@ from .flintring import force, product_budget
 from .minors import TooBig, Unexpanded, det_tree
 from .polymatrix import PolyMatrix, is_one, mod_point
 from .rank import generic_rank, independent
-from .solve import CRAMER_MAX, solve
+from .solve import CRAMER_MAX, solve, solve_in
 
 __all__ = ["Kernel", "kernel", "verify", "spot_check", "VERIFIED"]
 
 VERIFIED = ("exactly: the pivot rows by the adjugate identity (fraction-free solve in the ring), every "
-            "dependent row reduced to zero modulo sin²+cos²=1 (or proven a combination of a few pivot rows, y·M "
+            "dependent row reduced to zero modulo sin²+cos²=1 (or proven a combination of fewer pivot rows, y·M "
             "reduced to zero); all rows spot-checked at 2 random points mod p")
 
 
@@ -153,8 +153,11 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
             vec[c] = det_tree(Ma)
         vectors.append(vec)
     dependent = [i for i in range(E.shape[0]) if i not in rows]
-    if dependent and combinations_proven(E, rows, cols, dependent, seed, salt):
-        return Kernel(vectors, piv.rank, rows, cols, [den])
+    if dependent:                           # the rows proven combinations of fewer pivot rows need no expansion
+        proven = combinations_proven(E, rows, cols, dependent, seed, salt)
+        dependent = [d for d in dependent if d not in proven]
+        if not dependent:
+            return Kernel(vectors, piv.rank, rows, cols, [den])
     F = E.ctx.arith()                       # FLINT when it is on: the minors expanded there, not in SymPy's ring
     for vec in vectors if dependent else []:
         memo = {}
@@ -178,55 +181,61 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
 COMBINATION_LIMIT = 20_000
 
 
-def combinations_proven(E: PolyMatrix, rows, cols, dependent, seed: int, salt: int = 0) -> bool:
-    """Is every dependent row proven a combination of the pivot rows, by a small left null vector?
+def combinations_proven(E: PolyMatrix, rows, cols, dependent, seed: int, salt: int = 0) -> set:
+    """The dependent rows proven combinations of a few of the pivot rows, by short left null vectors.
 
-    Then every vector the pivot rows annihilate (Cramer's, by the Laplace identity) is annihilated by
-    every row, and the dependent rows need not be multiplied out with the kernel's minors: for a dense
-    matrix those are r x r minors of tens of thousands of terms each (the 6 x 7 of benchmarks/chains.py of
-    rank 5 asks 22 million terms), where a row that is ``cos q1 · row_0 + row_1`` has a null vector of
-    three short entries.  For each dependent row d: at a point over GF(P) row d is ``Σ λ_i row_i`` over
-    the pivot rows I; S, the rows with λ_i ≠ 0, give the block ``B = E[S, C']`` (C' columns independent
-    there); ``y_d = det B`` and ``y_S`` solve ``y_S B = −y_d E[d, C']`` fraction-free (minors of
-    ``|S| ≤ CRAMER_MAX`` rows, within ``COMBINATION_LIMIT`` terms), and ``y · E = 0`` is reduced exactly on
-    every column.
-    ``y_d`` is non-zero (B is non-singular at the point), so row d is a combination of the rows S over
-    the ring's fractions (a domain).  False, for the caller's expansion, when a support is missed at the
-    point, a minor is too large or a product past its budget: only speed depends on it.
+    Every vector the pivot rows annihilate (Cramer's, by the Laplace identity) is then annihilated by such
+    a row, which need not be multiplied out with the kernel's minors: for a dense matrix those are r x r
+    minors of tens of thousands of terms each (the 6 x 7 of benchmarks/chains.py of rank 5 asks 22 million
+    terms), where a row that is ``cos q1 · row_0 + row_1 − 2 sin q2 · row_2`` has a null vector of 3 x 3
+    minors.  For each dependent row d: at a point over GF(P) row d is ``Σ λ_i row_i`` over the pivot rows I;
+    S, the rows with λ_i ≠ 0, give the block ``B = E[S, C']`` (C' columns independent there);
+    ``y_d = det B`` and ``y_S`` solve ``y_S B = −y_d E[d, C']`` fraction-free (Cramer in the context's
+    arithmetic, each minor within ``COMBINATION_LIMIT`` terms), and ``y · E = 0`` is reduced exactly on
+    every column.  ``y_d`` is non-zero (B is non-singular at the point), so row d is a combination of the
+    rows S over the ring's fractions (a domain).  A row whose support is more than about half the pivot rows
+    (minors nearly as large as the kernel's: a grasp's 9 x 6 G of rank 6 has supports of 5, and checking
+    them cost 5x its old route), missed at the point, or past a limit or budget is left out, for the
+    caller's expansion: only speed depends on it.
     """
     point = mod_point(E.ctx, random.Random(seed + 104729), seed, salt)
     P, M = point.P, E.at_mod(point)
     coeffs = _row_coefficients([M[i] for i in rows], [M[d] for d in dependent], cols, P)
+    proven = set()
     if coeffs is None:
-        return False
+        return proven
     F = E.ctx.arith()
     for d, lam in zip(dependent, coeffs):
         S = [i for i, x in zip(rows, lam) if x]
-        if len(S) > CRAMER_MAX:
-            return False
+        if 2 * len(S) > len(rows) + 1 or len(S) > CRAMER_MAX:      # minors nearly the kernel's: no gain
+            continue
         picked = independent([[M[i][j] for i in S] for j in range(E.shape[1])], P)[:len(S)] if S else []
         if len(picked) < len(S):                        # pragma: no cover - rows independent at the point
-            return False
-        block = [[E.rows[i][j] for i in S] for j in picked]          # Bᵀ: y_S solves Bᵀ y_S = −y_d E[d, C']ᵀ
+            continue
+        block = [[F.to(E.rows[i][j]) for i in S] for j in picked]      # Bᵀ: y_S solves Bᵀ y_S = −y_d E[d, C']ᵀ
         try:
             if S:
-                X, den = solve(block, [[-E.rows[d][j]] for j in picked], E.ctx, COMBINATION_LIMIT)
+                X, den = solve_in(F, block, [[F.to(-E.rows[d][j])] for j in picked], E.ctx, COMBINATION_LIMIT)
             else:
-                X, den = [], E.ring.one
-            y = [(d, F.to(den))] + [(i, F.to(x[0])) for i, x in zip(S, X) if x[0]]
-            for j in range(E.shape[1]):
-                acc = F.zero
-                for i, yi in y:
-                    a = E.rows[i][j]
-                    if a:
-                        fa = F.to(a)
-                        product_budget(fa, yi, "checking a row combination")
-                        acc += fa * yi
-                if F.normal(acc):
-                    return False
+                X, den = [], F.one
+            y = [(d, den)] + [(i, x[0]) for i, x in zip(S, X) if x[0]]
+            if all(_combined_column(E, F, y, j) for j in range(E.shape[1])):
+                proven.add(d)
         except (minors.TooBig, BudgetExceeded):
-            return False
-    return True
+            continue
+    return proven
+
+
+def _combined_column(E, F, y, j) -> bool:
+    """Is ``Σ y_i E[i, j]`` zero (reduced exactly in F)?"""
+    acc = F.zero
+    for i, yi in y:
+        a = E.rows[i][j]
+        if a:
+            fa = F.to(a)
+            product_budget(fa, yi, "checking a row combination")
+            acc += fa * yi
+    return not F.normal(acc)
 
 
 def _row_coefficients(pivots, others, cols, P):

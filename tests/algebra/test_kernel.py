@@ -99,21 +99,22 @@ def _checked_at_40_digits(M, basis, nullity, seed):
 
 def test_dependent_rows_are_proven_combinations_of_a_few_pivot_rows(monkeypatch):
     """Unexpanded (Cramer) kernels of rank-deficient dense matrices: each dependent row is proven a combination
-    of the pivot rows by a short exact null vector, and the basis is the one the old route (every dependent row
-    multiplied out with the minors) gives; both checked at 40 digits."""
+    of two of the three pivot rows by a short exact null vector, and the basis is the one the old route (every
+    dependent row multiplied out with the minors) gives; both checked at 40 digits."""
     from graspsym.algebra import kernel as kmod
     monkeypatch.setattr(minors, "EXPAND_LIMIT", 20)              # the unexpanded route, as a larger matrix takes
-    proofs = []
+    calls = []
     real = kmod.combinations_proven
-    monkeypatch.setattr(kmod, "combinations_proven", lambda *args: proofs.append(real(*args)) or proofs[-1])
-    for rows, cols, rank, seed in ((4, 5, 3, 1), (4, 5, 2, 2), (3, 5, 2, 3)):
+    spy = lambda E, rows, cols, dependent, *rest: calls.append((set(dependent), real(E, rows, cols, dependent, *rest))) \
+        or calls[-1][1]
+    for rows, cols, rank, seed in ((4, 5, 3, 1), (5, 6, 3, 2), (4, 6, 3, 3)):
         M = _dependent_dense(rows, cols, rank, seed)
-        proofs.clear()
+        calls.clear()
+        monkeypatch.setattr(kmod, "combinations_proven", spy)
         new = nullspace(M, seed=seed)
-        assert proofs and all(proofs) and new.rank == rank
-        monkeypatch.setattr(kmod, "combinations_proven", lambda *args: False)
+        assert calls and all(dep == proven for dep, proven in calls) and new.rank == rank
+        monkeypatch.setattr(kmod, "combinations_proven", lambda *args: set())
         old = nullspace(M, seed=seed)
-        monkeypatch.setattr(kmod, "combinations_proven", lambda *args: proofs.append(real(*args)) or proofs[-1])
         assert old.rank == rank and new.pivot_rows == old.pivot_rows and new.pivot_cols == old.pivot_cols
         assert sp.expand(new.matrix() - old.matrix()) == sp.zeros(cols, cols - rank)   # the same Cramer vectors
         _checked_at_40_digits(M, new.basis, cols - rank, seed)
@@ -121,12 +122,12 @@ def test_dependent_rows_are_proven_combinations_of_a_few_pivot_rows(monkeypatch)
 
 def test_a_row_that_is_no_combination_is_not_proven_one():
     """combinations_proven on rows that are independent (a pivot block one short, as an unlucky point would
-    give) or on a row changed by a term that vanishes at no point: False, never a proof."""
+    give) or on a row changed by a term that vanishes at no point: not proven, never a proof."""
     from graspsym.algebra.kernel import combinations_proven
     M = _dependent_dense(4, 5, 3, 1)
     pm = PolyMatrix.from_matrix(M)
-    assert combinations_proven(pm, [0, 1, 2], [0, 1, 2], [3], 0)
-    assert not combinations_proven(pm, [0, 1], [0, 1], [2, 3], 0)          # row 2 is independent of rows 0, 1
+    assert combinations_proven(pm, [0, 1, 2], [0, 1, 2], [3], 0) == {3}
+    assert combinations_proven(pm, [0, 1], [0, 1], [2, 3], 0) == set()    # row 2 is independent of rows 0, 1
     t1 = sp.Symbol("t1", real=True)
     bent = PolyMatrix.from_matrix(M.row_insert(4, M.row(3) + sp.Matrix([[0, 0, 0, 0, sp.sin(t1) ** 2 / 10**12]])))
-    assert not combinations_proven(bent, [0, 1, 2], [0, 1, 2], [4], 0)
+    assert combinations_proven(bent, [0, 1, 2], [0, 1, 2], [3, 4], 0) == {3}
