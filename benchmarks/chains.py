@@ -94,6 +94,15 @@ def dense_jacobian(rows, cols, angles=7, rank=None, product=False, seed=1):
     return sp.Matrix.vstack(A, *extra)
 
 
+def redundant_jacobian(rows, independent, combined, seed=4):
+    """:func:`dense_jacobian` (rows × independent) with ``combined`` more columns: column 2 again (two parallel
+    joint axes), then cos q_1 · column 0 + column 1 (a joint whose axis the first two span)."""
+    A = dense_jacobian(rows, independent, seed=seed)
+    q1 = sp.Symbol("q1", real=True)
+    extra = [A.col(2), (sp.cos(q1) * A.col(0) + A.col(1)).applyfunc(sp.expand)][:combined]
+    return A.row_join(sp.Matrix.hstack(*extra))
+
+
 def disk_grasp(points):
     from graspsym import Contact, Grasp, Hand
     return Grasp(Hand([]), [Contact(p, [-x for x in p], "HF") for p in points], p=(0, 0))
@@ -122,6 +131,8 @@ CASES["dense J 6x7 rank 5"] = (lambda: dense_jacobian(6, 7, rank=5), None, None)
 CASES["dense J 6x7 rank 4"] = (lambda: dense_jacobian(6, 7, rank=4), None, None)
 CASES["dense J 4x5 = BC rank 3"] = (lambda: dense_jacobian(4, 5, rank=3, product=True), None, None)
 CASES["dense J 6x7 = BC rank 5"] = (lambda: dense_jacobian(6, 7, rank=5, product=True), None, None)
+CASES["dense J 6x7 parallel axes"] = (lambda: redundant_jacobian(6, 6, 1), None, None)
+CASES["dense J 6x7 two combined"] = (lambda: redundant_jacobian(6, 5, 2), None, None)
 CASES["friction 8 on a disk"] = (lambda: _circle(8), None, None)
 CASES["friction 12 on a disk"] = (lambda: _circle(12), None, None)
 CASES["friction 12 in an arc"] = (lambda: _circle(48, 12), None, None)

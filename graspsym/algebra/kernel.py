@@ -143,8 +143,11 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
     free = [j for j in range(m) if j not in cols]
     block = [[E.rows[i][j] for j in cols] for i in rows]
     den = det_tree(block)
+    short = short_vectors(E, rows, cols, free, seed, salt) if free else {}
     vectors = []
     for f in free:
+        if f in short:
+            continue
         vec = [0] * m
         vec[f] = den
         neg = [-E.rows[i][f] for i in rows]      # one column −E_If for every minor (the same leaves, evaluated once)
@@ -152,12 +155,12 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
             Ma = [list(row[:a]) + [x] + list(row[a + 1:]) for x, row in zip(neg, block)]
             vec[c] = det_tree(Ma)
         vectors.append(vec)
-    dependent = [i for i in range(E.shape[0]) if i not in rows]
+    dependent = [i for i in range(E.shape[0]) if i not in rows] if vectors else []
     if dependent:                           # the rows proven combinations of fewer pivot rows need no expansion
         proven = combinations_proven(E, rows, cols, dependent, seed, salt)
         dependent = [d for d in dependent if d not in proven]
         if not dependent:
-            return Kernel(vectors, piv.rank, rows, cols, [den])
+            return Kernel(_in_order(free, short, vectors), piv.rank, rows, cols, [den])
     F = E.ctx.arith()                       # FLINT when it is on: the minors expanded there, not in SymPy's ring
     for vec in vectors if dependent else []:
         memo = {}
@@ -172,7 +175,57 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
                     acc += fa * x
             if F.normal(acc):
                 return None                 # the point missed the generic rank: try again
-    return Kernel(vectors, piv.rank, rows, cols, [den])
+    return Kernel(_in_order(free, short, vectors), piv.rank, rows, cols, [den])
+
+
+def _in_order(free, short, cramer) -> list:
+    """The kernel's vectors in the order of the free columns: ``short[f]`` where there is one, else the next
+    of ``cramer`` (made in that order for the others)."""
+    rest = iter(cramer)
+    return [short[f] if f in short else next(rest) for f in free]
+
+
+def short_vectors(E: PolyMatrix, rows, cols, free, seed: int, salt: int = 0) -> dict:
+    """``{f: vector}``: kernel vectors for the free columns that are combinations of a few pivot columns.
+
+    Cramer's vector for free column f has r x r minors in every pivot column; when column f is a
+    combination of a few columns S (a dense Jacobian with two parallel joint axes: column 7 = column 3),
+    the vector that combines only those, ``v_S = −adj(B) E[R, f]``, ``v_f = det B`` (B = E[R, S], R rows
+    independent there), is its content-free part and is found directly: S is read at a point over GF(P)
+    (the coefficients of column f over the pivot columns), and E·v = 0 is reduced exactly on every row.
+    v_f ≠ 0 and v is zero on the other free columns, so these and Cramer's vectors for the remaining free
+    columns are independent: n − r of them, a basis (the rank is proven ≥ r by the pivot minor).  A column
+    whose support is more than about half the pivot columns, or missed at the point, or past a limit
+    or budget, is left to Cramer's rule: only speed and the form of the basis depend on it.
+    """
+    point = mod_point(E.ctx, random.Random(seed + 130363), seed, salt)
+    P, M = point.P, E.at_mod(point)
+    Mt = [list(col) for col in zip(*M)]
+    coeffs = _row_coefficients([Mt[c] for c in cols], [Mt[f] for f in free], rows, P)
+    out = {}
+    if coeffs is None:
+        return out
+    R, F, n = E.ring, E.ctx.arith(), E.shape[1]
+    for f, lam in zip(free, coeffs):
+        S = [c for c, x in zip(cols, lam) if x]
+        if 2 * len(S) > len(cols) + 1 or len(S) > CRAMER_MAX:
+            continue
+        picked = independent([[M[i][c] for c in S] for i in range(E.shape[0])], P)[:len(S)] if S else []
+        if len(picked) < len(S):                        # pragma: no cover - columns independent at the point
+            continue
+        try:
+            if S:
+                X, den = solve_in(F, [[F.to(E.rows[i][c]) for c in S] for i in picked],
+                                  [[F.to(-E.rows[i][f])] for i in picked], E.ctx, COMBINATION_LIMIT)
+            else:
+                X, den = [], F.one
+            v = {f: den, **{c: x[0] for c, x in zip(S, X) if x[0]}}
+            if all(_vanishes(F, [(E.rows[i][j], x) for j, x in v.items()]) for i in range(E.shape[0])):
+                vec = [F.back(v[j]) if j in v else R.zero for j in range(n)]
+                out[f] = content_free(vec, R)
+        except (minors.TooBig, BudgetExceeded):
+            continue
+    return out
 
 
 #: the most terms of a minor of a row combination (:func:`combinations_proven`; past it, the dependent rows are
@@ -219,22 +272,21 @@ def combinations_proven(E: PolyMatrix, rows, cols, dependent, seed: int, salt: i
             else:
                 X, den = [], F.one
             y = [(d, den)] + [(i, x[0]) for i, x in zip(S, X) if x[0]]
-            if all(_combined_column(E, F, y, j) for j in range(E.shape[1])):
+            if all(_vanishes(F, [(E.rows[i][j], yi) for i, yi in y]) for j in range(E.shape[1])):
                 proven.add(d)
         except (minors.TooBig, BudgetExceeded):
             continue
     return proven
 
 
-def _combined_column(E, F, y, j) -> bool:
-    """Is ``Σ y_i E[i, j]`` zero (reduced exactly in F)?"""
+def _vanishes(F, pairs) -> bool:
+    """Is ``Σ a·x`` over ``pairs`` (a a ring element of the matrix, x an element of F) zero, reduced exactly in F?"""
     acc = F.zero
-    for i, yi in y:
-        a = E.rows[i][j]
+    for a, x in pairs:
         if a:
             fa = F.to(a)
-            product_budget(fa, yi, "checking a row combination")
-            acc += fa * yi
+            product_budget(fa, x, "checking a short null vector")
+            acc += fa * x
     return not F.normal(acc)
 
 

@@ -3,7 +3,7 @@ import numpy as np
 import sympy as sp
 
 from graspsym import models, nullspace
-from graspsym.algebra import minors
+from graspsym.algebra import minors, rank
 from graspsym.algebra.kernel import Kernel, kernel, spot_check, verify
 from graspsym.algebra.polymatrix import PolyMatrix
 from graspsym.numeric import random_configuration
@@ -131,3 +131,36 @@ def test_a_row_that_is_no_combination_is_not_proven_one():
     t1 = sp.Symbol("t1", real=True)
     bent = PolyMatrix.from_matrix(M.row_insert(4, M.row(3) + sp.Matrix([[0, 0, 0, 0, sp.sin(t1) ** 2 / 10**12]])))
     assert combinations_proven(bent, [0, 1, 2], [0, 1, 2], [3, 4], 0) == {3}
+
+
+def test_free_columns_combining_a_few_pivot_columns_get_their_short_vectors(monkeypatch):
+    """A dense matrix with a repeated column and one that is cos t1 · column 0 + column 1: the unexpanded route
+    gives the vectors e2 − e4 and (cos t1, 1, 0, 0, 0, −1), proven on every row, not Cramer's r x r minors
+    times them; the same span as Cramer's (the old route), both checked at 40 digits."""
+    from graspsym.algebra import kernel as kmod
+    monkeypatch.setattr(minors, "EXPAND_LIMIT", 20)
+    t1 = sp.Symbol("t1", real=True)
+    A = _dependent_dense(4, 4, 4, 5)
+    M = A.row_join(A.col(2)).row_join((sp.cos(t1) * A.col(0) + A.col(1)).applyfunc(sp.expand))
+    new = nullspace(M, seed=3)
+    assert new.rank == 4 and new.pivot_cols == [0, 1, 2, 3]
+    short = {(0, 0, 1, 0, -1, 0), (sp.cos(t1), 1, 0, 0, 0, -1)}
+    assert all(tuple(v) in short or tuple(-v) in short for v in new.basis) and len(new.basis) == 2
+    _checked_at_40_digits(M, new.basis, 2, 3)
+    monkeypatch.setattr(kmod, "short_vectors", lambda *args: {})
+    old = nullspace(M, seed=3)
+    assert old.rank == 4 and old.pivot_cols == new.pivot_cols
+    _checked_at_40_digits(M, old.basis, 2, 3)
+    assert rank(sp.Matrix.hstack(old.matrix(), new.matrix()), seed=1) == 2      # one span
+
+
+def test_a_column_that_is_no_combination_gets_no_short_vector():
+    """short_vectors on a column changed by a term that vanishes nowhere, or read over a block short of the
+    rank: no vector (the exact check on every row refuses the wrong ones)."""
+    from graspsym.algebra.kernel import short_vectors
+    t1 = sp.Symbol("t1", real=True)
+    A = _dependent_dense(4, 4, 4, 5)
+    M = A.row_join(A.col(2) + sp.Matrix([0, 0, 0, sp.sin(t1) ** 2 / 10**12])).row_join(A.col(1))
+    pm = PolyMatrix.from_matrix(M)
+    assert set(short_vectors(pm, [0, 1, 2, 3], [0, 1, 2, 3], [4, 5], 0)) == {5}   # column 4 is not column 2
+    assert short_vectors(pm, [0, 1], [0, 1], [2], 0) == {}                # a block short of the rank
