@@ -163,8 +163,8 @@ def compound_rebase(exprs, basis: AngleBasis, seed: int = 0) -> bool:
     mix many angles, alone and in pairs (a·cos q3 cos q6 + b·sin(q3 + q7)), a basis of pair sums writes each
     single angle as a long combination of them: entries of 4 terms became 300.  So the entries' terms are
     estimated over both bases (:func:`_estimate`, with the harmonics the search computed) and the sums kept
-    unless they cost more than twice as many (the estimate is rough: a grasp matrix's sums, 12 % over by it,
-    are kept as they were; the dense matrices of benchmarks/chains.py are 8-190x over).
+    unless they cost more than four times as many (the estimate is rough: a grasp's sums, up to 2.7x over by
+    it for the DLR/HIT II hand, are kept as they were; the dense matrices of benchmarks/chains.py are 8-190x over).
 
     >>> import sympy as sp
     >>> q = sp.symbols("q1:5", real=True)
@@ -185,7 +185,7 @@ def compound_rebase(exprs, basis: AngleBasis, seed: int = 0) -> bool:
     before = _estimate(sample, spec, lambda v: dict(_unpacked(v)))
     basis.rebase(vectors)
     after = _estimate(sample, spec, lambda v: basis._new_coordinates(dict(_unpacked(v))))
-    return after <= 2 * before
+    return after <= 4 * before
 
 
 def _estimate(exprs, spec, coordinates) -> int:
