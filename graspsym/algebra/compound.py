@@ -166,11 +166,12 @@ def compound_rebase(exprs, basis: AngleBasis, seed: int = 0) -> bool:
     unless they cost more than four times as many (the estimate is rough: a grasp's sums, up to 2.7x over by
     it for the DLR/HIT II hand, are kept as they were; the dense matrices of benchmarks/chains.py are 8-190x over).
 
-    >>> import sympy as sp
-    >>> q = sp.symbols("q1:5", real=True)
-    >>> dense = [sp.cos(q[0]) * sp.cos(q[1]) + sp.sin(q[0] + q[2]), sp.sin(q[1] + q[3]) + sp.cos(q[2]) * sp.cos(q[3]),
-    ...          sp.cos(q[0] + q[3]) + sp.sin(q[1]) * sp.sin(q[2])]
-    >>> compound_rebase(dense, AngleBasis(list(q) + [q[0] + q[2], q[1] + q[3], q[0] + q[3]]))
+    >>> import random, sympy as sp
+    >>> rng, q = random.Random(3), sp.symbols("q1:8", real=True)
+    >>> pick = lambda: q[rng.randrange(7)]
+    >>> dense = [rng.choice([-2, 1, 3]) * sp.cos(pick()) * sp.cos(pick()) + rng.choice([-1, 2]) * sp.sin(pick() + pick())
+    ...          + rng.randint(-2, 2) for _ in range(24)]
+    >>> compound_rebase(dense, AngleBasis(sorted({f.args[0] for e in dense for f in e.atoms(sp.sin, sp.cos)}, key=str)))
     False
     >>> t1, t2 = sp.symbols("theta1:3", real=True)
     >>> compound_rebase([sp.cos(t1) * sp.cos(t2) - sp.sin(t1) * sp.sin(t2)], AngleBasis([t1, t2]))
