@@ -3,7 +3,7 @@ import numpy as np
 import sympy as sp
 
 from graspsym import models, nullspace
-from graspsym.algebra import minors, rank
+from graspsym.algebra import minors
 from graspsym.algebra.kernel import Kernel, kernel, spot_check, verify
 from graspsym.algebra.polymatrix import PolyMatrix
 from graspsym.numeric import random_configuration
@@ -81,19 +81,46 @@ def _dependent_dense(rows, cols, rank, seed):
     return sp.Matrix.vstack(A, *extra)
 
 
-def _checked_at_40_digits(M, basis, nullity, seed):
-    """M·N ≈ 0 relative to 1e-30 at a random point, N of full column rank, nullity as M's SVD there."""
+def _at(e, memo):
+    """e in mpmath at the point of ``memo`` (symbols to numbers), each distinct subexpression once (the shown
+    bases are trees whose sub-minors recur)."""
+    import mpmath
+    out = memo.get(e)
+    if out is None:
+        if e.is_Add:
+            out = mpmath.fsum(_at(a, memo) for a in e.args)
+        elif e.is_Mul:
+            out = mpmath.fprod(_at(a, memo) for a in e.args)
+        elif e.is_Pow:
+            out = _at(e.base, memo) ** _at(e.exp, memo)
+        elif e.is_Rational:
+            out = mpmath.mpf(e.p) / e.q
+        elif isinstance(e, (sp.sin, sp.cos)):
+            out = (mpmath.sin if isinstance(e, sp.sin) else mpmath.cos)(_at(e.args[0], memo))
+        else:                                                        # pragma: no cover - not in these matrices
+            raise TypeError(e)
+        memo[e] = out
+    return out
+
+
+def _checked_at_40_digits(M, basis, nullity, seed, spanning=False):
+    """M·N ≈ 0 relative to 1e-30 at a random point, N of full column rank, nullity as M's SVD there
+    (``spanning``: N has more columns than the nullity, and rank nullity)."""
     import mpmath
     import random
     rng = random.Random(seed)
     with mpmath.workdps(40):
         syms = sorted(M.free_symbols, key=str)
         point = {s: sp.Rational(rng.randint(-150, 150), 100) for s in syms}
-        num = lambda X: mpmath.matrix([[sp.N(e.subs(point), 45) for e in X.row(i)] for i in range(X.rows)])
+        memo = {x: mpmath.mpf(v.p) / v.q for x, v in point.items()}
+        num = lambda X: mpmath.matrix([[_at(e, memo) for e in X.row(i)] for i in range(X.rows)])
         Mn, Nn = num(M), num(sp.Matrix.hstack(*basis))
         sM, sN = mpmath.svd_r(Mn, compute_uv=False), mpmath.svd_r(Nn, compute_uv=False)
-        assert M.cols - sum(1 for x in sM if x > mpmath.mpf(10) ** -30 * max(sM)) == nullity == len(basis)
-        assert min(sN) > mpmath.mpf(10) ** -20 * max(sN)
+        assert M.cols - sum(1 for x in sM if x > mpmath.mpf(10) ** -30 * max(sM)) == nullity
+        if spanning:
+            assert sum(1 for x in sN if x > mpmath.mpf(10) ** -30 * max(sN)) == nullity < len(basis)
+        else:
+            assert min(sN) > mpmath.mpf(10) ** -20 * max(sN) and len(basis) == nullity
         assert mpmath.mnorm(Mn * Nn, "f") < mpmath.mpf(10) ** -30 * mpmath.mnorm(Mn, "f") * mpmath.mnorm(Nn, "f")
 
 
@@ -151,7 +178,7 @@ def test_free_columns_combining_a_few_pivot_columns_get_their_short_vectors(monk
     old = nullspace(M, seed=3)
     assert old.rank == 4 and old.pivot_cols == new.pivot_cols
     _checked_at_40_digits(M, old.basis, 2, 3)
-    assert rank(sp.Matrix.hstack(old.matrix(), new.matrix()), seed=1) == 2      # one span
+    _checked_at_40_digits(M, old.basis + new.basis[:1], 2, 3, spanning=True)     # one span
 
 
 def test_a_column_that_is_no_combination_gets_no_short_vector():
