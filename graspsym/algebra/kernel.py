@@ -17,19 +17,20 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass, field
 
-from ..errors import InternalError
+from ..errors import BudgetExceeded, InternalError
 from . import minors
 from .factor import content_free
 from .flintring import force, product_budget
 from .minors import TooBig, Unexpanded, det_tree
 from .polymatrix import PolyMatrix, is_one, mod_point
-from .rank import generic_rank
-from .solve import solve
+from .rank import generic_rank, independent
+from .solve import CRAMER_MAX, solve, solve_in
 
 __all__ = ["Kernel", "kernel", "verify", "spot_check", "VERIFIED"]
 
 VERIFIED = ("exactly: the pivot rows by the adjugate identity (fraction-free solve in the ring), every "
-            "dependent row reduced to zero modulo sin²+cos²=1; all rows spot-checked at 2 random points mod p")
+            "dependent row reduced to zero modulo sin²+cos²=1 (or proven a combination of fewer pivot rows, y·M "
+            "reduced to zero); all rows spot-checked at 2 random points mod p")
 
 
 @dataclass
@@ -142,8 +143,11 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
     free = [j for j in range(m) if j not in cols]
     block = [[E.rows[i][j] for j in cols] for i in rows]
     den = det_tree(block)
+    short = short_vectors(E, rows, cols, free, seed, salt) if free else {}
     vectors = []
     for f in free:
+        if f in short:
+            continue
         vec = [0] * m
         vec[f] = den
         neg = [-E.rows[i][f] for i in rows]      # one column −E_If for every minor (the same leaves, evaluated once)
@@ -151,7 +155,12 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
             Ma = [list(row[:a]) + [x] + list(row[a + 1:]) for x, row in zip(neg, block)]
             vec[c] = det_tree(Ma)
         vectors.append(vec)
-    dependent = [i for i in range(E.shape[0]) if i not in rows]
+    dependent = [i for i in range(E.shape[0]) if i not in rows] if vectors else []
+    if dependent:                           # the rows proven combinations of fewer pivot rows need no expansion
+        proven = combinations_proven(E, rows, cols, dependent, seed, salt)
+        dependent = [d for d in dependent if d not in proven]
+        if not dependent:
+            return Kernel(_in_order(free, short, vectors), piv.rank, rows, cols, [den])
     F = E.ctx.arith()                       # FLINT when it is on: the minors expanded there, not in SymPy's ring
     for vec in vectors if dependent else []:
         memo = {}
@@ -166,7 +175,139 @@ def _structured_attempt(E: PolyMatrix, trials: int, seed: int, salt: int = 0) ->
                     acc += fa * x
             if F.normal(acc):
                 return None                 # the point missed the generic rank: try again
-    return Kernel(vectors, piv.rank, rows, cols, [den])
+    return Kernel(_in_order(free, short, vectors), piv.rank, rows, cols, [den])
+
+
+def _in_order(free, short, cramer) -> list:
+    """The kernel's vectors in the order of the free columns: ``short[f]`` where there is one, else the next
+    of ``cramer`` (made in that order for the others)."""
+    rest = iter(cramer)
+    return [short[f] if f in short else next(rest) for f in free]
+
+
+def short_vectors(E: PolyMatrix, rows, cols, free, seed: int, salt: int = 0) -> dict:
+    """``{f: vector}``: kernel vectors for the free columns that are combinations of a few pivot columns.
+
+    Cramer's vector for free column f has r x r minors in every pivot column; when column f is a
+    combination of a few columns S (a dense Jacobian with two parallel joint axes: column 7 = column 3),
+    the vector that combines only those, ``v_S = −adj(B) E[R, f]``, ``v_f = det B`` (B = E[R, S], R rows
+    independent there), is its content-free part and is found directly: S is read at a point over GF(P)
+    (the coefficients of column f over the pivot columns), and E·v = 0 is reduced exactly on every row.
+    v_f ≠ 0 and v is zero on the other free columns, so these and Cramer's vectors for the remaining free
+    columns are independent: n − r of them, a basis (the rank is proven ≥ r by the pivot minor).  A column
+    whose support is more than about half the pivot columns, or missed at the point, or past a limit
+    or budget, is left to Cramer's rule: only speed and the form of the basis depend on it.
+    """
+    point = mod_point(E.ctx, random.Random(seed + 130363), seed, salt)
+    P, M = point.P, E.at_mod(point)
+    Mt = [list(col) for col in zip(*M)]
+    coeffs = _row_coefficients([Mt[c] for c in cols], [Mt[f] for f in free], rows, P)
+    out = {}
+    if coeffs is None:
+        return out
+    R, F, n = E.ring, E.ctx.arith(), E.shape[1]
+    for f, lam in zip(free, coeffs):
+        S = [c for c, x in zip(cols, lam) if x]
+        if 2 * len(S) > len(cols) + 1 or len(S) > CRAMER_MAX:
+            continue
+        picked = independent([[M[i][c] for c in S] for i in range(E.shape[0])], P)[:len(S)] if S else []
+        if len(picked) < len(S):                        # pragma: no cover - columns independent at the point
+            continue
+        try:
+            if S:
+                X, den = solve_in(F, [[F.to(E.rows[i][c]) for c in S] for i in picked],
+                                  [[F.to(-E.rows[i][f])] for i in picked], E.ctx, COMBINATION_LIMIT)
+            else:
+                X, den = [], F.one
+            v = {f: den, **{c: x[0] for c, x in zip(S, X) if x[0]}}
+            if all(_vanishes(F, [(E.rows[i][j], x) for j, x in v.items()]) for i in range(E.shape[0])):
+                vec = [F.back(v[j]) if j in v else R.zero for j in range(n)]
+                out[f] = content_free(vec, R)
+        except (minors.TooBig, BudgetExceeded):
+            continue
+    return out
+
+
+#: the most terms of a minor of a row combination (:func:`combinations_proven`; past it, the dependent rows are
+#: multiplied out with the kernel's minors instead): y = det B · y₀, the short null vector y₀ times a minor of
+#: the few rows it combines (3 x 3 minors of a dense Jacobian's entries: about 1,000 terms)
+COMBINATION_LIMIT = 20_000
+
+
+def combinations_proven(E: PolyMatrix, rows, cols, dependent, seed: int, salt: int = 0) -> set:
+    """The dependent rows proven combinations of a few of the pivot rows, by short left null vectors.
+
+    Every vector the pivot rows annihilate (Cramer's, by the Laplace identity) is then annihilated by such
+    a row, which need not be multiplied out with the kernel's minors: for a dense matrix those are r x r
+    minors of tens of thousands of terms each (the 6 x 7 of benchmarks/chains.py of rank 5 asks 22 million
+    terms), where a row that is ``cos q1 · row_0 + row_1 − 2 sin q2 · row_2`` has a null vector of 3 x 3
+    minors.  For each dependent row d: at a point over GF(P) row d is ``Σ λ_i row_i`` over the pivot rows I;
+    S, the rows with λ_i ≠ 0, give the block ``B = E[S, C']`` (C' columns independent there);
+    ``y_d = det B`` and ``y_S`` solve ``y_S B = −y_d E[d, C']`` fraction-free (Cramer in the context's
+    arithmetic, each minor within ``COMBINATION_LIMIT`` terms), and ``y · E = 0`` is reduced exactly on
+    every column.  ``y_d`` is non-zero (B is non-singular at the point), so row d is a combination of the
+    rows S over the ring's fractions (a domain).  A row whose support is more than about half the pivot rows
+    (minors nearly as large as the kernel's: a grasp's 9 x 6 G of rank 6 has supports of 5, and checking
+    them cost 5x its old route), missed at the point, or past a limit or budget is left out, for the
+    caller's expansion: only speed depends on it.
+    """
+    point = mod_point(E.ctx, random.Random(seed + 104729), seed, salt)
+    P, M = point.P, E.at_mod(point)
+    coeffs = _row_coefficients([M[i] for i in rows], [M[d] for d in dependent], cols, P)
+    proven = set()
+    if coeffs is None:
+        return proven
+    F = E.ctx.arith()
+    for d, lam in zip(dependent, coeffs):
+        S = [i for i, x in zip(rows, lam) if x]
+        if 2 * len(S) > len(rows) + 1 or len(S) > CRAMER_MAX:      # minors nearly the kernel's: no gain
+            continue
+        picked = independent([[M[i][j] for i in S] for j in range(E.shape[1])], P)[:len(S)] if S else []
+        if len(picked) < len(S):                        # pragma: no cover - rows independent at the point
+            continue
+        block = [[F.to(E.rows[i][j]) for i in S] for j in picked]      # Bᵀ: y_S solves Bᵀ y_S = −y_d E[d, C']ᵀ
+        try:
+            if S:
+                X, den = solve_in(F, block, [[F.to(-E.rows[d][j])] for j in picked], E.ctx, COMBINATION_LIMIT)
+            else:
+                X, den = [], F.one
+            y = [(d, den)] + [(i, x[0]) for i, x in zip(S, X) if x[0]]
+            if all(_vanishes(F, [(E.rows[i][j], yi) for i, yi in y]) for j in range(E.shape[1])):
+                proven.add(d)
+        except (minors.TooBig, BudgetExceeded):
+            continue
+    return proven
+
+
+def _vanishes(F, pairs) -> bool:
+    """Is ``Σ a·x`` over ``pairs`` (a a ring element of the matrix, x an element of F) zero, reduced exactly in F?"""
+    acc = F.zero
+    for a, x in pairs:
+        if a:
+            fa = F.to(a)
+            product_budget(fa, x, "checking a short null vector")
+            acc += fa * x
+    return not F.normal(acc)
+
+
+def _row_coefficients(pivots, others, cols, P):
+    """For each row of ``others``: λ with ``Σ λ_i pivots[i] = row`` modulo P (the pivot rows independent on
+    ``cols``, which decide λ), or None when the pivot block is singular there."""
+    r = len(pivots)
+    # Gauss-Jordan on [Bᵀ | rhs], B = pivots on cols (r x r): the unknowns are λ, the equations the columns
+    aug = [[pivots[i][c] for i in range(r)] + [row[c] for row in others] for c in cols]
+    for k in range(r):
+        piv = next((i for i in range(k, r) if aug[i][k] % P), None)
+        if piv is None:
+            return None
+        aug[k], aug[piv] = aug[piv], aug[k]
+        inv = pow(aug[k][k], -1, P)
+        aug[k] = [x * inv % P for x in aug[k]]
+        for i in range(r):
+            if i != k and aug[i][k]:
+                f = aug[i][k]
+                aug[i] = [(x - f * y) % P for x, y in zip(aug[i], aug[k])]
+    return [[aug[i][r + t] for i in range(r)] for t in range(len(others))]
 
 
 def verify(pm: PolyMatrix, vectors, only=None) -> bool:
