@@ -144,8 +144,8 @@ class TrigContext:
         cosines, symbols and at most one constant is assembled in SymPy's canonical order
         directly (its factors' order is read once from SymPy's own comparison), skipping
         ``Mul``'s flattening, which here could change nothing; terms with two constants
-        (√2·√3 = √6) go through ``Mul``.  The terms are handed to ``Add`` in the order of
-        ``Basic.compare`` (nearly: Add's own sort checks it in about n comparisons).  Each monomial's
+        (√2·√3 = √6) go through ``Mul``.  The terms are sorted in the order of ``Basic.compare``
+        and summed without ``Add``'s flattening (:func:`_sorted_sum`; with a merged term, by ``Add``).  Each monomial's
         factors are read once per context (a basis repeats a finger's monomials in many entries).
         """
         if not self.gens:
@@ -169,10 +169,16 @@ class TrigContext:
         """The sum of ``terms`` (monomial, coefficient): each monomial's part read from ``parts`` (made by
         :meth:`_part` from ``used_of(monomial)``, its (generator, exponent) pairs, the first time it is met)."""
         rationals = self.__dict__.setdefault("_rationals", {})
-        keyed = []
+        found = []
         for monom, coeff in terms:
             part = parts.get(monom)
             if part is None or part[0] != self._generation:
+                part = parts[monom] = self._part(used_of(monom))
+            found.append((monom, coeff, part))
+        generation = self._generation          # a power first met above ranked anew: earlier keys are stale
+        keyed, merged = [], False
+        for monom, coeff, part in found:
+            if part[0] != generation:
                 part = parts[monom] = self._part(used_of(monom))
             c = rationals.get(coeff)
             if c is None:
@@ -182,6 +188,7 @@ class TrigContext:
             if merge is not None:                              # two constants may merge (√2·√3 = √6)
                 term = sp.Mul(c[0], *merge)
                 keyed.append((self._key(term), term))
+                merged = True
             elif not factors:
                 keyed.append((c[1], c[0]))
             elif coeff == 1:
@@ -190,10 +197,12 @@ class TrigContext:
             else:
                 keyed.append(((_MUL_KEY, (len(factors) + 1, c[1]) + fkeys), sp.Mul._from_args((c[0],) + factors, True)))
         try:
-            keyed.sort(key=lambda t: t[0])   # Basic.compare's order, nearly: Add's own sort then checks it in ~n steps
+            keyed.sort(key=lambda t: t[0])
         except TypeError:                    # pragma: no cover - a key of another shape: Add sorts them all
-            pass
-        return sp.Add(*[t for _, t in keyed])
+            merged = True
+        if merged:                           # a merged term's key is a hint (its coefficient may have changed)
+            return sp.Add(*[t for _, t in keyed])
+        return _sorted_sum([t for _, t in keyed])
 
     def _part(self, used) -> tuple:
         """``(generation, merge, factors, keys)`` of a monomial given as (generator, exponent) pairs: its powers
@@ -418,6 +427,23 @@ def _class_key(cls) -> tuple:
 
 
 _MUL_KEY = _class_key(sp.Mul)
+
+
+def _sorted_sum(terms) -> sp.Expr:
+    """``sp.Add(*terms)`` of distinct canonical terms already in ``Basic.compare``'s order: the same object
+    (equal, same hash and args), built without ``Add.flatten``.
+
+    Such terms are what :meth:`TrigContext._assembled` makes (distinct monomials: no two share their
+    non-numeric part; a rational term's key sorts first, where ``flatten`` puts it); their keys are
+    ``Basic.compare``'s order exactly: the class first (``_class_key`` is ``_cmp_name``'s order), then the
+    length of the arguments and the arguments in turn (a power by its rank, which ``_rank`` found with
+    ``compare``; a coefficient by its numerator and denominator).  ``flatten`` would split every term into
+    coefficient and rest, hash the rest, rebuild the term and sort them with ``compare`` again: most of the
+    time of showing a large basis (checked against ``sp.Add`` in the tests).
+    """
+    if len(terms) < 2:
+        return terms[0] if terms else sp.Integer(0)
+    return sp.Add._from_args(terms, True)
 
 
 class PlainArith(RingArith):

@@ -73,3 +73,34 @@ def test_powers_are_ranked_in_sympys_order_whatever_order_they_come_in():
     _mulsort(ordered)
     assert ordered == ctx._by_rank and len(ordered) > 20
     assert all(ctx._by_rank[r] == ctx._powers[k] for k, r in ctx._ranks.items())
+
+
+def test_sums_are_sympys_own_add_of_their_terms():
+    """``to_expr`` sums its terms without ``Add``'s flattening: the result must be the very expression
+    ``sp.Add`` gives (equal, same hash, same arguments in the same order: a structurally different sum
+    would compare unequal to an equal one later).  Random polynomials in sines, cosines (a sum of angles
+    among them), symbols and constants (two radicals, whose product merges), read one after another in
+    one context (new powers met on the way are ranked anew), by both routes (PolyElement, FLINT)."""
+    import random
+    rng = random.Random(11)
+    qs = sp.symbols("q1:5", real=True)
+    atoms = ([sp.sin(x) for x in qs] + [sp.cos(x) for x in qs] + [sp.cos(qs[0] + qs[1]), sp.Symbol("l", positive=True),
+             a, sp.sqrt(2), sp.sqrt(3), sp.cos(sp.pi / 7)])
+    coeffs = [sp.QQ(1), sp.QQ(-1), sp.QQ(2), sp.QQ(1, 2), sp.QQ(-5, 3), sp.QQ(10**30 + 1)]
+    for pick in (slice(0, 10), slice(None)):
+        ctx, _ = from_exprs([sum(atoms[pick])])
+        R, F = ctx.ring(), ctx.flint()
+        for _ in range(40):
+            terms = {}
+            for _ in range(rng.randint(1, 40)):
+                m = [0] * R.ngens
+                for i in rng.sample(range(R.ngens), rng.randint(0, 4)):
+                    m[i] = rng.randint(1, 3)
+                terms[tuple(m)] = rng.choice(coeffs)
+            p = ctx.reduce(R(terms))
+            expected = sp.Add(*[sp.Mul(R.domain.to_sympy(c), *[x ** e for x, e in zip(ctx._atoms, mm)])
+                                for mm, c in p.iterterms()])
+            cut = F.used_by([p])
+            for got in (ctx.to_expr(p), ctx.to_expr_in(F, F.to(p)), ctx.to_expr_in(cut, cut.to(p))):
+                assert got == expected and hash(got) == hash(expected)
+                assert type(got) is type(expected) and got.args == expected.args
