@@ -66,6 +66,10 @@ class TrigContext:
     cyclotomic: Cyclotomic | None = None
     u: sp.Dummy | None = None
     algebraics: list = field(default_factory=list)
+    # how to_expr shows: each power by (generator, exponent), its rank, each monomial's part (:meth:`_part`)
+    _powers: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _ranks: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _parts_of: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @property
     def constants(self) -> list:
@@ -144,9 +148,9 @@ class TrigContext:
         cosines, symbols and at most one constant is assembled in SymPy's canonical order
         directly (its factors' order is read once from SymPy's own comparison), skipping
         ``Mul``'s flattening, which here could change nothing; terms with two constants
-        (√2·√3 = √6) go through ``Mul``.  The terms are sorted in the order of ``Basic.compare``
-        and summed without ``Add``'s flattening (:func:`_sorted_sum`; with a merged term, by ``Add``).  Each monomial's
-        factors are read once per context (a basis repeats a finger's monomials in many entries).
+        (√2·√3 = √6) go through ``Mul``.  The terms are sorted in ``Basic.compare``'s order and summed
+        without ``Add``'s flattening (:func:`_sorted_sum`; with a merged term, by ``Add``).  Each
+        monomial's factors are read once per context (a basis repeats a finger's monomials in many entries).
         """
         if not self.gens:
             return p.ring.to_sympy(p) if hasattr(p, "ring") else sp.sympify(p)
@@ -206,23 +210,31 @@ class TrigContext:
 
     def _part(self, used) -> tuple:
         """``(generation, merge, factors, keys)`` of a monomial given as (generator, exponent) pairs: its powers
-        in canonical order with their sort keys, or ``merge`` (the powers) when two constants may merge."""
+        in canonical order with their sort keys, or ``merge`` (the powers) when two constants may merge.
+        Remembered by the pairs (a basis meets one monomial in many rings cut to the generators used)."""
+        key = tuple(used)
+        known = self._parts_of.get(key)
+        if known is not None and known[0] == self._generation:
+            return known
         atoms, powers, plain, ranks = self._atoms, self._powers, self._plain, self._ranks
-        for key in used:
-            if key not in powers:
-                i, e = key
-                powers[key] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
+        for k in used:
+            if k not in powers:
+                i, e = k
+                powers[k] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
         if any(k not in ranks for k in used):
             self._rank(used)
         if sum(1 for i, _ in used if not plain[i]) > 1:
-            return self._generation, [powers[k] for k in used], (), ()
-        order = sorted(ranks[k] for k in used)
-        return (self._generation, None, tuple(self._by_rank[r] for r in order),
-                tuple((self._class_of_rank[r], (r,)) for r in order))
+            out = (self._generation, [powers[k] for k in used], (), ())
+        else:
+            order = sorted(used, key=ranks.__getitem__)
+            out = (self._generation, None, tuple(powers[k] for k in order),
+                   tuple((_class_key(type(powers[k])), (ranks[k],)) for k in order))
+        self._parts_of[key] = out
+        return out
 
     @property
     def _generation(self) -> int:
-        """How many times the powers were ranked anew (a monomial's keys from an earlier ranking are stale)."""
+        """How many times the powers were numbered anew (a monomial's keys from an earlier numbering are stale)."""
         return self.__dict__.get("_ranked", 0)
 
     @cached_property
@@ -235,28 +247,21 @@ class TrigContext:
         k = 2 * len(self.pairs)
         return [i < k or isinstance(a, sp.Symbol) for i, a in enumerate(self._atoms)]
 
-    @cached_property
-    def _powers(self) -> dict:
-        return {}
-
-    @cached_property
-    def _ranks(self) -> dict:
-        return {}
-
     def _rank(self, more) -> None:
-        """Rank every power seen so far in SymPy's canonical order of ``Mul`` arguments (``Basic.compare``).
+        """Rank the powers ``more`` among every power seen so far, in SymPy's canonical order of ``Mul``
+        arguments (``Basic.compare``): a number between its neighbours' numbers.
 
-        The new powers are inserted into the ordered list by bisection (``Basic.compare`` orders distinct
-        expressions totally, so this is the order ``_mulsort`` gives the whole list): a few comparisons
-        each, where sorting everything again for each new finger's powers grew with the square of the
-        fingers (a fifth of showing a twenty-finger basis).
+        Inserted by bisection (``compare`` orders distinct expressions totally: this is ``_mulsort``'s order
+        of the whole list), where sorting all again for each new finger's powers grew with the square of the
+        fingers.  The numbers leave gaps (:data:`_GAP`): a new power leaves the others' numbers, and the keys
+        of the monomials read, as they were, until a gap is used up (then all are numbered anew).
         """
         ordered = self.__dict__.setdefault("_by_rank", [])
-        placed = set(ordered)
+        rank_of = self.__dict__.setdefault("_rank_of", {})
         for k in more:
             x = self._powers[k]
-            self._ranks[k] = None                 # its number is set below
-            if x in placed:
+            if x in rank_of:
+                self._ranks[k] = rank_of[x]
                 continue
             lo, hi = 0, len(ordered)
             while lo < hi:
@@ -265,19 +270,24 @@ class TrigContext:
                     hi = mid
                 else:
                     lo = mid + 1
+            below = rank_of[ordered[lo - 1]] if lo else 0
+            above = rank_of[ordered[lo]] if lo < len(ordered) else below + 2 * _GAP
             ordered.insert(lo, x)
-            placed.add(x)
-        self._rank_of = {o: r for r, o in enumerate(ordered)}
-        self._ranks.update({k: self._rank_of[self._powers[k]] for k in self._ranks})
-        self._class_of_rank = [_class_key(type(o)) for o in ordered]
-        self.__dict__["_ranked"] = self._generation + 1
+            if above - below < 2:                  # no number left between them: all numbered anew
+                rank_of.update((o, (r + 1) * _GAP) for r, o in enumerate(ordered))
+                self._ranks.update({j: rank_of[self._powers[j]] for j in self._ranks})
+                self.__dict__["_ranked"] = self._generation + 1
+            else:
+                rank_of[x] = (below + above) // 2
+            self._ranks[k] = rank_of[x]
 
     def _key(self, x) -> tuple:
         """A sort key for ``x`` close to ``Basic.compare``'s order (a hint for ``Add``'s sort, not relied on)."""
         if x.is_Number:
             return (_class_key(type(x)), x._hashable_content())
-        if x in self._rank_of:
-            return (_class_key(type(x)), (self._rank_of[x],))
+        rank_of = self.__dict__.get("_rank_of", {})
+        if x in rank_of:
+            return (_class_key(type(x)), (rank_of[x],))
         if x.is_Mul:
             return (_MUL_KEY, (len(x.args),) + tuple(self._key(a) for a in x.args))
         return (_class_key(type(x)), ())
@@ -427,19 +437,16 @@ def _class_key(cls) -> tuple:
 
 
 _MUL_KEY = _class_key(sp.Mul)
+#: the spacing of the powers' rank numbers (:meth:`TrigContext._rank`): room for 40 insertions in one gap
+_GAP = 1 << 40
 
 
 def _sorted_sum(terms) -> sp.Expr:
-    """``sp.Add(*terms)`` of distinct canonical terms already in ``Basic.compare``'s order: the same object
-    (equal, same hash and args), built without ``Add.flatten``.
-
-    Such terms are what :meth:`TrigContext._assembled` makes (distinct monomials: no two share their
-    non-numeric part; a rational term's key sorts first, where ``flatten`` puts it); their keys are
-    ``Basic.compare``'s order exactly: the class first (``_class_key`` is ``_cmp_name``'s order), then the
-    length of the arguments and the arguments in turn (a power by its rank, which ``_rank`` found with
-    ``compare``; a coefficient by its numerator and denominator).  ``flatten`` would split every term into
-    coefficient and rest, hash the rest, rebuild the term and sort them with ``compare`` again: most of the
-    time of showing a large basis (checked against ``sp.Add`` in the tests).
+    """``sp.Add(*terms)`` of distinct canonical terms in ``Basic.compare``'s order, without ``Add.flatten``: the
+    same expression (equal, same hash and arguments; tested).  :meth:`TrigContext._assembled`'s keys are that
+    order: the class first (``_class_key`` is ``_cmp_name``'s), then the number of arguments and the arguments
+    in turn (a power by its rank, a coefficient by numerator and denominator); a rational sorts first, where
+    ``flatten`` puts it.  ``flatten`` split, hashed, rebuilt and re-sorted every term: half of showing a basis.
     """
     if len(terms) < 2:
         return terms[0] if terms else sp.Integer(0)

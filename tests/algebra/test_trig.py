@@ -1,4 +1,5 @@
 """The trigonometric ring: normal forms, the cosine-reduced twin, exact points."""
+import pytest
 import sympy as sp
 
 from graspsym.algebra.convert import from_exprs
@@ -72,16 +73,23 @@ def test_powers_are_ranked_in_sympys_order_whatever_order_they_come_in():
     ordered = list(ctx._by_rank)
     _mulsort(ordered)
     assert ordered == ctx._by_rank and len(ordered) > 20
-    assert all(ctx._by_rank[r] == ctx._powers[k] for k, r in ctx._ranks.items())
+    numbers = [ctx._rank_of[x] for x in ordered]                 # increasing along the order, with gaps
+    assert numbers == sorted(set(numbers))
+    assert all(ctx._rank_of[ctx._powers[k]] == r for k, r in ctx._ranks.items())
 
 
-def test_sums_are_sympys_own_add_of_their_terms():
+@pytest.mark.parametrize("gap", [None, 2])
+def test_sums_are_sympys_own_add_of_their_terms(gap, monkeypatch):
     """``to_expr`` sums its terms without ``Add``'s flattening: the result must be the very expression
     ``sp.Add`` gives (equal, same hash, same arguments in the same order: a structurally different sum
     would compare unequal to an equal one later).  Random polynomials in sines, cosines (a sum of angles
     among them), symbols and constants (two radicals, whose product merges), read one after another in
-    one context (new powers met on the way are ranked anew), by both routes (PolyElement, FLINT)."""
+    one context (new powers met on the way are ranked; with gaps of 2 between the ranks' numbers they are
+    numbered anew again and again), by both routes (PolyElement, FLINT)."""
     import random
+    from graspsym.algebra import trig
+    if gap:
+        monkeypatch.setattr(trig, "_GAP", gap)
     rng = random.Random(11)
     qs = sp.symbols("q1:5", real=True)
     atoms = ([sp.sin(x) for x in qs] + [sp.cos(x) for x in qs] + [sp.cos(qs[0] + qs[1]), sp.Symbol("l", positive=True),
