@@ -15,7 +15,7 @@ from sympy.polys.rings import PolyRing
 
 from . import flintring
 
-__all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "trig_factors", "trig_factors_in",
+__all__ = ["subring", "to_subring", "from_subring", "gcd", "exquo", "factor", "factor_in", "trig_factors", "trig_factors_in",
            "content_free", "cancel", "content_free_in", "cancel_in", "RingArith"]
 
 _SUBRINGS: dict = {}
@@ -127,9 +127,10 @@ def factor(p) -> tuple:
         return (p.LC if p else P.domain.zero), []
     if P.domain not in (sp.QQ, sp.ZZ):
         return p.factor_list()
-    if P.domain == sp.QQ and flintring.enabled():           # FLINT factors the whole at once, normalised alike
-        coeff, fs = flintring.FlintRing.of(P).used_by([p]).factor_list(p)
-        return coeff, sorted(fs, key=lambda t: (len(t[0]), t[0].sort_key()))
+    if P.domain == sp.QQ and flintring.enabled():           # in FLINT, normalised alike
+        F = flintring.FlintRing.of(P).used_by([p])
+        coeff, fs = factor_in(F, F.to(p))
+        return coeff, sorted([(F.back(g), e) for g, e in fs], key=lambda t: (len(t[0]), t[0].sort_key()))
     coeff, q = p.primitive()
     found = {}
 
@@ -167,6 +168,37 @@ def factor(p) -> tuple:
             add(exquo(f, g))
             stack.append(g)
     return coeff, sorted(found.items(), key=lambda t: (len(t[0]), t[0].sort_key()))
+
+
+def factor_in(F, f) -> tuple:
+    """``F.factor_in(f)`` (f in a FLINT ring F: ``(coeff, [(factor, multiplicity)])``, factors primitive with a
+    positive leading coefficient), split as :func:`factor` splits: while f is linear in a generator x,
+    ``f = a·x + b`` and ``f / gcd(a, b)`` is irreducible (primitive of degree 1 in x), the gcd free of x goes
+    on; only what is linear in no generator goes to FLINT's factoriser.  The same factors (unique, and
+    normalised alike), without factoring the large ones: a reduced entry is linear in every sine, and a
+    kernel entry of a twisted chain, hundreds of terms, is mostly irreducible (a gcd proves it in a tenth
+    of FLINT's factoring time)."""
+    found, rest = [], f
+    while not rest.is_constant():
+        x = next((i for i, d in enumerate(rest.degrees()) if d == 1), None)
+        if x is None:
+            break
+        a = rest.derivative(x)
+        h = a.gcd(rest - a * F.ctx.gens()[x])
+        found.append(rest / h)
+        rest = h
+    out = F.factor_in(rest)[1] if not rest.is_constant() else []
+    out += [(F._primitive_in(g), 1) for g in found]
+    # f = coeff·Π factors: the leading coefficients multiply (a monomial order is multiplicative)
+    return F.P.domain.convert(f.leading_coefficient() / _lead(out)), out
+
+
+def _lead(factors):
+    """The product of the factors' leading coefficients (to their multiplicities)."""
+    out = 1
+    for g, e in factors:
+        out = out * g.leading_coefficient() ** e
+    return out
 
 
 def _preference(factors, constant) -> tuple:
@@ -212,7 +244,7 @@ def trig_factors_in(F, f, ctx) -> tuple:
         if fold_cos and q == f:
             break
         ring, g = F.cut_to_used(q)
-        coeff, fs = ring.factor_in(g)
+        coeff, fs = factor_in(ring, g)
         key = _preference(fs, lambda h: h.is_constant())
         if best is None or key < best[0]:
             best = (key, (coeff, ring, fs))

@@ -94,3 +94,31 @@ def test_held_trig_factors_prefer_the_representative_that_splits():
     F = ctx.arith([p])
     coeff, ring, fs = trig_factors_in(F, F.to(p), ctx)
     assert sp.sin(t3) in [ctx.to_expr(ring.back(g)) for g, _ in fs] and len(fs) == 2
+
+
+@pytest.mark.skipif(not flintring.enabled(), reason="the FLINT path is off")
+def test_factors_split_off_by_linear_generators_are_flints_factors():
+    """``factor_in`` splits f = a·x + b by gcd(a, b) while f is linear in some generator x, and leaves the rest
+    to FLINT's factoriser: the same coefficient and factors as FLINT's alone, for products of random
+    polynomials (linear and not, repeated factors, reduced modulo the circle or not)."""
+    from graspsym.algebra.factor import factor_in
+    q = sp.symbols("q1:4", real=True)
+    ctx, _ = from_exprs([sum(sp.sin(x) + sp.cos(x) for x in q) + sp.Symbol("l", positive=True) + sp.sqrt(2)])
+    R, F = ctx.ring(), ctx.flint()
+    rng = random.Random(3)
+
+    def rnd():
+        return R({tuple(rng.randint(0, 2) if rng.random() < 0.3 else 0 for _ in range(R.ngens)):
+                  sp.QQ(rng.randint(-9, 9) or 1, rng.randint(1, 3)) for _ in range(rng.randint(1, 5))})
+    split = 0
+    for t in range(80):
+        p = R(sp.QQ(rng.randint(1, 5), rng.randint(1, 7)) * (-1) ** t)
+        for _ in range(rng.randint(1, 4)):
+            p *= rnd() ** rng.choice([1, 1, 2])
+        p = ctx.reduce(p) if t % 2 else p
+        ring, g = F.cut_to_used(F.to(p))
+        c, fs = factor_in(ring, g)
+        c2, fs2 = ring.factor_in(g)
+        assert c == c2 and sorted((str(h), e) for h, e in fs) == sorted((str(h), e) for h, e in fs2)
+        split += any(d == 1 for d in g.degrees())
+    assert split > 40
