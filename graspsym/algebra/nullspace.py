@@ -200,7 +200,7 @@ class _Shown:
         self.pm, self.factor = pm, factor
         self.poly = bool(pm.ctx.gens)
         self.cache, self.trees, self.factors = {}, {}, {}
-        self.held, self.held_factors = {}, {}
+        self.held, self.held_factors, self.by_id = {}, {}, {}
 
     def _product(self, coeff, ring, factors):
         ctx = self.pm.ctx
@@ -221,8 +221,15 @@ class _Shown:
         if not (self.factor and self.poly):
             return pm.to_sympy(p)
         # factor in the ring (no round trip through expressions), then rebuild
-        coeff, factors = trig_factors(p, pm.ctx)
+        coeff, factors = self.factored(p)
         return self._product(coeff, None, factors)
+
+    def factored(self, p) -> tuple:
+        """``trig_factors(p)``, once per ring element (a block's pivot minor is shown and is a factor of the minor)."""
+        hit = self.by_id.get(id(p))
+        if hit is None or hit[0] is not p:
+            hit = self.by_id[id(p)] = (p, trig_factors(p, self.pm.ctx))
+        return hit[1]
 
     @staticmethod
     def _find(buckets, ring, f) -> tuple:
@@ -231,10 +238,12 @@ class _Shown:
         return key, next((v for g, v in buckets.get(key, ()) if g == f), None)
 
     def _held_factor(self, ring, f) -> tuple:
-        """:meth:`factor_shown` of an irreducible factor held in FLINT (converted the first time it is met)."""
+        """:meth:`factor_shown` of an irreducible factor held in FLINT (shown from there the first time it is met)."""
         key, hit = self._find(self.held_factors, ring, f)
         if hit is None:
-            hit = self.factor_shown(ring.back(f))
+            ctx = self.pm.ctx
+            hit = self.factor_shown(ring.back(f)) if ctx.compound and len(f) <= MAX_TERMS else \
+                _unsigned_in(ctx, f.coeffs(), lambda h: ctx.to_expr_in(ring, h), f)
             self.held_factors.setdefault(key, []).append((f, hit))
         return hit
 
@@ -249,7 +258,10 @@ class _Shown:
             hit = self.factors.get(-f)
             if hit is not None:
                 return hit[0], -hit[1]
-            hit = self.factors[f] = _unsigned(_short(f, self.pm.ctx))
+            ctx = self.pm.ctx
+            hit = _unsigned(_short(f, ctx)) if ctx.compound and len(f) <= MAX_TERMS else \
+                _unsigned_in(ctx, list(f.itercoeffs()), ctx.to_expr, f)
+            self.factors[f] = hit
         return hit
 
     def __call__(self, p):
@@ -282,7 +294,7 @@ def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
             key = shown(d)
             factors[key] = factors.get(key, 0) + 1
             continue
-        for f, e in trig_factors(d, pm.ctx)[1]:
+        for f, e in shown.factored(d)[1]:
             key = shown.factor_shown(f)[0]            # a factor's sign is no part of where it vanishes
             factors[key] = factors.get(key, 0) + e
     return sp.Mul(*[f**e for f, e in factors.items()]), list(factors.items())
@@ -291,6 +303,33 @@ def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
 def _unsigned(g) -> tuple:
     """``(g, 1)``, or ``(−g, −1)`` when g reads with a leading minus (−sin θ3 is shown as sin θ3)."""
     return (-g, -1) if minus_sign(g) else (g, 1)
+
+
+def _unsigned_in(ctx, coeffs, show, f) -> tuple:
+    """``_unsigned(show(f))`` for a ring element f shown term by term (``show``: ``ctx.to_expr`` or its FLINT twin),
+    −f shown as it is rather than its expression negated (SymPy's ``-g`` flattens every term again).
+
+    When no two constants of ``ctx`` can merge in a term and no atom reads negative, the terms of
+    ``show(f)`` are f's, each negative exactly when its coefficient is: SymPy's rule (more negative
+    terms than positive ones) is read from ``coeffs``, and only a tie builds g to ask :func:`minus_sign`.
+    ``show(−f)`` is ``−show(f)``: both are the canonical sum of the same terms (tested)."""
+    if _signs_by_coefficients(ctx):
+        negative = 2 * sum(1 for c in coeffs if c < 0)
+        if negative != len(coeffs):
+            return (show(-f), -1) if negative > len(coeffs) else (show(f), 1)
+    g = show(f)
+    return (show(-f), -1) if minus_sign(g) else (g, 1)
+
+
+def _signs_by_coefficients(ctx) -> bool:
+    """Is every shown term of ctx's elements negative exactly when its coefficient is (see :func:`_unsigned_in`)?"""
+    hit = ctx.__dict__.get("_signs_by_coefficients")
+    if hit is None:
+        k = 2 * len(ctx.pairs)
+        hit = ctx.__dict__["_signs_by_coefficients"] = (
+            sum(1 for i, a in enumerate(ctx._atoms) if i >= k and not isinstance(a, sp.Symbol)) <= 1
+            and not any(a.could_extract_minus_sign() for a in ctx._atoms))
+    return hit
 
 
 def _present(pm: PolyMatrix, k: Kernel, factor: bool = True) -> Nullspace:

@@ -147,3 +147,28 @@ def test_an_entry_held_in_flint_is_shown_as_its_converted_element():
     assert sum(len(b) for b in in_flint.held.values()) == len({x.force() for x in held})
     assert not in_flint.cache                                  # no entry was converted to be shown
     assert len(in_flint.factors) == len(direct.factors)        # each factor converted (and shown) once
+
+
+def test_a_factors_sign_read_from_its_coefficients_is_sympys():
+    """``_unsigned_in`` reads the sign SymPy's rule gives a shown sum from the ring element's coefficients (a
+    tie asks :func:`minus_sign`), and shows −f for a negative one: the very expression ``_unsigned`` gives
+    (−g flattened by SymPy), by both routes; contexts whose constants could merge in a term decide on g."""
+    import random
+    from graspsym.algebra.convert import from_exprs
+    from graspsym.algebra.nullspace import _signs_by_coefficients, _unsigned, _unsigned_in
+    q = sp.symbols("q1:4", real=True)
+    base = [sp.sin(x) for x in q] + [sp.cos(x) for x in q] + [sp.Symbol("l", positive=True)]
+    rng = random.Random(5)
+    for extra, by_coefficients in (([], True), ([sp.sqrt(2)], True), ([sp.sqrt(2), sp.sqrt(3)], False)):
+        ctx, _ = from_exprs([sum(base + extra)])
+        assert _signs_by_coefficients(ctx) is by_coefficients
+        R, F = ctx.ring(), ctx.flint()
+        for _ in range(60):
+            f = ctx.reduce(R({tuple(rng.randint(0, 2) if rng.random() < 0.3 else 0 for _ in range(R.ngens)):
+                              sp.QQ(rng.choice([-3, -1, 1, 2]), rng.randint(1, 2)) for _ in range(rng.randint(1, 8))}))
+            if not f:
+                continue
+            g, s = _unsigned(ctx.to_expr(f))
+            for got in (_unsigned_in(ctx, list(f.itercoeffs()), ctx.to_expr, f),
+                        _unsigned_in(ctx, F.to(f).coeffs(), lambda h: ctx.to_expr_in(F, h), F.to(f))):
+                assert got[1] == s and got[0] == g and got[0].args == g.args
