@@ -49,23 +49,46 @@ class _Block:
         return out
 
     def shown(self, a, b):
-        """X[a][b] as a kernel entry: Cramer's products Σ_j B[j][b]·cof[j][a] kept unexpanded where X[a][b] has
-        more than :data:`EXPANDED` terms and the products' factors together fewer than half as many (each
-        factor small, factored alone when shown: a twisted 6R finger's entries of 600 terms are sums of three
-        products of a 2 x 2 cofactor and a Jacobian entry), else :meth:`held`.  The same value: X[a][b] is
-        that sum in normal form."""
+        """X[a][b] as a kernel entry: Cramer's products Σ_j B[j][b]·cof[j][a] kept unexpanded where
+        :meth:`_cramer_entries` chose them (each factor small, factored alone when shown: a twisted 6R finger's
+        entries of 600 terms are sums of three products of a 2 x 2 cofactor and a Jacobian entry), else
+        :meth:`held`.  The same value: X[a][b] is that sum in normal form."""
         key = (a, b, "cramer")
         out = self.converted.get(key)
         if out is None:
-            out, x = self.held(a, b), self.X[a][b]
-            if self.cramer is not None and len(x) > EXPANDED:
+            out = self.held(a, b)
+            if (a, b) in self._cramer_entries():
                 cof, B = self.cramer
-                pairs = [(j, B[j][b], cof[j][a]) for j in range(len(B)) if B[j][b] and cof[j][a]]
-                if 2 * sum(len(u) + len(v) for _, u, v in pairs) < len(x):
-                    out = Unexpanded([(1, (self._leaf(("B", j, b), u), self._leaf(("cof", j, a), v)))
-                                      for j, u, v in pairs])
+                out = Unexpanded([(1, (self._leaf(("B", j, b), B[j][b]), self._leaf(("cof", j, a), cof[j][a])))
+                                  for j in range(len(B)) if B[j][b] and cof[j][a]])
             self.converted[key] = out
         return out
+
+    def _cramer_entries(self) -> set:
+        """The entries (a, b) of more than :data:`EXPANDED` terms shown as Cramer's products: those whose products'
+        leaves not yet shown have no more terms than the expanded entry (a one-term right-hand side counts none),
+        chosen until none is left (a cofactor recurs in the entry of every right-hand side, and is shown once:
+        a twisted soft finger's 28 entries of 170-590 terms are 16 cofactors of 26-231 terms, mostly shown
+        already when an entry cancels part of its products)."""
+        hit = self.converted.get("cramer entries")
+        if hit is None:
+            hit, counted, left = set(), set(), []
+            cof, B = self.cramer if self.cramer is not None else ((), ())
+            for a, row in enumerate(self.X if self.cramer is not None else ()):
+                for b, x in enumerate(row):
+                    js = [j for j in range(len(B)) if B[j][b] and cof[j][a]]
+                    leaves = [(("B", j, b), len(B[j][b]) if len(B[j][b]) > 1 else 0) for j in js] + \
+                        [(("cof", j, a), len(cof[j][a])) for j in js]
+                    if len(x) > EXPANDED:
+                        left.append(((a, b), len(x), leaves))
+            while left:
+                chosen = [t for t in left if sum(n for k, n in t[2] if k not in counted) <= t[1]]
+                for ab, _, leaves in chosen:
+                    hit.add(ab)
+                    counted.update(k for k, _ in leaves)
+                left = [t for t in left if t[0] not in hit] if chosen else []
+            self.converted["cramer entries"] = hit
+        return hit
 
     def _leaf(self, key, x):
         """x (of F) as one leaf object for every entry it occurs in."""

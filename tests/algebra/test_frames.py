@@ -92,3 +92,28 @@ def test_large_block_entries_are_shown_as_cramers_products_of_the_same_value():
     n = len(cramer)
     assert n and all(abs(at[i, j] - at[i, j + n]) < sp.Float(10, 45) ** -30 * (1 + abs(at[i, j + n]))
                      for i in range(at.rows) for j in range(n))
+
+
+def test_a_cofactor_shared_by_a_soft_fingers_entries_is_counted_once(monkeypatch):
+    """An entry is shown as Cramer's products when the leaves not shown yet have no more terms than it: a twisted
+    soft finger's cofactors are shared by the entries of every right-hand side and counted once, so some
+    entries are shown so though their own products are longer than they are (their value is the entry's:
+    the test above)."""
+    from graspsym.algebra import nullspace
+    from graspsym.grasping.analysis import world_constraints
+    chosen, choose = {}, blocks._Block._cramer_entries
+    monkeypatch.setattr(blocks._Block, "_cramer_entries", lambda self: chosen.setdefault(id(self), self) and choose(self))
+    Aw, blk = world_constraints(_twisted(4, "SF"))
+    basis = nullspace(Aw, blocks=blk).basis
+
+    def own(b, a, c):                         # the terms of entry X[a][c]'s products, none shown before
+        cof, B = b.cramer
+        return sum(len(cof[j][a]) + (len(B[j][c]) if len(B[j][c]) > 1 else 0) for j in range(len(B))
+                   if B[j][c] and cof[j][a])
+    for b in chosen.values():
+        picked = choose(b)
+        assert picked and any(own(b, a, c) > len(b.X[a][c]) for a, c in picked)
+        assert all(len(b.X[a][c]) <= blocks.EXPANDED for a, row in enumerate(b.X) for c, _ in enumerate(row)
+                   if (a, c) not in picked and own(b, a, c) <= len(b.X[a][c]))
+    assert len(chosen) == 3
+    assert len(basis) == Aw.cols - 12 and all(v.has(sp.sin) for v in basis)
