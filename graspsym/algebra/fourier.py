@@ -229,7 +229,7 @@ def minus_sign(g) -> bool:
     if not g.is_Add:
         return g.could_extract_minus_sign()
     terms = g.args
-    negative = sum(1 for t in terms if t.could_extract_minus_sign())
+    negative = sum(1 for t in terms if _negative(t))
     if 2 * negative != len(terms):
         return 2 * negative > len(terms)
     if len(terms) == 2 and any(isinstance(t, (sp.Number, sp.NumberSymbol)) for t in terms):
@@ -261,6 +261,21 @@ def minus_sign(g) -> bool:
     if i == j:
         return bool(terms[i].as_coeff_Mul()[0] < 0)
     return terms[i].sort_key() < (-terms[j]).sort_key()
+
+
+def _negative(t) -> bool:
+    """``t.could_extract_minus_sign()`` for a term of a sum: a product's sign is its rational coefficient's (a
+    product with a number first and not equal to its negation, which only zero or an infinity is), a rational's
+    its own; SymPy's test builds −t for each."""
+    if t.is_Mul:
+        c = t.args[0]
+        if c.is_Rational:
+            return c.p < 0
+        if not c.is_Number:
+            return False
+    elif t.is_Rational:
+        return t.p < 0
+    return t.could_extract_minus_sign()
 
 
 #: numeric factors of shown terms and their values as complex numbers, as SymPy's ``as_terms`` finds them
