@@ -211,7 +211,7 @@ class _Shown:
             return ctx.to_expr(f * coeff) if ring is None else ctx.to_expr_in(ring, f * ring.scalar(coeff))
         sign, shown = 1, []
         for f, e in factors:
-            g, s = self.factor_shown(f) if ring is None else self._held_factor(ring, f)
+            g, s = self.unsigned(ring, f)
             shown.append(g ** e)
             sign *= s ** e
         return sp.Mul(sign * self.pm.ring.domain.to_sympy(coeff), *shown)
@@ -221,15 +221,27 @@ class _Shown:
         if not (self.factor and self.poly):
             return pm.to_sympy(p)
         # factor in the ring (no round trip through expressions), then rebuild
-        coeff, factors = self.factored(p)
-        return self._product(coeff, None, factors)
+        return self._product(*self.factored(p))
 
     def factored(self, p) -> tuple:
-        """``trig_factors(p)``, once per ring element (a block's pivot minor is shown and is a factor of the minor)."""
+        """``(coeff, ring, factors)`` of ring element p: :func:`trig_factors_in` in FLINT (p converted once, its
+        twin folded and both factored there, factors kept in ``ring``), else :func:`trig_factors` (ring None);
+        once per element (a block's pivot minor is shown and is a factor of the pivot minor)."""
         hit = self.by_id.get(id(p))
         if hit is None or hit[0] is not p:
-            hit = self.by_id[id(p)] = (p, trig_factors(p, self.pm.ctx))
+            ctx = self.pm.ctx
+            if flintring.enabled():
+                F = ctx.arith([p])
+                out = trig_factors_in(F, F.to(p), ctx)
+            else:
+                coeff, fs = trig_factors(p, ctx)
+                out = (coeff, None, fs)
+            hit = self.by_id[id(p)] = (p, out)
         return hit[1]
+
+    def unsigned(self, ring, f) -> tuple:
+        """:meth:`factor_shown` of factor f (of ``ring``: :meth:`_held_factor`, or a PolyElement: ring None)."""
+        return self.factor_shown(f) if ring is None else self._held_factor(ring, f)
 
     @staticmethod
     def _find(buckets, ring, f) -> tuple:
@@ -294,8 +306,9 @@ def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
             key = shown(d)
             factors[key] = factors.get(key, 0) + 1
             continue
-        for f, e in shown.factored(d)[1]:
-            key = shown.factor_shown(f)[0]            # a factor's sign is no part of where it vanishes
+        _, ring, fs = shown.factored(d)
+        for f, e in fs:
+            key = shown.unsigned(ring, f)[0]          # a factor's sign is no part of where it vanishes
             factors[key] = factors.get(key, 0) + e
     return sp.Mul(*[f**e for f, e in factors.items()]), list(factors.items())
 
