@@ -257,10 +257,24 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
             Nk = _cramer_form(blk, s, nf, Nk) if dk is blk.den_in else Nk
             dk = blk.den if dk is blk.den_in else F.back(dk)
         else:
-            dk = blk.den
+            Nk, dk = _products_form(blk, s, nf, Nk), blk.den
         for c, x in zip(blk.cols, Nk):
             vec[c] = (x if isinstance(x, Unexpanded) else pending(G, x) if x else R.zero, dk)
     return vec
+
+
+def _products_form(blk, s, nf, Nk) -> list:
+    """``Nk`` (Σ_b X[a, nf + b]·s_b, normal forms) with each entry of more than :data:`EXPANDED` terms kept as that
+    unexpanded sum where its leaves (X's entries as :meth:`_Block.shown`, and s's, each one object however many
+    entries read it) have no more terms: a BarrettHand finger following its coupled motion has entries of
+    1,500 terms that are sums of two products of about 110 and 60."""
+    out = []
+    for a, x in enumerate(Nk):
+        bs = [b for b, y in enumerate(s) if y and blk.X[a][nf + b]]
+        if len(x) > EXPANDED and sum(len(blk.X[a][nf + b]) + len(s[b]) for b in bs) <= len(x):
+            x = Unexpanded([(1, (blk.shown(a, nf + b), s[b])) for b in bs])
+        out.append(x)
+    return out
 
 
 def _cramer_form(blk, s, nf, Nk) -> list:

@@ -94,3 +94,30 @@ def test_unexpanded_entries_hold_their_leaves_in_flint_once():
     R = pm.ring
     assert all(type(t.to_ring(R)) is type(R.zero) for t in trees)      # PolyElements, the leaves converted
     assert verify(pm, k.vectors)                                       # exact, through to_ring
+
+
+def test_a_finger_following_a_coupled_motion_keeps_its_large_entries_as_products(monkeypatch):
+    """BarrettHand at its cylinder grasp (its 2R finger couples the shared motions): a finger following a coupled
+    motion s has entries of up to 1,500 terms, kept as Σ_b X[a, b]·s_b where its leaves have no more terms (some
+    a fifth as many); each such sum, expanded and reduced, is the entry the solve found."""
+    from graspsym import catalogue, shapes
+    from graspsym.algebra import blocks as blocks_module, flintring
+    if not flintring.enabled():
+        pytest.skip("the FLINT path is off")
+    h = catalogue.barrett_hand()
+    tips = [f.tip().xreplace(h.posture("cylinder")) for f in h.fingers]
+    centre = sp.Matrix([round(float(sum(t[k] for t in tips) / len(tips))) for k in range(3)])
+    g = shapes.grasp_at_tips(h, shapes.AimedAt(centre), "HF", posture="cylinder", rational=1e-6)
+    Aw, blocks = world_constraints(g)
+    pm = PolyMatrix.from_matrix(Aw)
+    seen, form = [], blocks_module._products_form
+    monkeypatch.setattr(blocks_module, "_products_form", lambda *args: seen.append((args[3], form(*args))) or seen[-1][1])
+    block_kernel(pm, blocks, 3, 0)
+    kept = [(x, y) for Nk, out in seen for x, y in zip(Nk, out) if isinstance(y, Unexpanded)]
+    assert len(kept) >= 4 and all(len(x) > blocks_module.EXPANDED for x, _ in kept)
+    F = pm.ctx.arith()
+    size = lambda t: sum(size(f) if isinstance(f, Unexpanded) else len(flintring.force(f)) for _, fs in t.terms for f in fs)
+    assert all(size(y) <= len(x) for x, y in kept)
+    assert max(len(x) for x, _ in kept) > 1000 and any(4 * size(y) < len(x) for x, y in kept)
+    for x, y in kept:
+        assert F.normal(y.expanded_in(F)) == x
