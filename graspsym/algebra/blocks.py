@@ -256,8 +256,8 @@ def _follow(s, blocks, n, shared, R, ctx) -> list:
             Nk, dk = cancel_in(F, Nk, blk.den_in)
             Nk = _cramer_form(blk, s, nf, Nk) if dk is blk.den_in else Nk
             dk = blk.den if dk is blk.den_in else F.back(dk)
-        else:
-            Nk, dk = _products_form(blk, s, nf, Nk), blk.den
+        else:                                 # (a matrix of numbers: its elements are rationals)
+            Nk, dk = (Nk if constant else _products_form(blk, s, nf, Nk)), blk.den
         for c, x in zip(blk.cols, Nk):
             vec[c] = (x if isinstance(x, Unexpanded) else pending(G, x) if x else R.zero, dk)
     return vec

@@ -121,3 +121,12 @@ def test_a_finger_following_a_coupled_motion_keeps_its_large_entries_as_products
     assert max(len(x) for x, _ in kept) > 1000 and any(4 * size(y) < len(x) for x, y in kept)
     for x, y in kept:
         assert F.normal(y.expanded_in(F)) == x
+
+
+def test_a_grasp_of_numbers_follows_its_coupled_motions():
+    """A grasp whose matrix is all numbers (two planar 2R fingers on a disk at a posture): its fingers follow the
+    coupled shared motions with rational entries (the products' form is for ring elements only)."""
+    from graspsym import analyze
+    g = models.two_finger_disk("HF")
+    N = analyze(g).N_A
+    assert not g.A.free_symbols and N.nullity and (g.A * N.matrix()).is_zero_matrix
