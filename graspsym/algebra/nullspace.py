@@ -232,7 +232,8 @@ class _Shown:
             ctx = self.pm.ctx
             if flintring.enabled():
                 F = ctx.arith([p])
-                out = trig_factors_in(F, F.to(p), ctx)
+                coeff, ring, fs = trig_factors_in(F, F.to(p), ctx)
+                out = (coeff, ring, _ordered(ring, fs))
             else:
                 coeff, fs = trig_factors(p, ctx)
                 out = (coeff, None, fs)
@@ -311,6 +312,15 @@ def _minor(pm: PolyMatrix, k: Kernel, shown: _Shown) -> tuple:
             key = shown.unsigned(ring, f)[0]          # a factor's sign is no part of where it vanishes
             factors[key] = factors.get(key, 0) + e
     return sp.Mul(*[f**e for f, e in factors.items()]), list(factors.items())
+
+
+def _ordered(ring, fs) -> list:
+    """FLINT factors in :func:`~.factor.factor`'s order (terms, then the PolyElement's sort key): the order the
+    pivot minor's factors are listed in (where the rank drops, printed)."""
+    lengths = [len(f) for f, _ in fs]
+    if len(set(lengths)) == len(lengths):
+        return sorted(fs, key=lambda t: len(t[0]))
+    return sorted(fs, key=lambda t: (len(t[0]), ring.back(t[0]).sort_key()))
 
 
 def _unsigned(g) -> tuple:

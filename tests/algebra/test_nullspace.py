@@ -172,3 +172,16 @@ def test_a_factors_sign_read_from_its_coefficients_is_sympys():
             for got in (_unsigned_in(ctx, list(f.itercoeffs()), ctx.to_expr, f),
                         _unsigned_in(ctx, F.to(f).coeffs(), lambda h: ctx.to_expr_in(F, h), F.to(f))):
                 assert got[1] == s and got[0] == g and got[0].args == g.args
+
+
+def test_the_pivot_minors_factors_are_listed_as_without_flint():
+    """Factored in FLINT, the pivot minor's factors come in :func:`~.factor.factor`'s order (terms, then the
+    ring's sort key), as on the pure-SymPy path: a mechanism's singular conditions print in one order."""
+    from graspsym.algebra import flintring
+    q = sp.Symbol("q", real=True)
+    y, b, c = sp.symbols("y b c", real=True)
+    M = sp.Matrix([[y * b * c * (1 + sp.cos(q)), y * b * c * sp.sin(q) * (1 + sp.cos(q))]])
+    with_flint = nullspace(M, seed=1)
+    with flintring.disabled():
+        plain = nullspace(M, seed=1).minor_factors             # (shown when read: inside the block)
+    assert len(plain) == 4 and with_flint.minor_factors == plain
