@@ -184,10 +184,11 @@ class TrigContext:
         for monom, coeff, part in found:
             if part[0] != generation:
                 part = parts[monom] = self._part(used_of(monom))
-            c = rationals.get(coeff)
+            q = (coeff.numerator, coeff.denominator)          # (FLINT's rationals hash through Python's Fraction)
+            c = rationals.get(q)
             if c is None:
                 r = domain.to_sympy(coeff)
-                c = rationals[coeff] = (r, (_class_key(type(r)), r._hashable_content()))
+                c = rationals[q] = (r, (_class_key(type(r)), r._hashable_content()))
             _, merge, factors, fkeys = part
             if merge is not None:                              # two constants may merge (√2·√3 = √6)
                 term = sp.Mul(c[0], *merge)
