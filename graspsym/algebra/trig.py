@@ -70,6 +70,7 @@ class TrigContext:
     _powers: dict = field(default_factory=dict, init=False, repr=False, compare=False)
     _ranks: dict = field(default_factory=dict, init=False, repr=False, compare=False)
     _parts_of: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _fkeys: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @property
     def constants(self) -> list:
@@ -217,19 +218,20 @@ class TrigContext:
         known = self._parts_of.get(key)
         if known is not None and known[0] == self._generation:
             return known
-        atoms, powers, plain, ranks = self._atoms, self._powers, self._plain, self._ranks
-        for k in used:
-            if k not in powers:
-                i, e = k
-                powers[k] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
-        if any(k not in ranks for k in used):
-            self._rank(used)
+        powers, ranks = self._powers, self._ranks
+        new = [k for k in used if k not in ranks]
+        if new:
+            for i, e in new:
+                if (i, e) not in powers:
+                    powers[(i, e)] = self._atoms[i] if e == 1 else sp.Pow(self._atoms[i], e)
+            self._rank(new)
+        plain = self._plain
         if sum(1 for i, _ in used if not plain[i]) > 1:
             out = (self._generation, [powers[k] for k in used], (), ())
         else:
             order = sorted(used, key=ranks.__getitem__)
-            out = (self._generation, None, tuple(powers[k] for k in order),
-                   tuple((_class_key(type(powers[k])), (ranks[k],)) for k in order))
+            out = (self._generation, None, tuple(map(powers.__getitem__, order)),
+                   tuple(map(self._fkeys.__getitem__, order)))
         self._parts_of[key] = out
         return out
 
@@ -240,11 +242,8 @@ class TrigContext:
 
     @cached_property
     def _plain(self) -> list:
-        """Per generator: is it a sine, cosine or symbol (which ``Mul`` never merges with another factor)?
-
-        A constant (√p, cos(2π/M), an algebraic number) keeps its place beside a rational
-        coefficient and such factors (checked in the tests); two constants may merge.
-        """
+        """Per generator: is it a sine, cosine or symbol (which ``Mul`` never merges with another factor)?  A constant
+        keeps its place beside a rational coefficient and such factors (tested); two constants may merge."""
         k = 2 * len(self.pairs)
         return [i < k or isinstance(a, sp.Symbol) for i, a in enumerate(self._atoms)]
 
@@ -262,7 +261,7 @@ class TrigContext:
         for k in more:
             x = self._powers[k]
             if x in rank_of:
-                self._ranks[k] = rank_of[x]
+                self._ranks[k], self._fkeys[k] = rank_of[x], (_class_key(type(x)), (rank_of[x],))
                 continue
             lo, hi = 0, len(ordered)
             while lo < hi:
@@ -277,10 +276,12 @@ class TrigContext:
             if above - below < 2:                  # no number left between them: all numbered anew
                 rank_of.update((o, (r + 1) * _GAP) for r, o in enumerate(ordered))
                 self._ranks.update({j: rank_of[self._powers[j]] for j in self._ranks})
+                self._fkeys.update({j: (_class_key(type(self._powers[j])), (r,)) for j, r in self._ranks.items()})
                 self.__dict__["_ranked"] = self._generation + 1
             else:
                 rank_of[x] = (below + above) // 2
             self._ranks[k] = rank_of[x]
+            self._fkeys[k] = (_class_key(type(x)), (rank_of[x],))
 
     def _key(self, x) -> tuple:
         """A sort key for ``x`` close to ``Basic.compare``'s order (a hint for ``Add``'s sort, not relied on)."""
