@@ -24,7 +24,8 @@ generators with their minimal polynomials; the primes of modular evaluation),
 constants shown as cos(7π/30), sin(7π/30), not as powers of cos(π/30)), :mod:`.angles` (the
 angle basis: directions independent over QQ), :mod:`.compound` (a chain's sums
 of angles as basis angles), :mod:`.flintring` (the FLINT mirror of a ring),
-:mod:`.factor` (gcd and factoring in subrings), :mod:`.trig` (the ring: sin/cos
+:mod:`.factor` (gcd and factoring in subrings), :mod:`.showing` (ring elements as SymPy
+expressions in canonical order), :mod:`.trig` (the ring: sin/cos
 and √p as variables, the normal form), :mod:`.entries` (the entries accepted:
 checked, surveyed), :mod:`.scan` (what expressions hold, and the ring they call
 for), :mod:`.convert` (expressions into the ring), :mod:`.identities`

@@ -23,7 +23,7 @@ its normal form is zero.  Nothing here calls ``simplify``.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import cached_property, lru_cache
+from functools import cached_property
 
 import sympy as sp
 from sympy.polys.domains.domain import Domain
@@ -32,6 +32,7 @@ from . import flintring
 from .circlefold import _fold_circle, _PowerTable
 from .constants import Cyclotomic, Radicands, modular_primes
 from .factor import RingArith, from_subring
+from .showing import Showing
 
 __all__ = ["TrigContext", "PlainArith", "sqrt_parts"]
 
@@ -47,7 +48,7 @@ def sqrt_parts(n: int) -> tuple:
 
 
 @dataclass
-class TrigContext:
+class TrigContext(Showing):
     """The generators of a trigonometric ring and its reduction.
 
     ``angles`` lists the basis angles, ``pairs`` the matching ``(s, c)``
@@ -66,6 +67,11 @@ class TrigContext:
     cyclotomic: Cyclotomic | None = None
     u: sp.Dummy | None = None
     algebraics: list = field(default_factory=list)
+    # how to_expr shows: each power by (generator, exponent), its rank, each monomial's part (:meth:`_part`)
+    _powers: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _ranks: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _parts_of: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    _fkeys: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     @property
     def constants(self) -> list:
@@ -136,169 +142,6 @@ class TrigContext:
         for k, (_, _, f) in enumerate(self.algebraics):
             rules[n + k] = (len(f) - 1, _PowerTable([sp.QQ(int(c.p), int(c.q)) for c in f]))
         return rules
-
-    def to_expr(self, p) -> sp.Expr:
-        """Ring element ``p`` as a SymPy expression in sin/cos of the basis angles, the symbols and the constants.
-
-        Built term by term from the generators' atoms (no substitution pass).  A term of sines,
-        cosines, symbols and at most one constant is assembled in SymPy's canonical order
-        directly (its factors' order is read once from SymPy's own comparison), skipping
-        ``Mul``'s flattening, which here could change nothing; terms with two constants
-        (√2·√3 = √6) go through ``Mul``.  The terms are handed to ``Add`` in the order of
-        ``Basic.compare`` (nearly: Add's own sort checks it in about n comparisons).  Each monomial's
-        factors are read once per context (a basis repeats a finger's monomials in many entries).
-        Cyclotomic constants are shown as the input names them (cos(7π/30), not powers of
-        cos(π/30)): :meth:`_shown_constants`.
-        """
-        if not self.gens:
-            return p.ring.to_sympy(p) if hasattr(p, "ring") else sp.sympify(p)
-        parts = self.__dict__.setdefault("_parts", {})
-        used_of = lambda monom: [(i, e) for i, e in enumerate(monom) if e]
-        return self._assembled(self._shown_constants(p.iterterms(), self._u_at), parts, used_of, p.ring.domain)
-
-    def to_expr_in(self, F, f) -> sp.Expr:
-        """:meth:`to_expr` of an element held in FLINT: f in F, a ring of :meth:`arith` (its generators
-        ``F.gens_idx`` of this context's), read term by term in place (no PolyElement between)."""
-        if not self.gens:
-            return sp.Rational(int(f.leading_coefficient().p), int(f.leading_coefficient().q)) if not f.is_zero() \
-                else sp.Integer(0)
-        parts = self.__dict__.setdefault("_parts_in", {}).setdefault(F.gens_idx, {})
-        idx = F.gens_idx
-        used_of = lambda monom: [(idx[i], e) for i, e in enumerate(monom) if e]
-        pos = idx.index(self._u_at) if self._u_at in idx else None
-        return self._assembled(self._shown_constants(zip(f.monoms(), f.coeffs()), pos), parts, used_of,
-                               self.ring().domain)
-
-    def rest_to_expr(self, terms) -> sp.Expr:
-        """The sum of ``terms`` (monomial over the generators after the angles' — the symbols and the
-        constants —, coefficient in QQ) as an expression, its constants shown as in :meth:`to_expr`."""
-        k = 2 * len(self.pairs)
-        parts = self.__dict__.setdefault("_parts_rest", {})
-        used_of = lambda monom: [(k + i, e) for i, e in enumerate(monom) if e]
-        pos = None if self._u_at is None else self._u_at - k
-        return self._assembled(self._shown_constants(terms, pos), parts, used_of, sp.QQ)
-
-    @cached_property
-    def _u_at(self):
-        """The index of the cyclotomic generator u among ``gens`` (None without one)."""
-        return None if self.u is None else self.gens.index(self.u)
-
-    def _shown_constants(self, terms, pos):
-        """``terms`` with their powers of u (at ``pos`` in a monomial) written as the cyclotomic constants a
-        reader knows (:mod:`.cosforms`): the exponent at ``pos`` becomes an atom's index there (read by
-        :meth:`_part`).  ``terms`` as they are without u."""
-        return terms if pos is None else self.cyclotomic.forms().regroup(terms, pos)
-
-    def _assembled(self, terms, parts, used_of, domain) -> sp.Expr:
-        """The sum of ``terms`` (monomial, coefficient): each monomial's part read from ``parts`` (made by
-        :meth:`_part` from ``used_of(monomial)``, its (generator, exponent) pairs, the first time it is met)."""
-        rationals = self.__dict__.setdefault("_rationals", {})
-        keyed = []
-        for monom, coeff in terms:
-            part = parts.get(monom)
-            if part is None or part[0] != self._generation:
-                part = parts[monom] = self._part(used_of(monom))
-            c = rationals.get(coeff)
-            if c is None:
-                r = domain.to_sympy(coeff)
-                c = rationals[coeff] = (r, (_class_key(type(r)), r._hashable_content()))
-            _, merge, factors, fkeys = part
-            if merge is not None:                              # two constants may merge (√2·√3 = √6)
-                term = sp.Mul(c[0], *merge)
-                keyed.append((self._key(term), term))
-            elif not factors:
-                keyed.append((c[1], c[0]))
-            elif coeff == 1:
-                keyed.append((fkeys[0], factors[0]) if len(factors) == 1
-                             else ((_MUL_KEY, (len(factors),) + fkeys), sp.Mul._from_args(factors, True)))
-            else:
-                keyed.append(((_MUL_KEY, (len(factors) + 1, c[1]) + fkeys), sp.Mul._from_args((c[0],) + factors, True)))
-        try:
-            keyed.sort(key=lambda t: t[0])   # Basic.compare's order, nearly: Add's own sort then checks it in ~n steps
-        except TypeError:                    # pragma: no cover - a key of another shape: Add sorts them all
-            pass
-        return sp.Add(*[t for _, t in keyed])
-
-    def _part(self, used) -> tuple:
-        """``(generation, merge, factors, keys)`` of a monomial given as (generator, exponent) pairs: its powers
-        in canonical order with their sort keys, or ``merge`` (the powers) when two constants may merge."""
-        atoms, powers, plain, ranks = self._atoms, self._powers, self._plain, self._ranks
-        for key in used:
-            if key not in powers:
-                i, e = key
-                if i == self._u_at:                    # u's exponent is an atom's index (_shown_constants)
-                    powers[key] = self.cyclotomic.forms().atoms[e]
-                else:
-                    powers[key] = atoms[i] if e == 1 else sp.Pow(atoms[i], e)
-        if any(k not in ranks for k in used):
-            self._rank(used)
-        if sum(1 for i, _ in used if not plain[i]) > 1:
-            return self._generation, [powers[k] for k in used], (), ()
-        order = sorted(ranks[k] for k in used)
-        return (self._generation, None, tuple(self._by_rank[r] for r in order),
-                tuple((self._class_of_rank[r], (r,)) for r in order))
-
-    @property
-    def _generation(self) -> int:
-        """How many times the powers were ranked anew (a monomial's keys from an earlier ranking are stale)."""
-        return self.__dict__.get("_ranked", 0)
-
-    @cached_property
-    def _plain(self) -> list:
-        """Per generator: is it a sine, cosine or symbol (which ``Mul`` never merges with another factor)?
-
-        A constant (√p, cos(2π/M), an algebraic number) keeps its place beside a rational
-        coefficient and such factors (checked in the tests); two constants may merge.
-        """
-        k = 2 * len(self.pairs)
-        return [i < k or isinstance(a, sp.Symbol) for i, a in enumerate(self._atoms)]
-
-    @cached_property
-    def _powers(self) -> dict:
-        return {}
-
-    @cached_property
-    def _ranks(self) -> dict:
-        return {}
-
-    def _rank(self, more) -> None:
-        """Rank every power seen so far in SymPy's canonical order of ``Mul`` arguments (``Basic.compare``).
-
-        The new powers are inserted into the ordered list by bisection (``Basic.compare`` orders distinct
-        expressions totally, so this is the order ``_mulsort`` gives the whole list): a few comparisons
-        each, where sorting everything again for each new finger's powers grew with the square of the
-        fingers (a fifth of showing a twenty-finger basis).
-        """
-        ordered = self.__dict__.setdefault("_by_rank", [])
-        placed = set(ordered)
-        for k in more:
-            x = self._powers[k]
-            self._ranks[k] = None                 # its number is set below
-            if x in placed:
-                continue
-            lo, hi = 0, len(ordered)
-            while lo < hi:
-                mid = (lo + hi) // 2
-                if x.compare(ordered[mid]) < 0:
-                    hi = mid
-                else:
-                    lo = mid + 1
-            ordered.insert(lo, x)
-            placed.add(x)
-        self._rank_of = {o: r for r, o in enumerate(ordered)}
-        self._ranks.update({k: self._rank_of[self._powers[k]] for k in self._ranks})
-        self._class_of_rank = [_class_key(type(o)) for o in ordered]
-        self.__dict__["_ranked"] = self._generation + 1
-
-    def _key(self, x) -> tuple:
-        """A sort key for ``x`` close to ``Basic.compare``'s order (a hint for ``Add``'s sort, not relied on)."""
-        if x.is_Number:
-            return (_class_key(type(x)), x._hashable_content())
-        if x in self._rank_of:
-            return (_class_key(type(x)), (self._rank_of[x],))
-        if x.is_Mul:
-            return (_MUL_KEY, (len(x.args),) + tuple(self._key(a) for a in x.args))
-        return (_class_key(type(x)), ())
 
     def reduce(self, p, fold_cos: bool = False):
         """Normal form of ring element ``p``: ``s² → 1 − c²``, constants below their degrees.
@@ -431,20 +274,6 @@ class TrigContext:
 #: fewer terms than this are reduced in Python: FLINT's conversion, per exponent of every generator, would
 #: cost more than the fold (a product of two chain entries over a hand's hundred generators)
 _SMALL = 16
-
-
-@lru_cache(maxsize=None)
-def _class_key(cls) -> tuple:
-    """The order of SymPy classes in ``Basic.compare`` (``ordering_of_classes``, then names)."""
-    from sympy.core.basic import ordering_of_classes
-    name = cls.__name__
-    try:
-        return (ordering_of_classes.index(name), "")
-    except ValueError:
-        return (len(ordering_of_classes) + 1, name)
-
-
-_MUL_KEY = _class_key(sp.Mul)
 
 
 class PlainArith(RingArith):

@@ -1,7 +1,9 @@
 """The trigonometric ring: normal forms, the cosine-reduced twin, exact points."""
+import pytest
 import sympy as sp
 
 from graspsym.algebra.convert import from_exprs
+from graspsym.algebra.identities import is_zero
 from graspsym.algebra.trig import TrigContext, sqrt_parts
 
 q1, q2, a = sp.symbols("q1 q2 a", real=True)
@@ -72,4 +74,47 @@ def test_powers_are_ranked_in_sympys_order_whatever_order_they_come_in():
     ordered = list(ctx._by_rank)
     _mulsort(ordered)
     assert ordered == ctx._by_rank and len(ordered) > 20
-    assert all(ctx._by_rank[r] == ctx._powers[k] for k, r in ctx._ranks.items())
+    numbers = [ctx._rank_of[x] for x in ordered]                 # increasing along the order, with gaps
+    assert numbers == sorted(set(numbers))
+    assert all(ctx._rank_of[ctx._powers[k]] == r for k, r in ctx._ranks.items())
+
+
+@pytest.mark.parametrize("gap", [None, 2])
+def test_sums_are_sympys_own_add_of_their_terms(gap, monkeypatch):
+    """``to_expr`` sums its terms without ``Add``'s flattening: the result must be the very expression
+    ``sp.Add`` gives (equal, same hash, same arguments in the same order: a structurally different sum
+    would compare unequal to an equal one later).  Random polynomials in sines, cosines (a sum of angles
+    among them), symbols and constants (two radicals, whose product merges), read one after another in
+    one context (new powers met on the way are ranked; with gaps of 2 between the ranks' numbers they are
+    numbered anew again and again), by both routes (PolyElement, FLINT)."""
+    import random
+    from graspsym.algebra import showing
+    if gap:
+        monkeypatch.setattr(showing, "_GAP", gap)
+    rng = random.Random(11)
+    qs = sp.symbols("q1:5", real=True)
+    atoms = ([sp.sin(x) for x in qs] + [sp.cos(x) for x in qs] + [sp.cos(qs[0] + qs[1]), sp.Symbol("l", positive=True),
+             a, sp.sqrt(2), sp.sqrt(3), sp.cos(sp.pi / 7)])
+    coeffs = [sp.QQ(1), sp.QQ(-1), sp.QQ(2), sp.QQ(1, 2), sp.QQ(-5, 3), sp.QQ(10**30 + 1)]
+    for pick in (slice(0, 10), slice(None)):
+        ctx, _ = from_exprs([sum(atoms[pick])])
+        R, F = ctx.ring(), ctx.flint()
+        for _ in range(40):
+            terms = {}
+            for _ in range(rng.randint(1, 40)):
+                m = [0] * R.ngens
+                for i in rng.sample(range(R.ngens), rng.randint(0, 4)):
+                    m[i] = rng.randint(1, 3)
+                terms[tuple(m)] = rng.choice(coeffs)
+            p = ctx.reduce(R(terms))
+            powers = sp.Add(*[sp.Mul(R.domain.to_sympy(c), *[x ** e for x, e in zip(ctx._atoms, mm)])
+                              for mm, c in p.iterterms()])     # the element in powers of the generators' atoms
+            cut = F.used_by([p])
+            shown = ctx.to_expr(p)
+            # the very expression SymPy's own Add and Mul build of the shown terms (constants as the input
+            # names them: cos(π/7)'s field shows sin(3π/7), not powers of cos(π/14)), and the element's value
+            expected = sp.Add(*[sp.Mul(*t.args) if t.is_Mul else t for t in sp.Add.make_args(shown)])
+            assert is_zero(shown - powers)
+            for got in (shown, ctx.to_expr_in(F, F.to(p)), ctx.to_expr_in(cut, cut.to(p))):
+                assert got == expected and hash(got) == hash(expected)
+                assert type(got) is type(expected) and got.args == expected.args
