@@ -92,8 +92,7 @@ def _soft_question(soft) -> str:
             "$c_1 = (0, 0, 1)$ with $\\hat n_1 = -\\hat z$, the finger at $c_2 = (\\sqrt 3/2, 0, 1/2)$ with "
             "$\\hat n_2 = -c_2$. With two hard fingers it is in force closure for no $\\mu$. Now make the "
             f"{soft}'s contact a soft finger, with torsional friction $\\mu_\\tau$ (the cone of lecture 7, §2), and "
-            f"keep the {other}'s a hard finger, both with friction $\\mu$. Which twist that was free before does the "
-            "grasp now resist, and with which component of which contact force? For which $\\mu$ and $\\mu_\\tau$ "
+            f"keep the {other}'s a hard finger, both with friction $\\mu$. For which $\\mu$ and $\\mu_\\tau$ "
             "is it in force closure? Answer with $(\\mu^*, \\mu_\\tau^*)$: closure exactly when $\\mu > \\mu^*$ "
             "and $\\mu_\\tau > \\mu_\\tau^*$.")
 
