@@ -161,7 +161,7 @@ ANSWERS = {
     "08-four-contacts": ("(3/4, -1/4)", "(1/2, -1/2)"), "09-synergy-squeeze": ("4/41", "2/41"),
     "09-translate-wrench": ("[41, 0, -40]", "[1, 0, 0]"), "09-still-synergy": ("[-81, 1, 81, -1]", "[1, 0, -1, 0]"),
     "10-index-tip": ("[37*sqrt(3)/2, 0, -127/2]", "[37*sqrt(3)/2, 0, 127/2]"),
-    "10-finger-singular": ("[0, pi/2, pi]", "[0, pi]"), "10-soft-count": ("(2, 3)", "(2, 2)"),
+    "10-finger-singular": ("[0, pi/2, pi]", "[0, pi]"), "10-soft-count": ("(3, 3)", "(2, 3)"),
     "10-fewest-components": ("(4, 3, 1)", "(3, 3, 1)"),
     "11-rectangle-fingertips": ("(14/3, 8/3)", "(8/3, 14/3)"),
     "11-point-on-disk": ("sqrt(r_o**2 - 2*rho*(r_o - rho)*(1 - cos(theta))) - r_o", "r_o - r_o*cos(theta)"),
@@ -181,7 +181,7 @@ def test_every_exercise_takes_its_answer_and_refuses_a_wrong_one():
         assert check(right, key).status == "correct", key
         v = check(wrong, key)
         assert v.status == "incorrect" and v.message.endswith(f": not correct: {wrong} was given"), (key, v)
-    assert check(sp.sqrt(2), "09-disk-sigma").ok and check((2, 3), "10-soft-count").ok
+    assert check(sp.sqrt(2), "09-disk-sigma").ok and check((3, 3), "10-soft-count").ok
 
 
 #: answers of every kind of verdict: wrong, undecidable, unreadable, too large, exceptions of old

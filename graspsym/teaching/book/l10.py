@@ -121,31 +121,45 @@ def _finger2_explained(q2) -> str:
 # -- 10.3 the count and the rank with soft fingers ----------------------------------------------------------
 
 @lru_cache(maxsize=None)
-def _soft_closed():
-    g = models.three_fingered_on_sphere("SF", symbolic=False)
+def _soft_closed(hard=1):
+    models_ = tuple("HF" if k == hard else "SF" for k in (1, 2, 3))
+    g = models.three_fingered_on_sphere(models_, symbolic=False)
     return g, analyze(g), g.constraint_count()
 
 
-def _count_and_rank():
-    g, a, count = _soft_closed()
+def _count_and_rank(hard=1):
+    g, a, count = _soft_closed(hard)
     return (count.raw, a.dim["N(A)"])
 
 
-def _count_explained() -> str:
-    g, a, count = _soft_closed()
-    fg, dim = _count_and_rank()
+def _count_question(hard=1) -> str:
+    soft = " and ".join(str(k) for k in (1, 2, 3) if k != hard)
+    return (f"Give the three-fingered hand soft fingers (SF) on the sphere at fingers {soft}, and keep finger "
+            f"{hard}'s contact a hard finger (HF), at the closed posture. Compute Grübler's count $F_G$ (each "
+            "contact a joint, as in §6) and the instantaneous mobility $\\dim N([J\\ \\ {-G^T}])$, in that "
+            "order. With soft fingers at all three tips the count falls one below the mobility (lecture 6, §3 "
+            "reasons why for its hand). What happens here, and why?")
+
+
+def _count_explained(hard=1) -> str:
+    g, a, count = _soft_closed(hard)
+    fg, dim = _count_and_rank(hard)
     rows = sum(c.l for c in g.contacts)
     cols = g.hand.nq + g.G.rows
-    return (f"Each soft finger leaves $6 - 4 = 2$ relative freedoms: $F_G = 6(10 - 11 - 1) + 8 + 3 \\cdot 2 = {fg}$. "
-            f"$A = [J\\ \\ {{-G^T}}]$ has ${rows}$ rows (four per contact) and ${cols}$ columns (8 joint rates, 6 "
-            f"twist components); at the closed posture its rank is ${cols - dim}$, not ${rows}$, so "
-            f"$\\dim N(A) = {cols} - {cols - dim} = {dim}$. The count assumes the {rows} contact constraints "
-            "independent. Here the three spin rows are not: no finger can spin about its contact normal (its joint "
-            "axes are vertical or perpendicular to the finger's plane, which contains the normal), so each says "
-            "$\\omega^T \\hat n_i = 0$ for the sphere, and the three horizontal normals at 120° sum to zero: "
-            "$\\omega^T(\\hat n_1 + \\hat n_2 + \\hat n_3) = 0$ holds by itself. One dependent constraint, one "
-            "motion more than the count. The count is a lower bound, $F \\ge F_G$; the rank gives the instantaneous "
-            "mobility at this posture.")
+    free = " + ".join(str(6 - c.l) for c in g.contacts)
+    soft = [k for k in (1, 2, 3) if k != hard]
+    return (f"A soft finger leaves $6 - 4 = 2$ relative freedoms, a hard one $6 - 3 = 3$: "
+            f"$F_G = 6(10 - 11 - 1) + 8 + {free} = {fg}$. $A = [J\\ \\ {{-G^T}}]$ has ${rows}$ rows and "
+            f"${cols}$ columns (8 joint rates, 6 twist components); at the closed posture its rank is "
+            f"${cols - dim}$, every row independent, so $\\dim N(A) = {cols} - {cols - dim} = {dim} = F_G$: the "
+            "count is reached. No finger can spin about its contact normal (its joint axes are vertical or "
+            "perpendicular to the finger's plane, which contains the normal), so each soft finger's spin row says "
+            f"$\\omega^T \\hat n_i = 0$ for the sphere. The two rows $\\omega^T \\hat n_{{{soft[0]}}} = 0$ and "
+            f"$\\omega^T \\hat n_{{{soft[1]}}} = 0$ are independent, since the two horizontal normals are not "
+            "parallel. A third soft finger adds $\\omega^T \\hat n_{" + str(hard) + "} = 0$, which follows from "
+            "the other two because the three normals at 120° sum to zero: one dependent constraint, so the count "
+            "falls one below the mobility there. The count is a lower bound, $F \\ge F_G$, reached exactly when "
+            "the constraints are independent.")
 
 
 # -- 10.4 the fewest transmitted components that hold the sphere ------------------------------------------
@@ -212,10 +226,8 @@ EXERCISES = [
     Exercise(
         key="10-soft-count", title="the count and the rank of the soft-finger grasp of the sphere", kind="interpret",
         compare="ordered",
-        question=("Give the three-fingered hand soft fingers (SF) on the sphere, at the closed posture. Compute "
-                  "Grübler's count $F_G$ (each contact a joint, as in §6) and the instantaneous mobility "
-                  "$\\dim N([J\\ \\ {-G^T}])$, in that order. Why do they differ, and which is a bound?"),
-        expected=_count_and_rank, explain=_count_explained),
+        question=_count_question, expected=_count_and_rank, explain=_count_explained, params={"hard": 1},
+        draw=lambda rng: {"hard": choice(rng, [1, 2, 3])}),
     Exercise(
         key="10-fewest-components", title="contact models with the fewest components that hold the sphere",
         kind="design", compare="property",
