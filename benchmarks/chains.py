@@ -23,12 +23,17 @@ import argparse
 import json
 import random
 import resource
+import sys
 import time
+from pathlib import Path
 
 import sympy as sp
 
 from run import run, say_machine, start_clock     # benchmarks/run.py: one case in a fresh process (time cap)
 from scale import run_two                          # benchmarks/scale.py: the same for a target that reports twice
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from tests.algebra.digits import value_at  # noqa: E402  (the 40-digit evaluator the kernel tests use)
 
 R = sp.Rational
 #: DH twists with rational cosines (the random tables' α): ±π/2, ±π/3, ±2π/3, acos(±3/5), acos(4/5)
@@ -143,37 +148,13 @@ def _point(symbols, seed=7):
     return {s: sp.Float(rng.uniform(-1.5, 1.5), 50) for s in symbols}
 
 
-_FUNCS = {sp.cos: "cos", sp.sin: "sin", sp.acos: "acos", sp.asin: "asin", sp.tan: "tan", sp.atan: "atan"}
-
-
-def _value(e, memo):
-    """e at 40 digits, each distinct subexpression once (a shown basis repeats its factors in many entries)."""
-    import mpmath
-    out = memo.get(e)
-    if out is None:
-        if e.is_Add:
-            out = mpmath.fsum(_value(a, memo) for a in e.args)
-        elif e.is_Mul:
-            out = mpmath.fprod(_value(a, memo) for a in e.args)
-        elif e.is_Pow:
-            out = _value(e.base, memo) ** _value(e.exp, memo)
-        elif e.is_Rational:
-            out = mpmath.mpf(e.p) / e.q
-        elif e.func in _FUNCS:
-            out = getattr(mpmath, _FUNCS[e.func])(_value(e.args[0], memo))
-        else:
-            out = mpmath.mpf(sp.N(e, 45))         # π, a radical's base, an unknown function: SymPy's evalf
-        memo[e] = out
-    return out
-
-
 def check(A, basis, nullity) -> bool:
     """The shown basis at 40 digits at a random point: A·N ≈ 0, N of full column rank, nullity as A's SVD."""
     import mpmath
     with mpmath.workdps(40):
         syms = sorted(A.free_symbols.union(*[v.free_symbols for v in basis]), key=str)
         memo = {s: mpmath.mpf(str(v)) for s, v in _point(syms).items()}
-        num = lambda M: mpmath.matrix([[_value(e, memo) for e in M.row(i)] for i in range(M.rows)])
+        num = lambda M: mpmath.matrix([[value_at(e, memo) for e in M.row(i)] for i in range(M.rows)])
         An = num(A)
         s_A = mpmath.svd_r(An, compute_uv=False)
         tol = mpmath.mpf(10) ** -30 * max(s_A)
@@ -238,7 +219,6 @@ def _ours_again(name, out):
 def _ring(name, out):
     made = CASES[name][0]()
     if name.startswith("friction"):
-        import sys
         sys.path.insert(0, "tests/grasping")
         from test_planar_threshold import _numeric_threshold       # the tests' independent bisection on linprog
         t = start_clock()

@@ -8,6 +8,8 @@ from graspsym.algebra.kernel import Kernel, kernel, spot_check, verify
 from graspsym.algebra.polymatrix import PolyMatrix
 from graspsym.numeric import random_configuration
 
+from .digits import value_at
+
 q, a = sp.symbols("q a", real=True)
 
 
@@ -81,28 +83,6 @@ def _dependent_dense(rows, cols, rank, seed):
     return sp.Matrix.vstack(A, *extra)
 
 
-def _at(e, memo):
-    """e in mpmath at the point of ``memo`` (symbols to numbers), each distinct subexpression once (the shown
-    bases are trees whose sub-minors recur)."""
-    import mpmath
-    out = memo.get(e)
-    if out is None:
-        if e.is_Add:
-            out = mpmath.fsum(_at(a, memo) for a in e.args)
-        elif e.is_Mul:
-            out = mpmath.fprod(_at(a, memo) for a in e.args)
-        elif e.is_Pow:
-            out = _at(e.base, memo) ** _at(e.exp, memo)
-        elif e.is_Rational:
-            out = mpmath.mpf(e.p) / e.q
-        elif isinstance(e, (sp.sin, sp.cos)):
-            out = (mpmath.sin if isinstance(e, sp.sin) else mpmath.cos)(_at(e.args[0], memo))
-        else:                                                        # pragma: no cover - not in these matrices
-            raise TypeError(e)
-        memo[e] = out
-    return out
-
-
 def _checked_at_40_digits(M, basis, nullity, seed, spanning=False):
     """M·N ≈ 0 relative to 1e-30 at a random point, N of full column rank, nullity as M's SVD there
     (``spanning``: N has more columns than the nullity, and rank nullity)."""
@@ -113,7 +93,7 @@ def _checked_at_40_digits(M, basis, nullity, seed, spanning=False):
         syms = sorted(M.free_symbols, key=str)
         point = {s: sp.Rational(rng.randint(-150, 150), 100) for s in syms}
         memo = {x: mpmath.mpf(v.p) / v.q for x, v in point.items()}
-        num = lambda X: mpmath.matrix([[_at(e, memo) for e in X.row(i)] for i in range(X.rows)])
+        num = lambda X: mpmath.matrix([[value_at(e, memo) for e in X.row(i)] for i in range(X.rows)])
         Mn, Nn = num(M), num(sp.Matrix.hstack(*basis))
         sM, sN = mpmath.svd_r(Mn, compute_uv=False), mpmath.svd_r(Nn, compute_uv=False)
         assert M.cols - sum(1 for x in sM if x > mpmath.mpf(10) ** -30 * max(sM)) == nullity
