@@ -44,7 +44,7 @@ import sympy as sp
 from ..errors import FileFormatError, InputTypeError
 from .._checks import describe
 from .origins import _general, _kept_exactly, _multiple_of_pi, rotation_origin
-from .tree import LoadedHand, TreeJoint, build_hand
+from .tree import LoadedHand, TreeJoint, build_hand, check_choices
 from .xml import exact_number, numbers, parse, quoted, read_source, some
 from ..kinematics.spatial import transform, unit_vector
 
@@ -366,11 +366,7 @@ def load_mjcf(source, tips=None, palm=None, exact_pi: bool = True, q=None, name=
     """
     if not isinstance(exact_pi, bool):
         raise InputTypeError(f"exact_pi: expected True or False, got {describe(exact_pi)}")
-    for arg, value in (("palm", palm), ("name", name)):
-        if value is not None and not isinstance(value, str):
-            raise InputTypeError(f"{arg}: expected a body name (a string), got {describe(value)}")
-    if isinstance(tips, str) or (tips is not None and not all(isinstance(t, str) for t in tips)):
-        raise InputTypeError(f"tips: expected a list of body or site names, got {describe(tips)}")
+    check_choices(palm, name, tips, "body", "body or site")
     label, text = read_source(source, "MJCF", MjcfError)
     reader = _Reader(label, exact_pi)
     root = parse(text, label, "MJCF", MjcfError, reader.notes)

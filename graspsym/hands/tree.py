@@ -130,6 +130,16 @@ class LoadedHand:
         return f.frames[on[1]] * pose
 
 
+def check_choices(palm, name, tips, element: str, tip_elements: str) -> None:
+    """The loaders' ``palm``, ``name`` and ``tips``: a name, a name, a list of names (of the file's ``element``
+    and ``tip_elements``: "link" in URDF, "body" and "body or site" in MJCF), or None each."""
+    for arg, value in (("palm", palm), ("name", name)):
+        if value is not None and not isinstance(value, str):
+            raise InputTypeError(f"{arg}: expected a {element} name (a string), got {describe(value)}")
+    if isinstance(tips, str) or (tips is not None and not all(isinstance(t, str) for t in tips)):
+        raise InputTypeError(f"tips: expected a list of {tip_elements} names, got {describe(tips)}")
+
+
 def _children(joints) -> dict:
     out = {}
     for j in joints.values():

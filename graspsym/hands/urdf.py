@@ -64,7 +64,7 @@ from ..errors import FileFormatError, InputError, InputTypeError
 from .._checks import describe
 from .fingers import Finger, _motion
 from .hand import Hand
-from .tree import LoadedHand, TreeJoint, build_hand
+from .tree import LoadedHand, TreeJoint, build_hand, check_choices
 from .origins import APPROXIMATION, _general, _kept_exactly, _multiple_of_pi, _origin
 from .xml import exact_number, numbers, parse, quoted, read_source, some
 from ..kinematics.spatial import transform, unit_vector
@@ -307,11 +307,7 @@ def load_urdf(source, tips=None, palm=None, exact_pi: bool = True, q=None, name=
     for arg, value in (("exact_pi", exact_pi), ("xacro", xacro)):
         if not isinstance(value, bool):
             raise InputTypeError(f"{arg}: expected True or False, got {describe(value)}")
-    for arg, value in (("palm", palm), ("name", name)):
-        if value is not None and not isinstance(value, str):
-            raise InputTypeError(f"{arg}: expected a link name (a string), got {describe(value)}")
-    if isinstance(tips, str) or (tips is not None and not all(isinstance(t, str) for t in tips)):
-        raise InputTypeError(f"tips: expected a list of link names, got {describe(tips)}")
+    check_choices(palm, name, tips, "link", "link")
     label, robot, notes = _read(source, xacro)
     links, joints = _tree(robot, label)
     note, approximated = [], []
