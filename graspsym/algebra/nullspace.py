@@ -332,8 +332,8 @@ def _unsigned_in(ctx, coeffs, show, f) -> tuple:
     """``_unsigned(show(f))`` for a ring element f shown term by term (``show``: ``ctx.to_expr`` or its FLINT twin),
     −f shown as it is rather than its expression negated (SymPy's ``-g`` flattens every term again).
 
-    When no two constants of ``ctx`` can merge in a term and no atom reads negative, the terms of
-    ``show(f)`` are f's, each negative exactly when its coefficient is: SymPy's rule (more negative
+    When no two constants of ``ctx`` can merge in a term, no atom reads negative and no cyclotomic
+    constant is regrouped into the input's cosines (:mod:`.cosforms`), the terms of ``show(f)`` are f's, each negative exactly when its coefficient is: SymPy's rule (more negative
     terms than positive ones) is read from ``coeffs``, and only a tie builds g to ask :func:`minus_sign`.
     ``show(−f)`` is ``−show(f)``: both are the canonical sum of the same terms (tested)."""
     if _signs_by_coefficients(ctx):
@@ -350,7 +350,8 @@ def _signs_by_coefficients(ctx) -> bool:
     if hit is None:
         k = 2 * len(ctx.pairs)
         hit = ctx.__dict__["_signs_by_coefficients"] = (
-            sum(1 for i, a in enumerate(ctx._atoms) if i >= k and not isinstance(a, sp.Symbol)) <= 1
+            ctx.u is None
+            and sum(1 for i, a in enumerate(ctx._atoms) if i >= k and not isinstance(a, sp.Symbol)) <= 1
             and not any(a.could_extract_minus_sign() for a in ctx._atoms))
     return hit
 

@@ -155,14 +155,17 @@ def test_an_entry_held_in_flint_is_shown_as_its_converted_element():
 def test_a_factors_sign_read_from_its_coefficients_is_sympys():
     """``_unsigned_in`` reads the sign SymPy's rule gives a shown sum from the ring element's coefficients (a
     tie asks :func:`minus_sign`), and shows −f for a negative one: the very expression ``_unsigned`` gives
-    (−g flattened by SymPy), by both routes; contexts whose constants could merge in a term decide on g."""
+    (−g flattened by SymPy), by both routes; contexts whose constants could merge in a term, or whose cyclotomic
+    constant is shown regrouped into the input's cosines (cos(7π/30): a term's sign is no longer its
+    coefficient's), decide on g."""
     import random
     from graspsym.algebra.convert import from_exprs
     from graspsym.algebra.nullspace import _signs_by_coefficients, _unsigned, _unsigned_in
     q = sp.symbols("q1:4", real=True)
     base = [sp.sin(x) for x in q] + [sp.cos(x) for x in q] + [sp.Symbol("l", positive=True)]
     rng = random.Random(5)
-    for extra, by_coefficients in (([], True), ([sp.sqrt(2)], True), ([sp.sqrt(2), sp.sqrt(3)], False)):
+    for extra, by_coefficients in (([], True), ([sp.sqrt(2)], True), ([sp.sqrt(2), sp.sqrt(3)], False),
+                                   ([sp.cos(q[0] + 7 * sp.pi / 30)], False)):
         ctx, _ = from_exprs([sum(base + extra)])
         assert _signs_by_coefficients(ctx) is by_coefficients
         R, F = ctx.ring(), ctx.flint()
