@@ -198,34 +198,9 @@ def short_vectors(E: PolyMatrix, rows, cols, free, seed: int, salt: int = 0) -> 
     whose support is more than about half the pivot columns, or missed at the point, or past a limit
     or budget, is left to Cramer's rule: only speed and the form of the basis depend on it.
     """
-    point = mod_point(E.ctx, random.Random(seed + 130363), seed, salt)
-    P, M = point.P, E.at_mod(point)
-    Mt = [list(col) for col in zip(*M)]
-    coeffs = _row_coefficients([Mt[c] for c in cols], [Mt[f] for f in free], rows, P)
-    out = {}
-    if coeffs is None:
-        return out
-    R, F, n = E.ring, E.ctx.arith(), E.shape[1]
-    for f, lam in zip(free, coeffs):
-        S = [c for c, x in zip(cols, lam) if x]
-        if 2 * len(S) > len(cols) + 1 or len(S) > CRAMER_MAX:
-            continue
-        picked = independent([[M[i][c] for c in S] for i in range(E.shape[0])], P)[:len(S)] if S else []
-        if len(picked) < len(S):                        # pragma: no cover - columns independent at the point
-            continue
-        try:
-            if S:
-                X, den = solve_in(F, [[F.to(E.rows[i][c]) for c in S] for i in picked],
-                                  [[F.to(-E.rows[i][f])] for i in picked], E.ctx, COMBINATION_LIMIT)
-            else:
-                X, den = [], F.one
-            v = {f: den, **{c: x[0] for c, x in zip(S, X) if x[0]}}
-            if all(_vanishes(F, [(E.rows[i][j], x) for j, x in v.items()]) for i in range(E.shape[0])):
-                vec = [F.back(v[j]) if j in v else R.zero for j in range(n)]
-                out[f] = content_free(vec, R)
-        except (minors.TooBig, BudgetExceeded):
-            continue
-    return out
+    F, found = _short_combinations(E, True, cols, rows, free, 130363, seed, salt)
+    R, n = E.ring, E.shape[1]
+    return {f: content_free([F.back(v[j]) if j in v else R.zero for j in range(n)], R) for f, v in found.items()}
 
 
 #: the most terms of a minor of a row combination (:func:`combinations_proven`; past it, the dependent rows are
@@ -251,32 +226,44 @@ def combinations_proven(E: PolyMatrix, rows, cols, dependent, seed: int, salt: i
     them cost 5x its old route), missed at the point, or past a limit or budget is left out, for the
     caller's expansion: only speed depends on it.
     """
-    point = mod_point(E.ctx, random.Random(seed + 104729), seed, salt)
+    return set(_short_combinations(E, False, rows, cols, dependent, 104729, seed, salt)[1])
+
+
+def _short_combinations(E: PolyMatrix, by_columns: bool, lines, across, targets, offset: int, seed: int,
+                        salt: int) -> dict:
+    """``(F, {t: v})`` for the targets proven combinations of a few of the pivot ``lines``: ``Σ_l v[l]·line_l = 0``
+    over the lines l of v, t among them with ``v[t] ≠ 0``, reduced exactly at every position across.  Lines
+    are E's columns (``by_columns``: :func:`short_vectors`) or its rows (:func:`combinations_proven`);
+    ``across`` are the pivot positions that decide the coefficients at a point drawn from ``seed + offset``;
+    v's entries are elements of F, the context's arithmetic."""
+    point = mod_point(E.ctx, random.Random(seed + offset), seed, salt)
     P, M = point.P, E.at_mod(point)
-    coeffs = _row_coefficients([M[i] for i in rows], [M[d] for d in dependent], cols, P)
-    proven = set()
+    n_other = E.shape[0] if by_columns else E.shape[1]
+    entry = (lambda l, k: E.rows[k][l]) if by_columns else (lambda l, k: E.rows[l][k])
+    at = [list(col) for col in zip(*M)] if by_columns else M          # the lines at the point
+    coeffs = _row_coefficients([at[l] for l in lines], [at[t] for t in targets], across, P)
+    F, found = E.ctx.arith(), {}
     if coeffs is None:
-        return proven
-    F = E.ctx.arith()
-    for d, lam in zip(dependent, coeffs):
-        S = [i for i, x in zip(rows, lam) if x]
-        if 2 * len(S) > len(rows) + 1 or len(S) > CRAMER_MAX:      # minors nearly the kernel's: no gain
+        return F, found
+    for t, lam in zip(targets, coeffs):
+        S = [l for l, x in zip(lines, lam) if x]
+        if 2 * len(S) > len(lines) + 1 or len(S) > CRAMER_MAX:      # minors nearly the kernel's: no gain
             continue
-        picked = independent([[M[i][j] for i in S] for j in range(E.shape[1])], P)[:len(S)] if S else []
-        if len(picked) < len(S):                        # pragma: no cover - rows independent at the point
+        picked = independent([[at[l][k] for l in S] for k in range(n_other)], P)[:len(S)] if S else []
+        if len(picked) < len(S):                        # pragma: no cover - independent at the point
             continue
-        block = [[F.to(E.rows[i][j]) for i in S] for j in picked]      # Bᵀ: y_S solves Bᵀ y_S = −y_d E[d, C']ᵀ
         try:
             if S:
-                X, den = solve_in(F, block, [[F.to(-E.rows[d][j])] for j in picked], E.ctx, COMBINATION_LIMIT)
+                X, den = solve_in(F, [[F.to(entry(l, k)) for l in S] for k in picked],
+                                  [[F.to(-entry(t, k))] for k in picked], E.ctx, COMBINATION_LIMIT)
             else:
                 X, den = [], F.one
-            y = [(d, den)] + [(i, x[0]) for i, x in zip(S, X) if x[0]]
-            if all(_vanishes(F, [(E.rows[i][j], yi) for i, yi in y]) for j in range(E.shape[1])):
-                proven.add(d)
+            v = {t: den, **{l: x[0] for l, x in zip(S, X) if x[0]}}
+            if all(_vanishes(F, [(entry(l, k), x) for l, x in v.items()]) for k in range(n_other)):
+                found[t] = v
         except (minors.TooBig, BudgetExceeded):
             continue
-    return proven
+    return F, found
 
 
 def _vanishes(F, pairs) -> bool:
