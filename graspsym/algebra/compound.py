@@ -184,7 +184,8 @@ def compound_rebase(exprs, basis: AngleBasis, seed: int = 0) -> bool:
     entries = [e for e in exprs if not e.is_Atom]
     sample = entries[::max(1, len(entries) // _SAMPLE)]
     before = _estimate(sample, spec, lambda v: dict(_unpacked(v)))
-    basis.rebase(vectors)
+    if not basis.rebase(vectors):        # no candidate makes a unimodular change: the basis is unchanged
+        return True
     after = _estimate(sample, spec, lambda v: basis._new_coordinates(dict(_unpacked(v))))
     return after <= 4 * before
 

@@ -142,3 +142,16 @@ def test_the_issues_examples_have_their_true_ranks():
     M = sp.Matrix([[sp.sqrt(2), sp.sqrt(5), sp.sqrt(13), sp.sqrt(17), sp.sqrt(29)],
                    [sp.sqrt(10), 5, sp.sqrt(65), sp.sqrt(85), sp.sqrt(145)]])       # row 2 = √5 · row 1
     assert rank(M) == 1 and nullspace(M).nullity == 4
+
+
+def test_a_grasp_whose_one_angle_sum_no_basis_change_can_take_is_analysed():
+    # the fuzzer's case: the only candidate sum, 2/3 − 2q over the directions (1/3, q), has no entry ±1,
+    # so no basis change takes it, and the estimate of the change must not be read from a basis never made
+    third = sp.Rational(1, 3)
+    f = Finger.planar([1, 1], [third, third], base=(-1, 0))
+    g = Grasp(Hand([f]), [Contact(f.link_point(2, (0, 0))[:2, :], (sp.cos(2 * q), sp.sin(2 * q)), "PwoF",
+                                  finger=1, link=2)], p=(0, 2))
+    a = analyze(g)
+    assert (a.rank_G, a.rank_J, a.rank_A) == (1, 1, 1)
+    for M, got in ((g.G, a.rank_G), (g.J, a.rank_J), (g.A, a.rank_A)):
+        assert got == _reference(M, 0)[0]
