@@ -114,7 +114,9 @@ def plot_measure(M, q, at=None, span=(0, 2 * sp.pi), measure: str = "sigma_min",
 
 def draw_ellipsoid(ax, M, centre, scale: float = 1.0, **style):
     """The ellipsoid {x : (x − c)ᵀ M (x − c) ≤ scale²} of a 3 x 3 symmetric positive definite ``M`` (e.g. the
-    translational shadow of a spatial manipulability ellipsoid), as a wire frame at ``centre`` on 3-D axes."""
+    translational shadow of a spatial manipulability ellipsoid), as a wire frame at ``centre`` on 3-D axes.
+
+    With a ``label`` the ellipsoid joins the axes' legend (the one :func:`draw_spatial` drew, if any)."""
     M = np.array(M, dtype=float)
     if M.shape != (3, 3) or not np.allclose(M, M.T) or np.linalg.eigvalsh(M).min() <= 0:
         raise InputError(f"M: expected a symmetric positive definite 3 x 3 matrix, got {M.tolist()}")
@@ -124,4 +126,11 @@ def draw_ellipsoid(ax, M, centre, scale: float = 1.0, **style):
     pts = np.einsum("ij,jkl->ikl", V @ np.diag(scale / np.sqrt(w)), unit)
     c = np.array([_f(x) for x in centre], dtype=float)
     style = {"color": COLORS["motion"], "lw": 0.6, **style}
-    return ax.plot_wireframe(c[0] + pts[0], c[1] + pts[1], c[2] + pts[2], **style)
+    wire = ax.plot_wireframe(c[0] + pts[0], c[1] + pts[1], c[2] + pts[2], **style)
+    old = ax.get_legend()
+    if style.get("label") and old is not None:      # the legend's entries and this one, above the axes (clear of the scene)
+        from matplotlib.lines import Line2D
+        swatch = Line2D([], [], color=style["color"], lw=1.5, label=style["label"])    # the wire itself is too faint
+        ax.legend(handles=list(old.legend_handles) + [swatch], loc="lower center", bbox_to_anchor=(0.5, 0.98),
+                  frameon=False, fontsize=old.get_texts()[0].get_fontsize(), borderaxespad=0.0)
+    return wire

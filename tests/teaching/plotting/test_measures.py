@@ -74,6 +74,16 @@ def test_ellipsoid_has_the_semi_axes_of_its_matrix():
         draw_ellipsoid(ax, np.diag([1, -1, 1]), (0, 0, 0))
 
 
+def test_a_labelled_ellipsoid_joins_the_scenes_legend():
+    import numpy as np
+    from graspsym.teaching.plotting import draw_ellipsoid, draw_spatial
+    ax = plt.figure().add_subplot(projection="3d")
+    draw_spatial(models.three_finger_sphere("HF"), ax=ax, readable=True)
+    draw_ellipsoid(ax, np.eye(3), (0, 0, 0), label="velocity shadow")
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert len(texts) == 2 and "normal" in texts[0] and texts[1] == "velocity shadow"
+
+
 def test_plot_measure_never_parses_a_string(tmp_path):
     """``M``, ``at`` and ``span`` went through sympy.Matrix / subs / sympify, which parse (and run) strings."""
     import sympy as sp
