@@ -49,7 +49,7 @@ from ..algebra import readable
 from ..printing.display import WIDTH, show
 from ..printing.printers import latex, wrap
 from ..printing.typeset import width
-from .constraints import _rotations, world_constraints  # noqa: F401 (world_constraints kept here too)
+from .constraints import world_constraints  # noqa: F401 (world_constraints kept here too)
 from .grasp import Grasp
 from ..numeric.evaluate import DEFAULT_RTOL, numeric_nullspace, numeric_rank
 

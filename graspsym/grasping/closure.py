@@ -64,7 +64,7 @@ from .squeeze import MAX_LP_COLUMNS, _columns_budget, _edge_columns, _exact_gras
 from .friction import (MAX_BISECTIONS, MAX_MINORS, FrictionThreshold, friction_bounds,  # noqa: F401
                        friction_threshold, squeeze_to_hold)
 from .grasp import Grasp
-from .hand_closure import InternalForces, actuation, hand_latex, hand_reason, internal_forces, leaving
+from .hand_closure import InternalForces, hand_latex, hand_reason, internal_forces, leaving
 
 __all__ = ["Closure", "ForceClosure", "form_closure", "frictional_form_closure", "force_closure", "FrictionThreshold",
            "friction_threshold", "friction_bounds", "squeeze_to_hold", "internal_forces", "InternalForces", "Undecided",

@@ -169,7 +169,7 @@ def _exact(grasp, w, cone_list, objective, bound, edges, kind, text) -> OptimalF
     G = sp.Matrix(grasp.G)
     d, nc = G.rows, len(grasp.contacts)
     n = G.cols
-    cols, normal_rows = [], []                                  # edge columns placed in λ; normal part of each
+    cols = []                                                   # edge columns placed in λ
     for k, cone in zip(_offsets(grasp), cone_list):
         for e in cone.edges(edges, kind):
             v = sp.zeros(n, 1)

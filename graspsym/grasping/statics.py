@@ -33,7 +33,7 @@ import numpy as np
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from .._checks import ReadOnly, as_expr, as_vector, describe
+from .._checks import ReadOnly, as_vector, describe
 from ..algebra import nullspace, rank, reduce_trig
 from ..algebra.entries import has_floats
 from ..printing.display import common_factor

@@ -67,7 +67,7 @@ from .hand import Hand
 from .tree import LoadedHand, TreeJoint, build_hand, check_choices
 from .origins import APPROXIMATION, _general, _kept_exactly, _multiple_of_pi, _origin
 from .xml import exact_number, numbers, parse, quoted, read_source, some
-from ..kinematics.spatial import transform, unit_vector
+from ..kinematics.spatial import unit_vector
 
 __all__ = ["load_urdf", "to_urdf", "urdf_tag", "UrdfHand", "UrdfError", "ALLEGRO_URDF", "APPROXIMATION"]
 

@@ -91,7 +91,6 @@ def web_notebook(nb, variant: str = "student", interactive: dict | None = None):
     """The notebook as the site shows it (a copy): setup cells gone, exercises in the variant's form,
     figures as SVG, slider cells replaced by their precomputed frames (``interactive``: cell index →
     the HTML of :class:`~graspsym.teaching.interactive.FrameStrip`, else left out)."""
-    import nbformat
     if variant not in VARIANTS:
         raise InputError(f"variant: expected one of {VARIANTS}, got {variant!r}")
     nb = copy.deepcopy(nb)
@@ -226,7 +225,6 @@ def _api_pages(src: Path) -> list:
     """One reference page per layer of the package, every module of it with its members."""
     import importlib
     import pkgutil
-    import graspsym
     pages = []
     for layer in ("algebra", "numeric", "printing", "kinematics", "hands", "grasping", "teaching"):
         pkg = importlib.import_module(f"graspsym.{layer}")

@@ -18,7 +18,7 @@ import shutil
 import sys
 from pathlib import Path
 
-from ..errors import InputError, ToolMissing
+from ..errors import ToolMissing
 
 __all__ = ["build_slides", "assign_slides", "cell_height", "SLIDE_LINES", "WIDTH", "HEIGHT"]
 

@@ -6,7 +6,6 @@ import sys
 import textwrap
 
 import pytest
-import sympy as sp
 
 from graspsym.errors import BudgetExceeded
 

@@ -1,5 +1,4 @@
 """A block's rows turned back into the frame of its pivot joints: the angle removed, the kernel the same vectors."""
-import os
 
 import pytest
 import sympy as sp

@@ -4,7 +4,7 @@ import sympy as sp
 from hypothesis import given, settings, strategies as st, HealthCheck
 
 from graspsym import Contact, Finger, Grasp, Hand, MotionKind, analyze, is_zero, models, nullspace, numeric_rank, rank
-from graspsym.grasping.analysis import _rotations, world_constraints
+from graspsym.grasping.constraints import _rotations, world_constraints
 from graspsym.numeric import svd_crosscheck
 
 

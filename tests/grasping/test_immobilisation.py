@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 from hypothesis import example, HealthCheck, given, settings, strategies as st
 
-from graspsym import Contact, Grasp, Hand, Immobilisation, Surface, immobility, models, nullspace
+from graspsym import Contact, Grasp, Hand, Immobilisation, Surface, immobility, models
 from graspsym.errors import InputError, NotDecidable, Undecided
 from graspsym.grasping.contact_bounds import CONTACT_BOUNDS, bounds_table, contact_bound
 from graspsym.grasping.second_order import MotionVerdict, normal_wrenches, second_order_motion

@@ -179,7 +179,7 @@ def test_isotropy_of_a_zero_matrix_is_zero_and_empty_matrices_are_refused():
 
 
 def test_measures_take_a_float_mu_and_refuse_what_is_not_a_number():
-    from graspsym.errors import InputError, InputTypeError
+    from graspsym.errors import InputTypeError
     from graspsym.grasping.quality import epsilon
     g = models.disk_two_contacts()
     assert ferrari_canny(g, 2.5) == ferrari_canny(g, sp.Rational(5, 2))      # measured μ: its decimal

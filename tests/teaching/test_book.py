@@ -199,7 +199,7 @@ def test_the_notebooks_show_their_exercises_from_the_book():
                 (out,) = cell["outputs"]
                 assert "".join(out["data"]["text/markdown"]) == Question(key).markdown(), key
                 assert cells[i + 1]["metadata"]["graspsym"]["exercise"] == key
-                assert f'check(answer_' in "".join(cells[i + 1]["source"]) and key in "".join(cells[i + 1]["source"])
+                assert 'check(answer_' in "".join(cells[i + 1]["source"]) and key in "".join(cells[i + 1]["source"])
                 shown.append(key)
     assert sorted(shown) == sorted(EXERCISES)
 
