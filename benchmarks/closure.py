@@ -13,13 +13,12 @@
 from __future__ import annotations
 
 import argparse
-import json
-import time
 
 import numpy as np
 import sympy as sp
 from sympy.solvers.simplex import InfeasibleLPError, linprog
 
+from _timing import fastest, report
 from graspsym import models
 from graspsym.algebra import reduce_trig
 from graspsym.grasping.closure import form_closure, frictional_form_closure
@@ -27,12 +26,6 @@ from graspsym.grasping.cones import FrictionCone
 from graspsym.grasping.friction import friction_threshold
 from graspsym.grasping.quality import ferrari_canny, primitive_wrenches
 from graspsym.grasping.squeeze import _edge_columns, _offsets
-
-
-def _timed(f):
-    t = time.perf_counter()
-    out = f()
-    return out, time.perf_counter() - t
 
 
 def _sympy_closure(W: sp.Matrix):
@@ -66,9 +59,9 @@ def closure_cases():
              ("disk pair, μ = 3/2 (force, exact cones)", models.disk_two_contacts(), sp.Rational(3, 2)),
              ("3 fingers on a sphere, μ = 1/2 (force, 8 edges)", models.three_finger_sphere("HF"), sp.Rational(1, 2))]
     for name, g, mu in cases:
-        ours, t_ours = _timed(lambda: (form_closure(g) if mu is None else frictional_form_closure(g, mu, edges=8)).holds)
+        ours, t_ours = fastest(lambda: (form_closure(g) if mu is None else frictional_form_closure(g, mu, edges=8)).holds)
         W = _wrench_matrix(g, mu)
-        direct, t_direct = _timed(lambda: _sympy_closure(W))
+        direct, t_direct = fastest(lambda: _sympy_closure(W))
         rows.append({"case": name, "ours s": t_ours, "direct s": t_direct, "ours": ours, "direct": direct,
                      "agree": ours == direct if isinstance(direct, bool) else "n/a", "W": f"{W.rows}x{W.cols}"})
     return rows
@@ -78,14 +71,14 @@ def epsilon_cases():
     rows = []
     for name, g, mu in (("disk pair, μ = 2", models.disk_two_contacts(), 2),
                         ("3 fingers on a sphere, μ = 1/2", models.three_finger_sphere("HF"), sp.Rational(1, 2))):
-        eps, t_ours = _timed(lambda: ferrari_canny(g, mu))
+        eps, t_ours = fastest(lambda: ferrari_canny(g, mu))
 
         def sampled():
             pts = np.array([w for ws in primitive_wrenches(g, mu) for w in ws])
             U = np.random.default_rng(0).normal(size=(20000, pts.shape[1]))
             U /= np.linalg.norm(U, axis=1)[:, None]
             return max(0.0, (U @ pts.T).max(axis=1).min())
-        est, t_direct = _timed(sampled)
+        est, t_direct = fastest(sampled)
         rows.append({"case": name, "ours s": t_ours, "direct s": t_direct, "ε hull": eps, "ε sampled (≥ ε)": est})
     return rows
 
@@ -93,7 +86,7 @@ def epsilon_cases():
 def threshold_cases():
     rows = []
     for name, g in (("basketball, 2 HF", models.basketball_palming()), ("disk pair", models.disk_two_contacts())):
-        ours, t_ours = _timed(lambda: friction_threshold(g).mu)
+        ours, t_ours = fastest(lambda: friction_threshold(g).mu)
 
         def direct():
             d = g.G.nullspace(simplify=True)[0]
@@ -102,7 +95,7 @@ def threshold_cases():
                 tang = sum(d[k + j] ** 2 for j in range(1, c.l))
                 ratios.append(sp.simplify(sp.sqrt(tang) / sp.Abs(d[k])))
             return sp.simplify(sp.Max(*ratios))
-        ref, t_direct = _timed(direct)
+        ref, t_direct = fastest(direct)
         rows.append({"case": name, "ours s": t_ours, "direct s": t_direct, "μ* ours": str(ours), "μ* direct": str(ref),
                      "agree": sp.simplify(ours - ref) == 0})
     return rows
@@ -116,13 +109,7 @@ def main():
     form_closure(models.square_four_contacts())                      # warm both routes' caches
     _sympy_closure(_wrench_matrix(models.square_four_contacts()))
     out = {"closure": closure_cases(), "epsilon": epsilon_cases(), "threshold": threshold_cases()}
-    for part, rows in out.items():
-        print(f"\n{part}")
-        for r in rows:
-            print("  " + ", ".join(f"{k}: {v:.4f}" if isinstance(v, float) else f"{k}: {v}" for k, v in r.items()))
-    if args.json:
-        with open(args.json, "w") as fh:
-            json.dump(out, fh, indent=1, default=str)
+    report(out, args.json, ".4f")
 
 
 if __name__ == "__main__":

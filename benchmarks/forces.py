@@ -16,15 +16,14 @@ Each time is the fastest of ``--repeat`` runs in one warm process.
 from __future__ import annotations
 
 import argparse
-import json
 import math
-import time
 
 import numpy as np
 import scipy.sparse as sparse
 import sympy as sp
 from scipy.optimize import linprog
 
+from _timing import fastest, report
 from graspsym import Contact, Grasp, Hand, models
 from graspsym.grasping.closure import frictional_form_closure
 from graspsym.grasping.cones import FrictionCone
@@ -33,15 +32,6 @@ from graspsym.grasping.squeeze import _edge_columns, _offsets
 
 
 half = sp.Rational(1, 2)
-
-
-def _fastest(f, repeat):
-    best, out = math.inf, None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = f()
-        best = min(best, time.perf_counter() - t)
-    return out, best
 
 
 def _edge_data(g, mu, edges):
@@ -126,8 +116,8 @@ def lp_cases(repeat):
             ("3 fingers on a sphere, μ = 1/2, 8 inner edges", models.three_finger_sphere("HF"), load, half, 8, 1),
             ("basketball, μ = 2, 16 inner edges", models.basketball_palming(), load, 2, 16, 4)):
         G, L = _edge_data(g, mu, edges)
-        r, t_ours = _fastest(lambda: optimal_forces(g, w, mu, f_max=f_max, cones="inner", edges=edges), repeat)
-        ref, t_direct = _fastest(lambda: _edge_lp(g, G, L, [float(x) for x in w], f_max), repeat)
+        r, t_ours = fastest(lambda: optimal_forces(g, w, mu, f_max=f_max, cones="inner", edges=edges), repeat)
+        ref, t_direct = fastest(lambda: _edge_lp(g, G, L, [float(x) for x in w], f_max), repeat)
         rows.append({"case": name, "ours s": t_ours, "HiGHS s": t_direct, "ratio": t_ours / t_direct,
                      "t* ours": float(r.margin), "|Δt*|": abs(float(r.margin) - ref)})
     return rows
@@ -140,10 +130,10 @@ def round_cases(repeat):
                                ("basketball, μ = 2", models.basketball_palming(), 2.0, 4),
                                ("5 fingers on a sphere, μ = 1/2", models.fingers_on_sphere(5, "HF"), 0.5, 1)):
         G = np.array(g.G.evalf(), float)
-        r, t_ours = _fastest(lambda: optimal_forces(g, load, mu, f_max=f_max, numeric=True), repeat)
-        ref, t_direct = _fastest(lambda: _clarabel_margin(g, G, load, mu, f_max), repeat)
+        r, t_ours = fastest(lambda: optimal_forces(g, load, mu, f_max=f_max, numeric=True), repeat)
+        ref, t_direct = fastest(lambda: _clarabel_margin(g, G, load, mu, f_max), repeat)
         fl = _as_measured(g)
-        _, t_float = _fastest(lambda: optimal_forces(fl, load, mu, f_max=f_max, numeric=True), repeat)
+        _, t_float = fastest(lambda: optimal_forces(fl, load, mu, f_max=f_max, numeric=True), repeat)
         rows.append({"case": name, "ours s": t_ours, "ours, float grasp s": t_float, "Clarabel s": t_direct,
                      "ratio": t_ours / t_direct, "ratio, float grasp": t_float / t_direct,
                      "t* ours": float(r.margin), "|Δt*|": abs(float(r.margin) - ref), "residual": r.residual})
@@ -156,8 +146,8 @@ def measured_cases(repeat):
                          Contact((0.6, 0.8), (-0.6, -0.8), "HF")], p=(0, 0)), 0.6),
                         ("tilted three (floats), μ = 0.8", _tilted_floats(), 0.8)):
         G, L = _edge_data(g, sp.Rational(str(mu)), 8)
-        r, t_ours = _fastest(lambda: frictional_form_closure(g, mu, numeric=True).holds, repeat)
-        ref, t_direct = _fastest(lambda: _linprog_squeeze(G, L), repeat)
+        r, t_ours = fastest(lambda: frictional_form_closure(g, mu, numeric=True).holds, repeat)
+        ref, t_direct = fastest(lambda: _linprog_squeeze(G, L), repeat)
         rows.append({"case": name, "ours s": t_ours, "linprog s": t_direct, "ratio": t_ours / t_direct,
                      "ours": r, "linprog": ref})
     return rows
@@ -172,13 +162,7 @@ def main():
     optimal_forces(models.disk_two_contacts(), (0, -1, 0), 2)     # warm caches
     out = {"exact LP": lp_cases(args.repeat), "round cones": round_cases(args.repeat),
            "measured closure": measured_cases(args.repeat)}
-    for part, rows in out.items():
-        print(f"\n{part}")
-        for r in rows:
-            print("  " + ", ".join(f"{k}: {v:.3g}" if isinstance(v, float) else f"{k}: {v}" for k, v in r.items()))
-    if args.json:
-        with open(args.json, "w") as fh:
-            json.dump(out, fh, indent=1, default=str)
+    report(out, args.json, ".3g")
 
 
 if __name__ == "__main__":
