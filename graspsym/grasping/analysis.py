@@ -379,6 +379,10 @@ def _null_or_empty(M, ncols, trials, blocks=None, transpose_of=None) -> Nullspac
 def analyze(grasp: Grasp, trials: int = 3, rtol: float = DEFAULT_RTOL) -> GraspAnalysis:
     """Closed-form analysis of ``grasp``: ranks, nullspaces, motions and grasp classes.
 
+    Every joint of the hand counts as free, as in the Handbook's J: a hand's coupling q̇ = S ż
+    (``hand.coupling``, e.g. the BarrettHand's) is not applied here.  The coupled hand's actuated
+    Jacobian is J S; :func:`~graspsym.grasping.hand_closure.internal_forces` and the closure tests take it.
+
     Parameters
     ----------
     grasp : Grasp
