@@ -66,9 +66,10 @@ def _inside(x, shape) -> bool:
     return bool(Path([(_f(a), _f(b)) for a, b in shape[1]]).contains_point(tuple(x)))
 
 
-def _free_spot(c, segments, r, shapes):
+def _free_spot(c, segments, r, shapes, own=(), rivals=()):
     """Where a contact's label goes: of 16 spots at distance r (or 1.5 r) around it, the one farthest
-    from every drawn segment (links, its arrows, the ground), outside the object and the palm."""
+    from every drawn segment (links, its arrows, the ground), outside the object and the palm, and, given
+    ``rivals`` (other contacts' arrows from the same point), nearer its ``own`` arrows than to theirs."""
     best, score = None, -np.inf
     for radius, penalty in ((r, 0.0), (1.5 * r, 0.3 * r)):
         for k in range(16):
@@ -76,6 +77,8 @@ def _free_spot(c, segments, r, shapes):
             x = c + radius * np.array([np.cos(a), np.sin(a)])
             d = min([_segment_distance(x, *seg) for seg in segments] + [np.inf]) - penalty
             d -= r if any(_inside(x, sh) for sh in shapes) else 0.0
+            if rivals and own and min(_segment_distance(x, *s) for s in rivals) < min(_segment_distance(x, *s) for s in own) + r / 4:
+                d -= r                                  # read as the other contact's label
             if d > score + 1e-9:
                 best, score = x, d
     return best

@@ -58,7 +58,7 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
     for c in grasp.contacts:
         at = (_f(c.c[0]), _f(c.c[1]))
         _draw_contact(ax, grasp, c, at, drawn, frames, arrow, mu)
-        arrows += [(at, (at[0] + arrow * _f(v[0]), at[1] + arrow * _f(v[1]))) for v in _frame_vectors(c, frames)]
+        arrows.append([(at, (at[0] + arrow * _f(v[0]), at[1] + arrow * _f(v[1]))) for v in _frame_vectors(c, frames)])
     if labels:
         placed = []
         for i, c in enumerate(grasp.contacts):
@@ -155,20 +155,24 @@ def _draw_contact(ax, grasp, c, at, drawn, frames, arrow, mu):
 
 
 def _label_contact(ax, grasp, i, c, at, fingers_drawn, ground, arrow, shape, arrows, placed, size):
-    """The name c_i of contact ``i`` at the spot round it farthest from the links, every contact's arrows,
-    the names already placed, the ground (``(lo, hi)``, when there are fingers) and the palm's edges,
-    outside the object and the palm.  Returns the spot."""
+    """The name c_i of contact ``i`` at the spot round it farthest from the links, every contact's arrows
+    (``arrows[k]``: contact k's), the names already placed, the ground (``(lo, hi)``, when there are fingers)
+    and the palm's edges, outside the object and the palm; where other contacts share its point, nearer its
+    own arrows than theirs (a palm contact and a finger's at one corner).  Returns the spot."""
     cx, cy = at
     lo, hi = ground
     avoid = [seg for P in fingers_drawn for seg in zip(P[:-1], P[1:])]
-    avoid += list(arrows)
+    avoid += [seg for segs in arrows for seg in segs]
+    shared = [k for k, d in enumerate(grasp.contacts) if k != i and np.hypot(_f(d.c[0]) - cx, _f(d.c[1]) - cy) < 1e-9]
+    rivals = [seg for k in shared for seg in arrows[k]]
     avoid += [(p, p) for p in placed]
     avoid += [((_f(d.c[0]), _f(d.c[1])), (_f(d.c[0]), _f(d.c[1]))) for d in grasp.contacts if d is not c]
     avoid += [((lo - 0.5, 0.0), (hi + 0.5, 0.0))] if grasp.hand.fingers else []
     for poly in list(grasp.palm or []) + [_outline(shape)]:
         pts = [(_f(x), _f(y)) for x, y in poly]
         avoid += list(zip(pts, pts[1:] + pts[:1]))
-    spot = _free_spot(np.array([cx, cy]), avoid, 0.65 * arrow, [shape] + [("polygon", P) for P in grasp.palm or []])
+    spot = _free_spot(np.array([cx, cy]), avoid, 0.65 * arrow, [shape] + [("polygon", P) for P in grasp.palm or []],
+                      own=arrows[i], rivals=rivals)
     ax.annotate(f"$c_{{{i + 1}}}$", tuple(spot), fontsize=size, ha="center", va="center", zorder=8,
                 annotation_clip=False)
     ax.update_datalim([tuple(spot)])                 # the label counts when the view is fitted

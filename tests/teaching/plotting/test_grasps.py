@@ -66,6 +66,18 @@ def test_contact_names_keep_clear_of_every_arrow_and_of_each_other():
     assert "friction cone, $\\mu = 1$" in [t.get_text() for t in hf["legend"].get_texts()]
 
 
+def test_contacts_at_one_point_are_named_beside_their_own_arrows():
+    import numpy as np
+    from graspsym.teaching.plotting.canvas import _segment_distance
+    g = models.box_on_palm(5, "PwoF")                    # c3 (palm, n̂ up) and c5 (finger 1, n̂ along x) at (−2, 0)
+    drawn = draw_grasp(g, axes=True)
+    at = np.array([-2.0, 0.0])
+    arrow = {k: (at, at + 0.45 * np.array([float(v) for v in g.contacts[k].n[:2]])) for k in (2, 4)}
+    for own, other in ((2, 4), (4, 2)):
+        label = np.array(drawn["labels"][own])
+        assert _segment_distance(label, *arrow[own]) < _segment_distance(label, *arrow[other]), own + 1
+
+
 def test_the_basketball_in_section_with_its_frames():
     from graspsym.teaching.plotting import draw_section
     ball = models.basketball_palming()
