@@ -174,12 +174,22 @@ def default_tangent(n) -> sp.Matrix:
     t̂ = ẑ × n̂ / ‖ẑ × n̂‖, which is the planar rule t̂ = ẑ × n̂ for normals in the
     xy-plane; where n̂ is parallel to ẑ, t̂ = x̂.  When that normalisation would
     bring in a new square root (a rational normal such as (2/3, 1/3, 2/3) gives
-    ‖ẑ × n̂‖ = √5/3), t̂ is the second column of the Householder reflection through
-    n̂ − x̂, t̂ = ŷ − (n̂ − x̂) n_y / (1 − n_x): unit, orthogonal to n̂, and in the field
-    of n̂'s entries (rational for a rational normal).
+    ‖ẑ × n̂‖ = √5/3; a symbolic one such as (sin φ, 0, cos φ) gives √(1 − cos²φ),
+    which no exact rank test reads), t̂ is the second column of the Householder
+    reflection through n̂ − x̂, t̂ = ŷ − (n̂ − x̂) n_y / (1 − n_x): unit, orthogonal to
+    n̂, and in the field of n̂'s entries (rational for a rational normal, rational in
+    its sines and cosines for a symbolic one).  One test decides, for numbers and
+    symbols alike: no new square root.  (No rule is defined for every normal: a
+    tangent field on the sphere vanishes somewhere.  A symbolic frame taken at a
+    value where its rule divides by zero is refused there.)
 
     >>> default_tangent((sp.Rational(2, 3), sp.Rational(1, 3), sp.Rational(2, 3))).T
     Matrix([[1/3, 2/3, -2/3]])
+    >>> phi = sp.Symbol("phi", real=True)
+    >>> default_tangent((sp.sin(phi), 0, sp.cos(phi))).T
+    Matrix([[0, 1, 0]])
+    >>> default_tangent((sp.cos(phi), sp.sin(phi), 0)).T
+    Matrix([[-sin(phi), cos(phi), 0]])
     """
     n = as_vector(n, "normal", 3)
     if vanishes(n[0]) and vanishes(n[1]):
@@ -187,7 +197,7 @@ def default_tangent(n) -> sp.Matrix:
     t = sp.Matrix([0, 0, 1]).cross(n)
     norm = _norm_exact(t)
     t = t if norm == 1 else t / norm
-    if n.free_symbols or _irrationals(t) <= _irrationals(n):
+    if _irrationals(t) <= _irrationals(n):
         return t
     v = n - sp.Matrix([1, 0, 0])
     return (sp.Matrix([0, 1, 0]) - v * n[1] / (1 - n[0])).applyfunc(lambda e: sp.expand(sp.radsimp(e)))

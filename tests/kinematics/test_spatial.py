@@ -49,6 +49,23 @@ def test_default_tangent_is_the_planar_rule_and_frames_are_right_handed():
     assert default_tangent((0, 0, -1)) == sp.Matrix([1, 0, 0])
 
 
+def test_a_symbolic_normal_gets_a_tangent_without_a_new_root_and_its_grasp_is_analysed():
+    # rule 2 would divide by ‖ẑ × n̂‖ = √(1 − cos²a) = |sin a|: a root no exact rank test reads
+    from graspsym import Contact, Grasp, Hand, analyze
+    for n in ([sp.sin(a), 0, sp.cos(a)], [sp.cos(a) * sp.cos(b), sp.sin(a) * sp.cos(b), sp.sin(b)]):
+        t = default_tangent(n)
+        assert not any(p.exp == sp.S.Half for e in t for p in e.atoms(sp.Pow))
+        assert sp.expand(sp.cancel(t.dot(sp.Matrix(n))).rewrite(sp.exp)) == 0
+        assert sp.expand(sp.cancel(t.dot(t) - 1).rewrite(sp.exp)) == 0
+        for x in (0.3, -0.7, 2.0):                                   # unit and ⊥ n̂ at points, both signs of sin a
+            at = {a: x, b: 0.4}
+            tn, nn = np.array(t.subs(at), dtype=float).ravel(), np.array(sp.Matrix(n).subs(at), dtype=float).ravel()
+            assert abs(tn @ nn) < 1e-12 and abs(tn @ tn - 1) < 1e-12
+    g = Grasp(Hand([]), [Contact((sp.sin(a), 0, sp.cos(a)), (-sp.sin(a), 0, -sp.cos(a)), "HF"),   # n̂ into the ball
+                         Contact((0, 0, -1), (0, 0, 1), "HF")], p=(0, 0, 0))
+    assert analyze(g).rank_G == 5                 # two hard fingers on a ball: all but the turn about the chord
+
+
 def test_perpendicular_pair_spans_the_normal_plane():
     u = sp.Matrix([1, 2, 2])
     w1, w2 = perpendicular_pair(u)
