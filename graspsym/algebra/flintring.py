@@ -39,7 +39,7 @@ from sympy.external.gmpy import GROUND_TYPES
 from ..errors import BudgetExceeded
 
 __all__ = ["enabled", "disabled", "memo", "FlintRing", "SubRing", "Pending", "pending", "force", "tuple_getter",
-           "product_budget", "terms_budget", "MAX_PRODUCT_TERMS"]
+           "product", "product_budget", "terms_budget", "MAX_PRODUCT_TERMS"]
 
 _OFF = [os.environ.get("GRASPSYM_FLINT", "1") == "0"]
 
@@ -49,6 +49,9 @@ _OFF = [os.environ.get("GRASPSYM_FLINT", "1") == "0"]
 #: BudgetExceeded.  The engine's own products stay far below it (the largest in benchmarks/run.py and
 #: scale.py: 1,470 terms; in the tests: 10,224).
 MAX_PRODUCT_TERMS = 1_000_000
+#: how far past MAX_PRODUCT_TERMS the bound len(a)·len(b) may go for :func:`product` to form the product in
+#: pieces and count its true terms (the work: PIECES x MAX_PRODUCT_TERMS term products at most)
+PIECES = 4
 
 
 def product_budget(a, b, what: str = "a product of ring elements", about=None) -> None:
@@ -59,6 +62,47 @@ def product_budget(a, b, what: str = "a product of ring elements", about=None) -
     if na * nb > MAX_PRODUCT_TERMS:
         where = what if about is None else f"{what} {about}"
         terms_budget(na * nb, f"{where}: multiplying polynomials of {na} and {nb} terms")
+
+
+def product(a, b, what: str = "a product of ring elements", about=None):
+    """``a·b`` for ring elements (FLINT or SymPy PolyElements), refused only when the product really has
+    more than ``MAX_PRODUCT_TERMS / 2`` terms.
+
+    ``len(a)·len(b)`` often overstates a product four times (a random 7R chain's Cramer products: 1,031 x 974
+    terms bound a million, give 257,000).  Within that bound the product is formed at once.  Up to
+    ``PIECES`` times past it, ``a`` is cut into pieces whose products with ``b`` have at most
+    ``MAX_PRODUCT_TERMS / 2`` terms each, summed one by one, and refused (BudgetExceeded, before the next
+    piece) when the sum passes that half: no more than ``MAX_PRODUCT_TERMS`` terms are held at once, the
+    bound FLINT's allocation is kept under.  Further past it the product is refused at once, as
+    :func:`product_budget` refuses (a 532,617-term minor times 43 terms: its pieces would cost seconds to refuse).
+    """
+    na, nb = _terms(a), _terms(b)
+    if na * nb <= MAX_PRODUCT_TERMS:
+        return a * b
+    if na < nb:
+        a, b, na, nb = b, a, nb, na
+    half = MAX_PRODUCT_TERMS // 2
+    if nb > half or na * nb > PIECES * MAX_PRODUCT_TERMS:
+        product_budget(a, b, what, about)
+    step = max(1, half // nb)
+    out, used = None, 0
+    for piece in _pieces(a, step):
+        out = piece * b if out is None else out + piece * b
+        used += len(piece)
+        if len(out) > half:
+            where = what if about is None else f"{what} {about}"
+            terms_budget(len(out) * na // used, f"{where}: multiplying polynomials of {na} and {nb} terms "
+                         f"(the first {used} terms of the first already gave {len(out)})")
+    return out
+
+
+def _pieces(a, step: int):
+    """The ring element ``a`` as a sum of elements of at most ``step`` terms each (in its own ring)."""
+    if hasattr(a, "context"):                                    # a FLINT mpoly
+        ctx, terms = a.context(), list(a.terms())
+        return [ctx.from_dict(dict(terms[i:i + step])) for i in range(0, len(terms), step)]
+    terms = list(a.items())                                      # a SymPy PolyElement
+    return [a.ring.from_dict(dict(terms[i:i + step])) for i in range(0, len(terms), step)]
 
 
 def _terms(x) -> int:

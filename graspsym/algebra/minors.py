@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .flintring import force, product_budget
+from .flintring import force, product
 
 __all__ = ["Unexpanded", "det_tree", "TooBig", "EXPAND_LIMIT"]
 
@@ -110,8 +110,7 @@ def _product(c, vals):
     """c · Π vals (the product of one term of a tree), each multiplication within the budget."""
     out = vals[0]
     for v in vals[1:]:
-        product_budget(out, v, "expanding a minor")
-        out = out * v
+        out = product(out, v, "expanding a minor")
     return out if c == 1 else -out if c == -1 else out * c
 
 

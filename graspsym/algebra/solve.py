@@ -12,7 +12,7 @@ from sympy.polys.matrices import DomainMatrix
 
 from . import minors
 from .factor import from_subring, subring, to_subring
-from .flintring import product_budget
+from .flintring import product
 
 __all__ = ["det", "solve", "solve_in", "CRAMER_MAX"]
 
@@ -52,8 +52,7 @@ def _cramer(A_rows, B_rows, R, limit=None, keep=None):
     den = R.zero
     for j in range(r):
         if A_rows[j][0] and cof[j][0]:
-            product_budget(A_rows[j][0], cof[j][0], "a determinant (Cramer's rule)")
-            den += A_rows[j][0] * cof[j][0]
+            den += product(A_rows[j][0], cof[j][0], "a determinant (Cramer's rule)")
     _check(den, limit)
     X = [[R.zero] * len(B_rows[0]) for _ in range(r)]
     for k in range(len(B_rows[0])):
@@ -64,8 +63,7 @@ def _cramer(A_rows, B_rows, R, limit=None, keep=None):
             acc = R.zero
             for j in range(r):
                 if b[j] and cof[j][i]:
-                    product_budget(b[j], cof[j][i], "a solution by Cramer's rule")
-                    acc += b[j] * cof[j][i]
+                    acc += product(b[j], cof[j][i], "a solution by Cramer's rule")
             X[i][k] = _check(acc, limit)
     if keep is not None:
         keep.append(cof)
