@@ -23,7 +23,8 @@ generators with their minimal polynomials; the primes of modular evaluation),
 :mod:`.recognize` (nested radicals recognised as cos(rπ)), :mod:`.cosforms` (those
 constants shown as cos(7π/30), sin(7π/30), not as powers of cos(π/30)), :mod:`.angles` (the
 angle basis: directions independent over QQ), :mod:`.compound` (a chain's sums
-of angles as basis angles), :mod:`.flintring` (the FLINT mirror of a ring),
+of angles as basis angles), :mod:`.flintring` (the FLINT mirror of a ring), :mod:`.products`
+(products of ring elements within their budget),
 :mod:`.factor` (gcd and factoring in subrings), :mod:`.showing` (ring elements as SymPy
 expressions in canonical order), :mod:`.trig` (the ring: sin/cos
 and √p as variables, the normal form), :mod:`.entries` (the entries accepted:

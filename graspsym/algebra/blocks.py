@@ -15,7 +15,8 @@ import random
 from dataclasses import dataclass, field
 
 from .factor import cancel_in, content_free_in
-from .flintring import FlintRing, pending, product_budget, used_generators
+from .flintring import FlintRing, pending, used_generators
+from .products import product_budget
 from .frames import turned_rows
 from .kernel import Kernel, kernel, spot_check
 from .minors import Unexpanded

@@ -28,7 +28,7 @@ from math import comb
 import sympy as sp
 
 from ..errors import BudgetExceeded, NotDecidable
-from . import flintring
+from . import flintring, products
 from .angles import AngleBasis, AngleError
 from .constants import ConstantError, gauss_sum
 from .entries import entry
@@ -127,8 +127,8 @@ class _Builder:
             needed = 1
             for n in mult.values():
                 needed *= abs(n) + 1
-            if needed > flintring.MAX_PRODUCT_TERMS:
-                flintring.terms_budget(needed, f"the angle-addition formula for sin/cos({arg})")
+            if needed > products.MAX_PRODUCT_TERMS:
+                products.terms_budget(needed, f"the angle-addition formula for sin/cos({arg})")
         S, C = R.zero, R.one
         for j, n in mult.items():
             key = (j, n)
@@ -172,7 +172,7 @@ class _Builder:
             for a in e.args:
                 x = self(a)
                 if self.sized:
-                    flintring.product_budget(out, x, "converting", e)
+                    products.product_budget(out, x, "converting", e)
                 out *= x
             if self.fold is not None and self._overlap(e.args):
                 out = self.fold(out)
@@ -242,13 +242,13 @@ MAX_POWER = 1024
 
 
 def _power_budget(base, k: int, e) -> None:
-    """Refuse ``base**k`` past ``MAX_POWER``, or past ``flintring.MAX_PRODUCT_TERMS`` terms: a sum of n terms to
+    """Refuse ``base**k`` past ``MAX_POWER``, or past ``products.MAX_PRODUCT_TERMS`` terms: a sum of n terms to
     the k-th power has at most C(n + k − 1, k) (the monomials of degree k in n letters); before it is expanded."""
     if k > MAX_POWER and not (base.is_constant() if hasattr(base, "is_constant") else base.is_ground):
         raise BudgetExceeded(f"{e}: the power {k} of a non-constant expression (more than MAX_POWER = {MAX_POWER}; "
                              "set graspsym.algebra.convert.MAX_POWER higher to allow more)", "power", MAX_POWER, k)
     if len(base) > 1:
-        flintring.terms_budget(comb(len(base) + k - 1, k), f"expanding {e}, a sum of {len(base)} terms to the power {k},")
+        products.terms_budget(comb(len(base) + k - 1, k), f"expanding {e}, a sum of {len(base)} terms to the power {k},")
 
 
 def support_angles(bits: int) -> list:
@@ -325,7 +325,7 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
         try:
             n = b(num) if norm is None else norm(b(num))
             d = one if den is _ONE else (b(den) if norm is None else norm(b(den)))
-        except BudgetExceeded as exc:                 # a product past its budget (flintring.MAX_PRODUCT_TERMS)
+        except BudgetExceeded as exc:                 # a product past its budget (products.MAX_PRODUCT_TERMS)
             raise _refusal(k, exprs[k], exc) from None
         if embed is not None:
             n, d = embed(n), (one if den is _ONE else embed(d))

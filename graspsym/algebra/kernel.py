@@ -20,7 +20,8 @@ from dataclasses import dataclass, field
 from ..errors import BudgetExceeded, InternalError
 from . import minors
 from .factor import content_free
-from .flintring import force, product_budget
+from .flintring import force
+from .products import product_budget
 from .minors import TooBig, Unexpanded, det_tree
 from .polymatrix import PolyMatrix, is_one, mod_point
 from .rank import generic_rank, independent

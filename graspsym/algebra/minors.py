@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from .flintring import force, product
+from .flintring import force
+from .products import product
 
 __all__ = ["Unexpanded", "det_tree", "TooBig", "EXPAND_LIMIT"]
 

@@ -12,7 +12,7 @@ from sympy.polys.matrices import DomainMatrix
 
 from . import minors
 from .factor import from_subring, subring, to_subring
-from .flintring import product
+from .products import product
 
 __all__ = ["det", "solve", "solve_in", "CRAMER_MAX"]
 

@@ -88,8 +88,8 @@ def test_what_is_decidable_is_decided_within_seconds(probed, name, answer):
     ("a root of 2 + cos(pi/1000003)", "algebraic degree", "constants.MAX_ALGEBRAIC_DEGREE"),
     ("sin(q)**2000", "power", "convert.MAX_POWER"),
     ("rank with pi/1009", "cyclotomic degree", "constants.MAX_CYCLOTOMIC_DEGREE"),
-    ("sin of a sum of 40 angles", "product terms", "flintring.MAX_PRODUCT_TERMS"),
-    ("a sum of 8 terms to the 60th", "product terms", "flintring.MAX_PRODUCT_TERMS"),
+    ("sin of a sum of 40 angles", "product terms", "products.MAX_PRODUCT_TERMS"),
+    ("a sum of 8 terms to the 60th", "product terms", "products.MAX_PRODUCT_TERMS"),
 ])
 def test_what_is_past_a_budget_is_refused_within_seconds_naming_it(probed, name, what, knob):
     seconds, (cls, mro, message, got_what, limit, needed) = probed[name]
@@ -101,12 +101,12 @@ def test_what_is_past_a_budget_is_refused_within_seconds_naming_it(probed, name,
 def test_a_product_past_its_budget_is_refused_before_it_is_formed(monkeypatch):
     """The budget is read when the product is about to be formed (a knob: the module constant)."""
     from graspsym import models
-    from graspsym.algebra import flintring, nullspace
+    from graspsym.algebra import nullspace, products
     from graspsym.grasping.analysis import world_constraints
     Aw, blocks = world_constraints(models.fingers_on_sphere(3, "HF", True, joints=3))
-    monkeypatch.setattr(flintring, "MAX_PRODUCT_TERMS", 12)        # (its minors, reduced as they are formed, stay at 18)
+    monkeypatch.setattr(products, "MAX_PRODUCT_TERMS", 12)        # (its minors, reduced as they are formed, stay at 18)
     with pytest.raises(BudgetExceeded, match="MAX_PRODUCT_TERMS = 12") as info:
         nullspace(Aw, blocks=blocks)
     assert info.value.what == "product terms" and info.value.limit == 12 and info.value.needed > 12
-    monkeypatch.setattr(flintring, "MAX_PRODUCT_TERMS", 10**6)
+    monkeypatch.setattr(products, "MAX_PRODUCT_TERMS", 10**6)
     assert nullspace(Aw, blocks=blocks).nullity == Aw.cols - nullspace(Aw).rank

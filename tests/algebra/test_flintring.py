@@ -151,25 +151,3 @@ def test_whole_matrix_kernel_agrees():
         plain = nullspace(M)
         plain_basis = plain.basis
     assert fast.rank == plain.rank == 2 and fast.basis == plain_basis
-
-
-@pytest.mark.parametrize("use_flint", [True, False])
-def test_a_product_past_the_naive_bound_is_formed_in_pieces_and_refused_only_past_its_true_size(monkeypatch, use_flint):
-    from graspsym.errors import BudgetExceeded
-    if use_flint and not flintring.enabled():
-        pytest.skip("python-flint is not in use")
-    R, x, y = sp.ring("x y", sp.QQ)
-    a = sum((x ** i for i in range(40)), R.zero) * (1 + y)                   # 80 terms
-    b = sum((x ** i for i in range(30)), R.zero)                             # 30 terms
-    c = sum((y ** (2 * j) for j in range(30)), R.zero)                       # 30 terms, none shared with a's
-    if use_flint:
-        F = flintring.FlintRing.of(R)
-        a, b, c = F.to(a), F.to(b), F.to(c)
-    ab, ac = a * b, a * c                      # 138 and 2,400 terms; 80 · 30 = 2,400 bounds both
-    monkeypatch.setattr(flintring, "MAX_PRODUCT_TERMS", 1000)                # pieces of 500 terms at most
-    assert flintring.product(a, b) == ab and flintring.product(b, a) == ab
-    with pytest.raises(BudgetExceeded, match="the first 32 terms of the first already gave 960"):   # 2,400 > 500: true size
-        flintring.product(a, c, "a test product")
-    monkeypatch.setattr(flintring, "MAX_PRODUCT_TERMS", 200)                 # 2,400 > 4 · 200: refused at once
-    with pytest.raises(BudgetExceeded, match="multiplying polynomials of 80 and 30 terms may give 2400"):
-        flintring.product(a, b, "a test product")
