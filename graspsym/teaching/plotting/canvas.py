@@ -9,14 +9,41 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from ..._checks import as_expr, as_vector, describe
+from ...errors import InputTypeError
+
 __all__ = ["COLORS", "figure_grid"]
 
 COLORS = {"link": "#1f4e79", "joint": "#ffffff", "ground": "#555555", "object": "#f2c14e",
           "normal": "#c0392b", "tangent": "#2e86c1", "motion": "#27ae60", "ghost": "#7f8c8d", "cone": "#e67e22"}
 
 
-def _f(x) -> float:
-    return float(sp.N(x, 15))
+def _f(x, name: str = "value") -> float:
+    """An exact number (or a float) as the float drawn.  Never parsed: ``sp.N(text)`` runs text as Python, and
+    even strict sympify reads a tuple's or a dict's strings, so only scalars reach it."""
+    if isinstance(x, (str, bytes, tuple, list, dict, set)):
+        raise InputTypeError(f"{name}: expected a number or SymPy expression, got {describe(x)}")
+    try:
+        e = sp.sympify(x, strict=True)
+    except sp.SympifyError:
+        raise InputTypeError(f"{name}: expected a number or SymPy expression, got {describe(x)}") from None
+    return float(sp.N(e, 15))
+
+
+def _checked_vector(value, name: str):
+    """``value`` itself (None too) once :func:`graspsym._checks.as_vector` has checked it: a list, tuple, array
+    or sympy vector of numbers or expressions, no strings (a figure draws it as given)."""
+    if value is not None:
+        n = len(value) if isinstance(value, (list, tuple, sp.MatrixBase, np.ndarray)) else 0
+        as_vector(value, name, dims=(n,) if n else (2, 3))
+    return value
+
+
+def _checked_scalar(value, name: str):
+    """``value`` itself (None too) once :func:`graspsym._checks.as_expr` has checked it: no string."""
+    if value is not None:
+        as_expr(value, name)
+    return value
 
 
 def _ax(ax, three_d=False):
@@ -84,9 +111,10 @@ def _free_spot(c, segments, r, shapes):
 def mu_text(mu) -> str:
     """μ as a legend writes it, in mathtext: a fraction inline (2/5, not a stacked \\frac whose digits
     print at 60 %), a float as written."""
-    import sympy as sp
+    if isinstance(mu, (str, bytes, tuple, list, dict, set)):      # never parsed (the figures check mu first)
+        return str(mu)
     try:
-        e = sp.nsimplify(mu) if isinstance(mu, float) else sp.sympify(mu)
+        e = sp.nsimplify(mu) if isinstance(mu, float) else sp.sympify(mu, strict=True)
         return sp.latex(e, fold_short_frac=True).replace(" / ", "/")
     except (sp.SympifyError, TypeError):
         return str(mu)

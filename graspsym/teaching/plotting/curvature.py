@@ -17,7 +17,7 @@ import sympy as sp
 
 from ...errors import InputError
 from ...grasping.grasp import Grasp
-from .canvas import COLORS, _ax, _f
+from .canvas import COLORS, _ax, _checked_vector, _f
 
 __all__ = ["draw_curvature", "plot_distances", "plot_design_range", "VERDICT_COLORS"]
 
@@ -127,6 +127,7 @@ def draw_curvature(grasp: Grasp, ax=None, outline=None, twist=None, acceleration
         raise InputError("grasp: draw_curvature needs every contact to carry its surfaces (object_surface=, "
                          "finger_surface=)")
     import matplotlib.patches as mp
+    _checked_vector(twist, "twist"), _checked_vector(acceleration, "acceleration")
     ax = _ax(ax)
     drawn = {"object": None, "fingers": [], "normals": [], "ghosts": [], "centre": None}
     pts = _outline(grasp, outline)
@@ -207,6 +208,7 @@ def plot_distances(grasp: Grasp, twist, acceleration=None, ax=None, t_max: float
     The coefficients are exact (:func:`graspsym.second_order_motion`): d_i'' = w_iᵀν̇ + νᵀH_iν.
     """
     from ...grasping.second_order import normal_wrenches, second_order_motion
+    _checked_vector(acceleration, "acceleration")
     m = second_order_motion(grasp, twist)
     if not m.screw:
         raise InputError(f"twist: the motion {m.verdict}; second order has nothing to add, nothing to plot")

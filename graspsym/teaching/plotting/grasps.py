@@ -16,7 +16,7 @@ import numpy as np
 
 from ...errors import InputError
 from ...grasping.grasp import Grasp
-from .canvas import COLORS, _ax, _f, _free_spot, _unit_axes, mu_text
+from .canvas import COLORS, _ax, _checked_scalar, _checked_vector, _f, _free_spot, _unit_axes, mu_text
 from .contact_figures import draw_contact_models, draw_one_contact
 from .fingers import displaced_finger, finger_points, off_link
 from .sections import draw_section
@@ -37,6 +37,7 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
     that the geometry can be read off the figure.  Contact names are ``label_size`` points, placed
     clear of the links, the arrows, the other names, the ground, the object and the palm.
     """
+    _checked_vector(motion, "motion"), _checked_scalar(mu, "mu")        # never parsed: sp.N(text) runs it
     if not grasp.planar:
         raise InputError("grasp: draw_grasp draws planar grasps; use draw_spatial for spatial ones")
     ax = _ax(ax)

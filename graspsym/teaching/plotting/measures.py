@@ -7,10 +7,10 @@ import numpy as np
 import sympy as sp
 
 from ...errors import InputError, InputTypeError
-from ..._checks import as_expr, as_values
+from ..._checks import as_expr, as_matrix, as_values
 from ...algebra.entries import matrix_of
 from ...grasping.grasp import Grasp
-from .canvas import COLORS, _ax, _f
+from .canvas import COLORS, _ax, _checked_vector, _f
 
 __all__ = ["draw_ellipse", "draw_ellipsoid", "draw_wrench_space", "plot_measure"]
 
@@ -18,6 +18,7 @@ __all__ = ["draw_ellipse", "draw_ellipsoid", "draw_wrench_space", "plot_measure"
 def draw_ellipse(ax, M, centre, scale: float = 1.0, **style):
     """The ellipse {x : (x − c)ᵀ M (x − c) ≤ scale²} of a 2 x 2 symmetric positive definite ``M`` (e.g. a
     manipulability ellipsoid's translational part), drawn as an outline at ``centre``."""
+    as_matrix(M, "M"), _checked_vector(centre, "centre")
     M = np.array(M, dtype=float)
     if M.shape != (2, 2) or not np.allclose(M, M.T) or np.linalg.eigvalsh(M).min() <= 0:
         raise InputError(f"M: expected a symmetric positive definite 2 x 2 matrix, got {M.tolist()}")
@@ -117,6 +118,7 @@ def draw_ellipsoid(ax, M, centre, scale: float = 1.0, **style):
     translational shadow of a spatial manipulability ellipsoid), as a wire frame at ``centre`` on 3-D axes.
 
     With a ``label`` the ellipsoid joins the axes' legend (the one :func:`draw_spatial` drew, if any)."""
+    as_matrix(M, "M"), _checked_vector(centre, "centre")
     M = np.array(M, dtype=float)
     if M.shape != (3, 3) or not np.allclose(M, M.T) or np.linalg.eigvalsh(M).min() <= 0:
         raise InputError(f"M: expected a symmetric positive definite 3 x 3 matrix, got {M.tolist()}")

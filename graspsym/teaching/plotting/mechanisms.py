@@ -12,7 +12,7 @@ import sympy as sp
 
 from ...errors import InputError, InputTypeError
 from ...kinematics.mechanism import GROUND, Mechanism
-from .canvas import COLORS, _ax, _f
+from .canvas import COLORS, _ax, _checked_vector, _f
 
 __all__ = ["draw_mechanism", "draw_planar_body"]
 
@@ -56,6 +56,7 @@ def draw_mechanism(mech: Mechanism, ax=None, motion=None, scale: float = 0.5, la
     if joint_labels is not None and (isinstance(joint_labels, str) or len(joint_labels) != len(mech.joints)):
         raise InputError(f"joint_labels: expected one name per joint ({len(mech.joints)}), got {joint_labels!r}")
     fontsize = max(FONT, float(fontsize))
+    _checked_vector(motion, "motion")
     ax = _ax(ax)
     drawn = {"bodies": [], "joints": [], "arrows": [], "labels": []}
     pts = {b: [] for b in mech.bodies}
@@ -187,6 +188,7 @@ def draw_planar_body(pose=(1.6, 0.9, 0.5), ax=None, pin=None, pinned: bool = Fal
     """
     import matplotlib.patches as mpatches
     fontsize = max(FONT, float(fontsize))
+    _checked_vector(pose, "pose"), _checked_vector(pin, "pin")
     ax = _ax(ax)
     x, y, th = (_f(v) for v in pose)
     R = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])

@@ -6,11 +6,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..._checks import describe
 from ...errors import InputError, InputTypeError
 from ...grasping.grasp import Grasp
 from ...hands.fingers import Finger
 from ...hands.hand import Hand
-from .canvas import COLORS, _ax, _f, mu_text
+from .canvas import COLORS, _ax, _checked_scalar, _checked_vector, _f, mu_text
 from .fingers import finger_points, off_link
 
 __all__ = ["draw_spatial"]
@@ -40,6 +41,11 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
     handout prints nothing below 7 pt), equal aspect; labels with a subscript at 10 pt (the
     subscript prints at 7).
     """
+    _checked_scalar(mu, "mu"), _checked_scalar(base_frame, "base_frame")
+    if sphere is not None:
+        if not isinstance(sphere, (tuple, list)) or len(sphere) != 2:
+            raise InputTypeError(f"sphere: expected (centre, radius), got {describe(sphere)}")
+        _checked_vector(sphere[0], "sphere[0]"), _checked_scalar(sphere[1], "sphere[1]")
     ax = _ax(ax, three_d=True)
     drawn = {"links": [], "contacts": [], "sphere": None, "palm": None, "axes": [], "cones": [], "labels": [],
              "frame": []}

@@ -50,3 +50,18 @@ def test_refusals():
         draw_curvature(models.square_four_contacts())
     with pytest.raises(ValueError, match="penetrates at first order; second order has nothing to add"):
         plot_distances(models.square_four_fingers(), [0, 1, 0])
+
+
+def test_a_string_in_a_twist_or_an_acceleration_is_never_parsed(tmp_path):
+    """twist and acceleration went to sp.N and sympy.Matrix, which parse (and run) a string."""
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    g = models.square_four_fingers()
+    with pytest.raises(TypeError, match=r"twist\[0\]: expected a number or SymPy expression, got the string"):
+        draw_curvature(g, twist=[payload, 0, 1])
+    with pytest.raises(TypeError, match=r"acceleration\[1\]: expected a scalar, got"):
+        draw_curvature(g, twist=[0, 0, 1], acceleration=[0, (payload,), 0])
+    with pytest.raises(TypeError, match=r"acceleration\[0\]: expected a number or SymPy expression, got the string"):
+        plot_distances(g, [0, 0, 1], acceleration=[payload, 0, 0])
+    plt.close("all")
+    assert not mark.exists()

@@ -92,3 +92,24 @@ def test_the_contact_models_figure_shows_what_each_model_leaves_free():
     with pytest.raises(ValueError, match="models: expected a contact model"):
         draw_contact_models(("PwoF", "rubber"))
     assert draw_one_contact()["object"] is not None
+
+
+def test_draw_grasp_and_draw_spatial_never_parse_a_string(tmp_path):
+    """mu went to sympify (the legend) and sp.N (the cone), motion and base_frame to sp.N: each parsed and ran
+    a string; a tuple's string ran too (even strict sympify reads a tuple's entries)."""
+    from graspsym.teaching.plotting import draw_spatial
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    disk, ball = models.disk_two_contacts(), models.three_finger_sphere("HF")
+    calls = [(r"mu: expected a number or SymPy expression, got the string", lambda: draw_grasp(disk, mu=payload)),
+             (r"mu: expected a scalar, got", lambda: draw_grasp(disk, mu=(payload,))),
+             (r"motion\[0\]: expected a number", lambda: draw_grasp(disk, motion=[payload, 0, 1])),
+             (r"motion\[0\]: expected a scalar", lambda: draw_grasp(disk, motion=[(payload,), 0, 1])),
+             (r"mu: expected a number or SymPy expression, got the string", lambda: draw_spatial(ball, mu=payload)),
+             (r"base_frame: expected a number", lambda: draw_spatial(ball, base_frame=payload)),
+             (r"sphere\[0\]\[0\]: expected a scalar", lambda: draw_spatial(ball, sphere=([(payload,), 0, 0], 1)))]
+    for message, call in calls:
+        with pytest.raises(TypeError, match=message):
+            call()
+        plt.close("all")
+    assert not mark.exists()

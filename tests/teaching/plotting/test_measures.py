@@ -98,3 +98,19 @@ def test_plot_measure_never_parses_a_string(tmp_path):
     with pytest.raises(TypeError, match=r"span\[1\]: expected a number or SymPy expression, got the string"):
         plot_measure(sp.Matrix([[sp.cos(q), 1]]), q, span=(0, payload))
     assert not mark.exists()
+
+
+def test_draw_ellipse_never_parses_a_string(tmp_path):
+    """The centre went entry by entry to sp.N, which parses (and runs) a string; M's strings numpy read as floats."""
+    from graspsym.teaching.plotting import draw_ellipse, draw_ellipsoid
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    ax = plt.figure().add_subplot()
+    with pytest.raises(TypeError, match=r"centre\[0\]: expected a number or SymPy expression, got the string"):
+        draw_ellipse(ax, [[1, 0], [0, 2]], (payload, 0))
+    with pytest.raises(TypeError, match=r"M\[0, 0\]: expected a number or SymPy expression, got the string '1'"):
+        draw_ellipse(ax, [["1", 0], [0, 2]], (0, 0))
+    with pytest.raises(TypeError, match=r"centre\[0\]: expected a scalar, got"):
+        draw_ellipsoid(plt.figure().add_subplot(projection="3d"), [[1, 0, 0], [0, 2, 0], [0, 0, 3]], ((payload,), 0, 0))
+    plt.close("all")
+    assert not mark.exists()

@@ -52,3 +52,17 @@ def test_a_planar_body_shows_its_pose_and_a_pinned_one_its_pin_at_the_origin():
     assert all(t.get_fontsize() >= 8 for t in drawn["labels"])
     pinned = [t.get_text() for t in draw_planar_body((-0.5, -0.2, 0), pin=(0.5, 0.2), pinned=True)["labels"]]
     assert "pin at the origin" in pinned and "$(x, y)$" not in pinned
+
+
+def test_a_string_in_a_motion_or_a_pose_is_never_parsed(tmp_path):
+    """motion, pose and pin went entry by entry to sp.N, which parses (and runs) a string."""
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    with pytest.raises(TypeError, match=r"motion\[0\]: expected a number or SymPy expression, got the string"):
+        draw_mechanism(models.four_bar(), motion=[payload] + [0] * 8)
+    with pytest.raises(TypeError, match=r"pose\[2\]: expected a scalar, got"):
+        draw_planar_body(pose=(1, 0, (payload,)))
+    with pytest.raises(TypeError, match=r"pin\[0\]: expected a number or SymPy expression, got the string"):
+        draw_planar_body(pin=(payload, 0))
+    plt.close("all")
+    assert not mark.exists()
