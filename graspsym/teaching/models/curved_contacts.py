@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from ..._checks import as_expr
 from ...grasping.grasp import Grasp
 from ...hands.hand import Hand
 from ...kinematics.contacts import Contact
@@ -33,11 +34,11 @@ __all__ = ["square_four_fingers", "disk_three_fingers", "triangle_three_fingers"
 R = sp.Rational
 
 
-def _fingertip(radius) -> Surface:
+def _fingertip(radius, name: str = "radius") -> Surface:
     """A point for radius 0, else a convex disk (sphere) of that radius; a Surface is used as given."""
     if isinstance(radius, Surface):
         return radius
-    return Surface.point() if sp.sympify(radius) == 0 else Surface.disk(radius)
+    return Surface.point() if as_expr(radius, name) == 0 else Surface.disk(radius)
 
 
 def _contacts(data, finger, names=None) -> list:
@@ -66,7 +67,7 @@ def disk_three_fingers(radius=0, object_radius=1) -> Grasp:
     The multipliers are λ = (6, 5, 5); the free motions are the turns about the centre, and a turn
     keeps every contact exactly: never immobilised, whatever the fingertips.
     """
-    a = sp.sympify(object_radius)
+    a = as_expr(object_radius, "object_radius")
     obj = Surface.disk(a)
     pts = [(-1, 0), (R(3, 5), R(4, 5)), (R(3, 5), R(-4, 5))]
     data = [((a * x, a * y), (-x, -y), obj) for x, y in pts]
@@ -135,10 +136,11 @@ def ellipse_pinch(fingertip=0, a=2, b=1) -> Grasp:
     any point of the x-axis and sliding along ŷ; far turn centres separate both contacts); cupped
     fingertips of the right radius do, at second order.
     """
-    a, b = sp.sympify(a), sp.sympify(b)
+    a, b = as_expr(a, "a"), as_expr(b, "b")
     obj = Surface.disk(b**2 / a)
     data = [((-a, 0), (1, 0), obj), ((a, 0), (-1, 0), obj)]
-    return Grasp(Hand([]), _contacts(data, _fingertip(fingertip)), p=(0, 0), name="ellipse pinched at its tips")
+    return Grasp(Hand([]), _contacts(data, _fingertip(fingertip, "fingertip")), p=(0, 0),
+                 name="ellipse pinched at its tips")
 
 
 def tetrahedron_four_fingers(radius=0) -> Grasp:
