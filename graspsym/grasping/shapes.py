@@ -29,7 +29,7 @@ import math
 import sympy as sp
 
 from ..errors import InputError, InputTypeError
-from .._checks import ReadOnly, as_expr, as_values, as_vector, describe, substitute
+from .._checks import ReadOnly, as_expr, as_matrix, as_values, as_vector, describe, substitute
 from ..kinematics.contacts import Contact
 from .grasp import Grasp
 from ..algebra import is_zero
@@ -57,7 +57,7 @@ def rational_direction(v, within: float) -> sp.Matrix:
     The inverse stereographic projection of a rational point is a rational unit vector; the point
     is the projection of v/‖v‖ rounded to finer and finer grids until the angle is small enough.
     """
-    x = [float(sp.N(c)) for c in v]
+    x = [float(sp.N(c)) for c in as_vector(v, "v", 3)]
     n = math.sqrt(sum(c * c for c in x))
     if n == 0:
         raise InputError("v: expected a nonzero direction")
@@ -167,7 +167,7 @@ class Box(ReadOnly):
     def __init__(self, center, half, R=None):
         self.center = as_vector(center, "center", 3)
         self.half = as_vector(half, "half", 3)
-        self.R = sp.eye(3) if R is None else sp.Matrix(R)
+        self.R = sp.eye(3) if R is None else as_matrix(R, "R", (3, 3))
         self._freeze()
 
     def direction(self, point) -> sp.Matrix:

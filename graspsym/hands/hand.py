@@ -12,7 +12,7 @@ import sympy as sp
 from sympy.printing.defaults import Printable
 
 from ..errors import InputError, InputTypeError
-from .._checks import ReadOnly, as_expr, describe
+from .._checks import ReadOnly, as_expr, as_matrix, as_vector, describe
 from ..kinematics.joints import JointKind
 from .fingers import Finger
 
@@ -43,7 +43,7 @@ class Hand(ReadOnly, Printable):
         self.name = name
         nq = sum(f.n for f in fingers)
         if coupling is not None:
-            coupling = sp.ImmutableMatrix(coupling)
+            coupling = sp.ImmutableMatrix(as_matrix(coupling, "coupling"))
             if coupling.rows != nq:
                 raise InputError(f"coupling: expected S with one row per joint ({nq}), got {coupling.shape}")
         self.coupling = coupling
@@ -111,6 +111,8 @@ class Hand(ReadOnly, Printable):
         Revolute joint j: d = ẑ_j × (c − ζ_j), l = ẑ_j; prismatic: d = ẑ_j, l = 0;
         zero for joints not between the palm and the touching link.
         """
+        if not isinstance(c, sp.MatrixBase):            # (a grasp's contact point is one already)
+            c = as_vector(c, "c", 3)
         Z = sp.zeros(6, self.nq)
         if on == "palm":
             return Z

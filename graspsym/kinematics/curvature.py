@@ -45,7 +45,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from .._checks import ReadOnly, as_expr, as_vector, describe, vanishes
+from .._checks import ReadOnly, as_expr, as_matrix, as_values, as_vector, describe, substitute, vanishes
 from ..errors import InputError, InputTypeError
 
 __all__ = ["Surface", "tangent_forms", "contact_hessian", "screw_acceleration", "relative_curvature"]
@@ -116,8 +116,10 @@ class Surface(ReadOnly, Printable):
         """The same surface with symbols replaced (radii checked again by the caller's contact)."""
         if self.is_point:
             return self
-        k = None if self.k is None else sp.sympify(self.k).subs(values)
-        pr = None if self.principal is None else tuple(sp.sympify(x).subs(values) for x in self.principal)
+        values = as_values(values)                      # a value is never a string: subs would parse (and run) it
+        k = None if self.k is None else substitute(sp.sympify(self.k, strict=True), values)
+        pr = None if self.principal is None else tuple(substitute(sp.sympify(x, strict=True), values)
+                                                       for x in self.principal)
         return Surface(self.kind, k, pr, self.direction, self.label)
 
     def moved(self, Rm) -> "Surface":
@@ -197,7 +199,8 @@ def tangent_forms(object_surface, finger_surface, n, R, planar: bool) -> tuple:
     if object_surface.is_point and finger_surface.is_point:
         raise InputError("object_surface, finger_surface: a point against a point is not a smooth contact (no "
                          "normal is defined there): one of the two surfaces must be smooth")
-    T = sp.Matrix(R)[:, 1:2] if planar else sp.Matrix(R)[:, 1:3]
+    R = R if isinstance(R, sp.MatrixBase) else as_matrix(R, "R", (3, 3))
+    T = R[:, 1:2] if planar else R[:, 1:3]
     KB = object_surface.form(n, T, planar)
     KA = finger_surface.form(n, T, planar)
     if KA is not None and KB is not None:
@@ -227,6 +230,8 @@ def relative_curvature(KB, KA):
     >>> relative_curvature(sp.Matrix([[1]]), sp.Matrix([[sp.Rational(1, 2)]]))     # r_o = 1, r_f = 2: 1/3
     Matrix([[1/3]])
     """
+    KB, KA = (K if K is None or isinstance(K, sp.MatrixBase) else as_matrix(K, name)
+              for K, name in ((KB, "KB"), (KA, "KA")))
     if KA is None:
         return KB
     if KB is None:
@@ -244,7 +249,7 @@ def screw_acceleration(nu, planar: bool) -> sp.Matrix:
     >>> screw_acceleration([1, 0, 2], planar=True).T              # turning at ω = 2 while sliding along x̂
     Matrix([[0, 2, 0]])
     """
-    nu = sp.Matrix(nu)
+    nu = nu if isinstance(nu, sp.MatrixBase) else as_vector(nu, "nu", (3, 6))
     if planar:
         vx, vy, w = nu
         return sp.Matrix([-w * vy, w * vx, 0])

@@ -143,3 +143,16 @@ def test_the_sphere_through_four_points_and_its_refusals():
         Sphere.through([(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)])
     with pytest.raises(ValueError, match="four points"):
         Sphere.through([(0, 0, 0), (1, 0, 0), (0, 1, 0)])
+
+
+def test_a_rotation_or_a_direction_given_as_text_is_refused_not_run(tmp_path):
+    """Box's R went to sympy.Matrix and rational_direction's v to sp.N: both parse (and run) a string."""
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    with pytest.raises(TypeError, match=r"R\[0, 0\]: expected a number or SymPy expression, got the string"):
+        Box((0, 0, 0), (1, 2, 3), R=[[payload, 0, 0], [0, 1, 0], [0, 0, 1]])
+    with pytest.raises(TypeError, match=r"v\[0\]: expected a number or SymPy expression, got the string"):
+        rational_direction([payload, 0.8, 0], 1e-6)
+    with pytest.raises(TypeError, match=r"v\[0\]: expected a scalar, got"):
+        rational_direction([(payload,), 0.8, 0], 1e-6)
+    assert not mark.exists()

@@ -29,3 +29,20 @@ def test_hand_finger_names_and_types_checked():
         Hand([f, Finger.planar([1], [q1], name="index")])
     with pytest.raises(TypeError, match=r"fingers\[0\]: expected a Finger"):
         Hand(["index"])
+
+
+def test_a_coupling_or_a_point_given_as_text_is_refused_not_run(tmp_path):
+    """coupling went to sympy.ImmutableMatrix and Z's c into SymPy arithmetic: both parse (and run) a string."""
+    import numpy as np
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    q1, q2 = sp.symbols("q1 q2")
+    f = Finger.planar([1, 1], [q1, q2])
+    with pytest.raises(TypeError, match=r"coupling\[0, 0\]: expected a number or SymPy expression, got the string"):
+        Hand([f], coupling=[[payload], [1]])
+    with pytest.raises(TypeError, match=r"coupling\[0, 0\]: expected a number or SymPy expression, got"):
+        Hand([f], coupling=[[(payload,)], [1]])
+    with pytest.raises(TypeError, match=r"c\[0\]: expected a number or SymPy expression, got the string"):
+        Hand([f]).Z((1, 2), np.array([payload, 0, 0], dtype=object))
+    assert not mark.exists()
+    assert Hand([f]).Z((1, 2), (2, 0, 0)) == Hand([f]).Z((1, 2), sp.Matrix([2, 0, 0]))

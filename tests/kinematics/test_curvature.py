@@ -181,3 +181,26 @@ def test_second_order_term_is_the_second_derivative_of_the_distance(seed, planar
     numeric = second_derivative(contact, p, nu, nudot, 1e-4)
     scale = 1 + float(sum(abs(x) for x in nu)) ** 2 * 10 + float(sum(abs(x) for x in nudot))
     assert abs(numeric - exact) <= 2e-3 * scale, (contact, list(nu), list(nudot), exact, numeric)
+
+
+def test_a_value_given_as_text_is_refused_not_run(tmp_path):
+    """Surface.subs's values went to subs, tangent_forms's R and screw_acceleration's ν to sympy.Matrix,
+    relative_curvature's arrays into SymPy arithmetic: each parses (and runs) a string."""
+    import numpy as np
+    from graspsym.kinematics.curvature import tangent_forms
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    r = sp.Symbol("r", positive=True)
+    with pytest.raises(TypeError, match=r"values\[r\]: expected a number or SymPy expression, got the string"):
+        Surface.disk(r).subs({r: payload})
+    with pytest.raises(TypeError, match=r"R\[0, 0\]: expected a number or SymPy expression, got the string"):
+        tangent_forms(Surface.disk(2), Surface.point(), sp.Matrix([1, 0, 0]),
+                      [[payload, 0, 0], [0, 1, 0], [0, 0, 1]], planar=True)
+    with pytest.raises(TypeError, match=r"nu\[0\]: expected a number or SymPy expression, got the string"):
+        screw_acceleration([payload, 0, 1], planar=True)
+    with pytest.raises(TypeError, match=r"nu\[0\]: expected a scalar, got"):
+        screw_acceleration([(payload,), 0, 1], planar=True)
+    with pytest.raises(TypeError, match=r"KA\[0, 0\]: expected a number or SymPy expression, got the string"):
+        relative_curvature(sp.Matrix([[1]]), np.array([[payload]], dtype=object))
+    assert not mark.exists()
+    assert Surface.disk(r).subs({r: 2}).k == sp.Rational(1, 2)
