@@ -27,6 +27,11 @@ __all__ = ["matrix_of", "entry", "has_floats", "float_in", "shown_float", "surve
 _NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
 
 
+def _shown(value) -> str:
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
 def entry(value, where: str) -> sp.Expr:
     """One matrix entry: never a string (strings are not parsed), always finite."""
     if isinstance(value, sp.Rational):             # SymPy's integers and rationals (most entries): as they are
@@ -34,6 +39,9 @@ def entry(value, where: str) -> sp.Expr:
     if isinstance(value, (str, bytes)):
         raise InputTypeError(f"{where}: expected a number or SymPy expression, got the string {value!r}; strings are "
                         "never parsed or evaluated: use sympy.Symbol, sympy.Rational or sympy.sqrt")
+    if isinstance(value, (tuple, list, dict, set, frozenset)):     # strict sympify would still parse their strings
+        raise InputTypeError(f"{where}: expected a number or SymPy expression, got {_shown(value)} "
+                             f"({type(value).__name__})")
     try:
         e = sp.sympify(value, strict=True)
     except (sp.SympifyError, TypeError) as exc:

@@ -24,6 +24,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.core.exprtools import decompose_power
 
+from ..errors import InputTypeError
 from .convert import NotConvertible, from_exprs
 from .factor import trig_factors
 from .trig import TrigContext
@@ -153,9 +154,17 @@ def _coefficient(c):
     return f if sp.count_ops(f) < sp.count_ops(c) else c
 
 
+def _strict(expr):
+    """``sympify(expr, strict=True)``, which refuses a string but still parses the strings inside a tuple, a
+    dict or a set: those are refused too."""
+    if isinstance(expr, (str, bytes, tuple, list, dict, set, frozenset)):
+        raise InputTypeError(f"expr: expected a SymPy expression, got {type(expr).__name__} {str(expr)[:60]!r}")
+    return sp.sympify(expr, strict=True)
+
+
 def sum_of_angles(expr) -> sp.Expr:
     """``expr`` (a trigonometric polynomial) written uniquely as Σ A_n cos(n·θ) + B_n sin(n·θ)."""
-    expr = sp.sympify(expr, strict=True)
+    expr = _strict(expr)
     if not expr.has(sp.sin, sp.cos):
         return expr
     ctx, [(num, den)] = from_exprs([expr])
@@ -187,7 +196,7 @@ def readable(expr) -> sp.Expr:
     outside the exact ring, or larger than ``MAX_OPS`` operations (a long basis
     entry is named, not expanded) come back unchanged.
     """
-    expr = sp.sympify(expr, strict=True)
+    expr = _strict(expr)
     if expr.is_Atom or sp.count_ops(expr) > MAX_OPS:
         return expr
     if not expr.has(sp.sin, sp.cos):           # lengths and constants: expanded when that is shorter

@@ -21,7 +21,9 @@ import math
 import sympy as sp
 from sympy.printing.defaults import Printable
 
+from .._checks import as_matrix
 from ..algebra import readable
+from ..algebra.entries import entry
 from .printers import _Latex, _Str, latex, name_latex  # (latex: the notebooks write gs.display.latex)
 from .typeset import TEXT_WIDTH, matrix_width, width
 
@@ -44,7 +46,7 @@ class Shown(Printable):
                  budget: float = WIDTH, text_name=None, cse: bool = False, common_factor: bool = False):
         self.name, self.budget = name, budget
         self.text_name = text_name or name
-        self.M = sp.Matrix(M) if not isinstance(M, sp.MatrixBase) else M
+        self.M = as_matrix(M, "M") if not isinstance(M, sp.MatrixBase) else M
         self.factor = _rational_content(self.M) if common_factor else sp.Integer(1)
         self.where, self.lines, self.entries = [], [], self.M
         if 0 in self.M.shape:                           # J of a palm-only grasp: no joints, nothing to fit
@@ -311,5 +313,5 @@ def show(M, name: str | None = None, **layout) -> Shown:
     ``name`` is LaTeX).
     """
     if not isinstance(M, sp.MatrixBase):
-        M = sp.Matrix([[sp.sympify(M, strict=True)]])
+        M = sp.Matrix([[entry(M, "M")]])
     return Shown(M, name, **layout)

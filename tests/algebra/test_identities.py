@@ -53,3 +53,17 @@ def test_floats_are_refused_naming_the_argument():
     with pytest.raises(InexactInput, match=r"^M\[1, 0\]: .*the floating-point number 0\.5: use numeric_rank"):
         rank(sp.Matrix([[1, 2], [0.5, 3]]))
     assert issubclass(InexactInput, NotDecidable) and issubclass(InexactInput, TypeError)
+
+
+def test_a_container_of_text_is_refused_not_run(tmp_path):
+    """Strict sympify refuses a string but turns a tuple, dict or set into SymPy objects by parsing its strings
+    (running them): is_zero, reduce_trig, readable and sum_of_angles took one as expr."""
+    from graspsym import readable
+    from graspsym.algebra import sum_of_angles
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    for fn in (is_zero, reduce_trig, readable, sum_of_angles):
+        for bad in ((payload,), {payload}, {sp.Symbol("q"): payload}):
+            with pytest.raises(TypeError, match=r"expr: expected a (number or )?SymPy expression, got"):
+                fn(bad)
+    assert not mark.exists()

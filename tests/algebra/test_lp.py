@@ -72,3 +72,14 @@ def test_a_system_sympys_simplex_gets_wrong():
     assert not r.feasible and not _brute_force_feasible(A, b)
     y = sp.Matrix([r.y])
     assert all(v >= 0 for v in y * sp.Matrix(A)) and (y * sp.Matrix(b))[0] < 0
+
+
+def test_sign_never_parses_the_strings_of_a_container(tmp_path):
+    """Strict sympify turns a tuple into a SymPy Tuple by parsing (running) its strings."""
+    from graspsym.algebra.lp import sign
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    for bad in ((payload,), {payload}, payload):
+        with pytest.raises(TypeError, match="value: expected a number or SymPy expression, got"):
+            sign(bad)
+    assert not mark.exists()

@@ -88,7 +88,7 @@ def test_readable_entries_in_the_text_form():
 
 
 def test_show_refuses_what_is_not_a_matrix_or_expression():
-    with pytest.raises(sp.SympifyError):
+    with pytest.raises(TypeError, match="M: expected a number or SymPy expression, got the string 'not a matrix'"):
         show("not a matrix", "x")
     g = models.two_finger_disk()
     with pytest.raises(ValueError, match="which: expected one of"):
@@ -104,3 +104,15 @@ def test_an_empty_matrix_shows_its_shape():
     assert shown._repr_latex_() == r"\begin{align*}J &\in \mathbb{R}^{4 \times 0}\ \text{(empty)}\end{align*}"
     assert str(shown) == "J = (empty 4x0 matrix)"
     assert "J = (empty 4x0 matrix)" in str(models.disk_two_contacts())
+
+
+def test_show_never_parses_a_string_inside_a_container(tmp_path):
+    """Shown's M went to sympy.Matrix, show's scalar to strict sympify, which still reads a tuple's strings."""
+    from graspsym.printing.display import Shown
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    with pytest.raises(TypeError, match=r"M\[0, 0\]: expected a number or SymPy expression, got the string"):
+        Shown([[payload, 1]])
+    with pytest.raises(TypeError, match=r"M: expected a number or SymPy expression, got \("):
+        show((payload,), "x")
+    assert not mark.exists()
