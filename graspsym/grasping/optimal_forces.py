@@ -32,7 +32,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from .._checks import ReadOnly, as_expr, describe
+from .._checks import ReadOnly, as_expr, as_matrix, describe
 from ..algebra import reduce_trig
 from ..algebra import is_zero
 from ..algebra.entries import has_floats
@@ -70,6 +70,8 @@ class OptimalForces(ReadOnly, Printable):
 
     def __init__(self, grasp, w_ext, objective, feasible, forces, margin, cones, f_max, numeric, solver, status,
                  tolerance, residual, certificate):
+        if forces is not None and not isinstance(forces, sp.MatrixBase):   # never a string into SymPy's sums
+            forces = as_matrix(forces, "forces")
         self.grasp, self.w_ext, self.objective, self.feasible = grasp, w_ext, objective, feasible
         self.forces, self.margin, self.cones, self.f_max = forces, margin, cones, f_max
         self.numeric, self.solver, self.status, self.tolerance = numeric, solver, status, tolerance

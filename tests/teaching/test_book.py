@@ -230,3 +230,14 @@ def test_a_students_sheet_is_the_same_for_the_same_seed():
                                                                 nb.cells if "graspsym" in c.metadata)
     with pytest.raises(InputError, match="lecture: expected a lecture number"):
         sheet_markdown(1, lectures=[13])
+
+
+def test_printed_forms_never_parse_a_string(tmp_path):
+    """printed_forms sympified every value (not strict): a string, or one inside a tuple or matrix, ran."""
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    for bad in (payload, (payload, 1), ((payload,), 1)):
+        with pytest.raises(InputTypeError, match=r"value: expected a number or SymPy expression, got"):
+            printed_forms(bad)
+    assert not mark.exists()
+    assert "1/3" in printed_forms(sp.Rational(1, 3))

@@ -19,7 +19,7 @@ from fractions import Fraction
 
 import sympy as sp
 
-from ...errors import InputError
+from ...errors import InputError, InputTypeError
 from .budgets import MAX_BITS, MAX_DEPTH, MAX_NODES, bits_exceeded, bits_of, too_large
 
 __all__ = ["TRIG", "FUNCTIONS", "exact_value", "nodes_of", "from_sympy", "build"]
@@ -97,6 +97,8 @@ def from_sympy(e, budget: list, depth: int = 0):
         return ("float", e)
     if isinstance(e, Fraction):
         return ("n", e)
+    if isinstance(e, (str, bytes, tuple, list, dict, set, frozenset)):    # strict sympify parses their strings
+        raise InputTypeError(f"answer: expected a number or SymPy expression, got {type(e).__name__}")
     if not isinstance(e, sp.Basic):
         try:
             e = sp.sympify(e, strict=True)

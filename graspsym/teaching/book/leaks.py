@@ -40,6 +40,7 @@ import re
 
 import sympy as sp
 
+from ...algebra.entries import entry
 from . import LECTURES, get
 
 __all__ = ["printed_forms", "leaked_answers", "SMALL_INTEGERS"]
@@ -58,7 +59,7 @@ def _unicode(s: str) -> str:
 
 def _scalar(x, small: bool) -> list:
     """The forms of one number or expression (``small``: search small integers too, inside a tuple)."""
-    x = sp.sympify(x)
+    x = entry(x, "value")                        # never a string: sympify would parse (and run) it
     if not small and x.is_Integer and int(x) in SMALL_INTEGERS:
         return []
     forms = [sp.sstr(x), _unicode(sp.sstr(x))]

@@ -28,3 +28,17 @@ def test_parse_errors_name_what_was_not_read():
     assert exc.value.what == "entries" and exc.value.limit == 400 and exc.value.needed == 401
     assert parse_answer("x + y", [sp.Symbol("x", positive=True)]).free_symbols \
         == {sp.Symbol("x", positive=True), sp.Symbol("y", real=True)}
+
+
+def test_an_answer_never_runs_the_strings_of_a_container(tmp_path):
+    """A dict (or a tuple inside one) reached strict sympify, which parses (and runs) the strings inside."""
+    from graspsym.teaching.answers.reading import read_answer
+    mark = tmp_path / "payload_ran"
+    payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
+    q = sp.Symbol("q")
+    for bad in ({q: (payload,)}, {payload: 1}, {q: payload}):
+        with pytest.raises(TypeError, match="answer: expected a number or SymPy expression, got dict"):
+            read_answer(bad, {})
+        assert check(bad, "08-disk-threshold").status == "cannot check"
+    assert not mark.exists()
+    assert check(sp.Rational(1, 3), "08-disk-threshold").ok
