@@ -19,7 +19,7 @@ __all__ = ["draw_spatial"]
 
 def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60, mu=None,
                  readable: bool = False, joint_labels=False, base_frame=None, legend: bool = False, colors=None,
-                 names=None, ticks: float | None = None) -> dict:
+                 names=None, ticks: float | None = None, units: str | None = None) -> dict:
     """3-D view of a spatial grasp, hand or serial chain (e.g. the Puma 560).
 
     Links as lines between frame origins with each joint's axis drawn short,
@@ -39,7 +39,7 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
     ``base_frame``: the axes x̂, ŷ, ẑ of {N} at the origin, drawn that long; ``legend``: what the
     lines, segments and markers are.  Three ticks per axis, their labels ``ticks`` points (default 7: a
     handout prints nothing below 7 pt), equal aspect; labels with a subscript at 10 pt (the
-    subscript prints at 7).
+    subscript prints at 7).  ``units``: the length unit the axes are named with ("mm": "x (mm)").
     """
     _checked_scalar(mu, "mu"), _checked_scalar(base_frame, "base_frame")
     if sphere is not None:
@@ -77,7 +77,9 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
         allp += corners
     if sphere is not None:
         allp += _draw_sphere(ax, sphere, readable, drawn)
-    _frame_3d(ax, allp, elev, azim, 7 if ticks is None else ticks)
+    if units is not None and not isinstance(units, str):
+        raise InputTypeError(f"units: expected a unit's name such as 'mm', got {describe(units)}")
+    _frame_3d(ax, allp, elev, azim, 7 if ticks is None else ticks, units)
     if readable and contacts:
         _legend_3d(ax, mu if drawn["cones"] else None)
     if legend:
@@ -250,8 +252,8 @@ def _plane(ax, point, normal, size) -> tuple:
     return surf, corners
 
 
-def _frame_3d(ax, points, elev, azim, ticks: float = 6) -> None:
-    """Equal aspect around the points, three ticks per axis (no overprinted labels)."""
+def _frame_3d(ax, points, elev, azim, ticks: float = 6, units: str | None = None) -> None:
+    """Equal aspect around the points, three ticks per axis (no overprinted labels), axes named with ``units``."""
     from matplotlib.ticker import MaxNLocator
     A = np.array(points) if points else np.zeros((1, 3))
     mid = (A.max(axis=0) + A.min(axis=0)) / 2
@@ -264,6 +266,6 @@ def _frame_3d(ax, points, elev, azim, ticks: float = 6) -> None:
     for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
         axis.set_major_locator(MaxNLocator(3))
         axis.set_tick_params(labelsize=ticks, pad=0)
-        axis.set_label_text(name, fontsize=max(8, ticks + 1))       # the name a point above its ticks
+        axis.set_label_text(name if units is None else f"{name} ({units})", fontsize=max(8, ticks + 1))
         if ticks >= 7:
             axis.labelpad = -2        # a handout's figure: the axis names close to their larger ticks

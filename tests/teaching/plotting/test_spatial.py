@@ -77,3 +77,14 @@ def test_one_chain_at_several_poses_gets_a_colour_and_a_legend_entry_each():
     assert "joint 3" in [t.get_text() for t in drawn["labels"]]
     with pytest.raises(ValueError, match="names: expected one per chain"):
         draw_spatial(chains, names=["one"])
+
+
+def test_axes_are_named_with_their_unit_and_a_unit_must_be_a_name():
+    from graspsym import models
+    from graspsym.errors import InputTypeError
+    from graspsym.teaching.plotting import draw_spatial
+    ax = plt.figure().add_subplot(projection="3d")
+    draw_spatial(models.three_finger_sphere("HF"), ax=ax, units="mm")
+    assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("x (mm)", "y (mm)", "z (mm)")
+    with pytest.raises(InputTypeError, match="units"):
+        draw_spatial(models.three_finger_sphere("HF"), ax=plt.figure().add_subplot(projection="3d"), units=1)
