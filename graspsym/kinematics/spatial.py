@@ -179,9 +179,9 @@ def default_tangent(n) -> sp.Matrix:
     reflection through n̂ − x̂, t̂ = ŷ − (n̂ − x̂) n_y / (1 − n_x): unit, orthogonal to
     n̂, and in the field of n̂'s entries (rational for a rational normal, rational in
     its sines and cosines for a symbolic one).  One test decides, for numbers and
-    symbols alike: no new square root.  (No rule is defined for every normal: a
-    tangent field on the sphere vanishes somewhere.  A symbolic frame taken at a
-    value where its rule divides by zero is refused there.)
+    symbols alike: no new square root.  (No continuous rule serves every normal:
+    a continuous tangent field on the sphere vanishes somewhere.  A symbolic frame
+    taken at a value where its rule divides by zero is refused there.)
 
     >>> default_tangent((sp.Rational(2, 3), sp.Rational(1, 3), sp.Rational(2, 3))).T
     Matrix([[1/3, 2/3, -2/3]])
