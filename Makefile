@@ -5,7 +5,7 @@ BIN    := $(VENV)/bin
 export PYTHONHASHSEED := 0
 export MPLBACKEND := Agg
 
-.PHONY: lectures test check-lectures notebooks bench tex clean site slides check-site site-tools
+.PHONY: lectures test check-lectures notebooks bench tex clean site slides check-site site-tools probe-inputs
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -36,6 +36,11 @@ check-site: site
 
 test: $(BIN)/.installed
 	$(BIN)/python -m pytest -n 2 --dist loadfile   # two workers, one file (notebook) per worker
+
+# hostile input into every public callable (about 80 s; not part of `make test`): no payload may run;
+# the summary lists the errors from inside Python/SymPy and those that do not name the argument
+probe-inputs: $(BIN)/.installed
+	$(BIN)/python tools/probe_inputs/probe.py
 
 notebooks: $(BIN)/.installed
 	$(BIN)/python tools/run_notebooks.py
