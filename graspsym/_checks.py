@@ -6,16 +6,15 @@ the argument, says what was expected and shows what was given.
 from __future__ import annotations
 
 import math
-import numbers
 
 import sympy as sp
 
 from .errors import InputError, InputTypeError
 from .algebra import is_zero
-from .algebra.entries import finite, matrix_of, surely_real
+from .algebra.entries import as_nonneg_int, finite, matrix_of, surely_real
 
-__all__ = ["as_vector", "as_expr", "as_matrix", "as_rotation", "as_rigid", "as_values", "as_nonneg_int", "describe",
-           "vanishes", "substitute", "ReadOnly", "FLOAT_TOL"]
+__all__ = ["as_vector", "as_expr", "as_matrix", "as_rotation", "as_rigid", "as_values", "as_nonneg_int", "as_instance",
+           "describe", "vanishes", "substitute", "ReadOnly", "FLOAT_TOL"]
 
 
 class ReadOnly:
@@ -169,13 +168,11 @@ def written_decimal(x, name: str) -> sp.Rational:
     return sp.Integer(int(x)) if x == int(x) else sp.Rational(repr(x))
 
 
-def as_nonneg_int(value, name: str) -> int:
-    """A non-negative Python int (bools refused)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise InputTypeError(f"{name}: expected a non-negative integer, got {describe(value)}")
-    if value < 0:
-        raise InputError(f"{name}: expected a non-negative integer, got {value}")
-    return int(value)
+def as_instance(value, cls, name: str):
+    """``value`` itself when it is a ``cls`` (a Grasp, a Contact ...), else an error naming ``name``."""
+    if not isinstance(value, cls):
+        raise InputTypeError(f"{name}: expected a {cls.__name__}, got {describe(value)}")
+    return value
 
 
 #: Tolerance for validating floating-point input (measured geometry): a float

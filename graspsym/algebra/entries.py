@@ -17,11 +17,13 @@ Matrix([[sin(q), 1]])
 """
 from __future__ import annotations
 
+import numbers
+
 import sympy as sp
 
 from ..errors import InputError, InputTypeError
 
-__all__ = ["matrix_of", "entry", "has_floats", "float_in", "shown_float", "survey", "finite", "surely_real",
+__all__ = ["matrix_of", "entry", "as_nonneg_int", "has_floats", "float_in", "shown_float", "survey", "finite", "surely_real",
            "INVERSE_TRIG"]
 
 _NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
@@ -30,6 +32,15 @@ _NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
 def _shown(value) -> str:
     text = repr(value)
     return text if len(text) <= 80 else text[:77] + "..."
+
+
+def as_nonneg_int(value, name: str) -> int:
+    """A non-negative Python int (bools refused): a count such as ``trials``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise InputTypeError(f"{name}: expected a non-negative integer, got {_shown(value)} ({type(value).__name__})")
+    if value < 0:
+        raise InputError(f"{name}: expected a non-negative integer, got {value}")
+    return int(value)
 
 
 def entry(value, where: str) -> sp.Expr:

@@ -13,9 +13,10 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from ..errors import InputError, InputTypeError
 from . import flintring
 from .blocks import block_kernel
-from .entries import matrix_of
+from .entries import as_nonneg_int, matrix_of
 from .factor import trig_factors, trig_factors_in
 from .fourier import MAX_TERMS, minus_sign, shown as _short
 from .kernel import VERIFIED, Kernel, kernel
@@ -120,8 +121,25 @@ def nullspace(M, trials: int = 3, seed: int | None = None, factor: bool = True, 
     given = M
     M = matrix_of(M)
     refuse_floats(M)
+    trials, blocks = as_nonneg_int(trials, "trials"), _blocks(blocks, M.shape)
     with flintring.memo():             # the FLINT forms the conversion builds serve the solve
         return _solved(PolyMatrix.from_matrix(M), trials, seed, factor, blocks, given)
+
+
+def _blocks(blocks, shape) -> list | None:
+    """``blocks`` checked: pairs (rows, private columns) of indices into a matrix of ``shape``."""
+    if blocks is None:
+        return None
+    if not isinstance(blocks, (list, tuple)):
+        raise InputTypeError(f"blocks: expected a list of (rows, private_cols), got {type(blocks).__name__}")
+    for k, blk in enumerate(blocks):
+        if not (isinstance(blk, (list, tuple)) and len(blk) == 2
+                and all(isinstance(ix, (list, tuple, range)) for ix in blk)):
+            raise InputTypeError(f"blocks[{k}]: expected a pair (rows, private_cols) of index lists, got {blk!r}"[:200])
+        for ix, n, what in zip(blk, shape, ("rows", "columns")):
+            if not all(isinstance(i, int) and not isinstance(i, bool) and 0 <= i < n for i in ix):
+                raise InputError(f"blocks[{k}]: expected {what} indices in 0..{n - 1}, got {list(ix)!r}"[:200])
+    return list(blocks)
 
 
 def _solved(pm: PolyMatrix, trials, seed, factor, blocks, matrix=None) -> "_Deferred":
@@ -144,7 +162,7 @@ def nullspace_of_transpose(M, of: Nullspace, trials: int = 3, seed: int | None =
     pm = of._source[0].T if isinstance(of, _Deferred) and of._matrix is M else None
     if pm is None:
         return nullspace(M.T, trials, seed, factor, blocks)
-    return _solved(pm, trials, seed, factor, blocks)
+    return _solved(pm, as_nonneg_int(trials, "trials"), seed, factor, _blocks(blocks, pm.shape))
 
 
 class _Deferred(Nullspace):

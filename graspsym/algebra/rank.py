@@ -23,7 +23,7 @@ from typing import NamedTuple
 import sympy as sp  # noqa: F401  (the doctests use sp)
 
 from ..errors import InexactInput, InputError, InputTypeError
-from .entries import float_in, has_floats, matrix_of, shown_float
+from .entries import as_nonneg_int, float_in, has_floats, matrix_of, shown_float
 from .polymatrix import ModPoint, PolyMatrix, mod_point
 
 __all__ = ["rank", "generic_rank", "Pivots", "drawn", "det_mod", "SEED_VARIABLE"]
@@ -209,5 +209,6 @@ def rank(M, trials: int = 3, seed: int | None = None) -> int:
     """
     M = matrix_of(M)
     refuse_floats(M)
+    trials = as_nonneg_int(trials, "trials")
     seed, salt = drawn(seed)
     return generic_rank(PolyMatrix.from_matrix(M), trials, seed, salt).rank

@@ -46,6 +46,7 @@ from ..algebra import Nullspace, nullspace, rank
 from ..algebra.entries import has_floats
 from ..algebra.nullspace import nullspace_of_transpose
 from ..algebra import readable
+from .._checks import as_instance, as_nonneg_int
 from ..printing.display import WIDTH, show
 from ..printing.printers import latex, wrap
 from ..printing.typeset import width
@@ -82,7 +83,8 @@ class GraspAnalysis(Printable):
     """
 
     def __init__(self, grasp: Grasp, trials: int = 3, rtol: float = DEFAULT_RTOL):
-        self.grasp = grasp
+        self.grasp = as_instance(grasp, Grasp, "grasp")
+        trials = as_nonneg_int(trials, "trials")
         self.numeric = has_floats(grasp.A)
         self.rtol = rtol if self.numeric else None
         if self.numeric:

@@ -25,6 +25,8 @@ the spatial construction (a tested identity).
 """
 from __future__ import annotations
 
+import numbers
+
 import sympy as sp
 from sympy.printing.defaults import Printable
 
@@ -109,24 +111,33 @@ class Grasp(ReadOnly, Printable):
         self._freeze()
 
     # -- per-contact blocks -------------------------------------------------
+    def _contact(self, i) -> Contact:
+        """Contact ``i`` (counted from 0, as in ``contacts``), the index checked."""
+        n = len(self.contacts)
+        if isinstance(i, bool) or not isinstance(i, numbers.Integral):
+            raise InputTypeError(f"i: expected a contact index (an integer 0..{n - 1}), got {describe(i)}")
+        if not -n <= i < n:
+            raise InputError(f"i: expected a contact index 0..{n - 1} (the grasp has {n} contacts), got {i}")
+        return self.contacts[i]
+
     def G_tilde_i(self, i: int) -> sp.Matrix:
         """G̃_i: 6x6 (P_i R̄_i), planar 3x3."""
-        return self.contacts[i].G_tilde(self.p)
+        return self._contact(i).G_tilde(self.p)
 
     def J_tilde_i(self, i: int) -> sp.Matrix:
         """J̃_i: 6 x n_q (R̄_i^T Z_i), planar 3 x n_q."""
-        c = self.contacts[i]
+        c = self._contact(i)
         if self.planar:
             return self._planar_Jt(c)
         return matmul(R_bar(c.R).T, self.hand.Z(c.on, c.c))
 
     def G_i(self, i: int) -> sp.Matrix:
         """G_i = G̃_i H_i^T."""
-        return matmul(self.G_tilde_i(i), self.contacts[i].H.T)
+        return matmul(self.G_tilde_i(i), self._contact(i).H.T)
 
     def J_i(self, i: int) -> sp.Matrix:
         """J_i = H_i J̃_i."""
-        return matmul(self.contacts[i].H, self.J_tilde_i(i))
+        return matmul(self._contact(i).H, self.J_tilde_i(i))
 
     def _planar_Jt(self, c) -> sp.Matrix:
         Z = self.hand.Z(c.on, c.c)                   # world-frame d (rows 0..2) and l (rows 3..5)
@@ -348,7 +359,7 @@ def _check_bodies(hand: Hand, contacts) -> None:
         if c.on == "palm":
             continue
         try:
-            fi = hand.finger_index(c.on[0])
+            fi = hand._finger_at(c.on[0], "finger")
         except ValueError as exc:
             raise InputError(f"contacts[{k}].{exc}") from None
         if c.on[1] > hand.fingers[fi].n:

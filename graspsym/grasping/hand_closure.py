@@ -47,7 +47,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from .._checks import ReadOnly, as_matrix, describe
+from .._checks import ReadOnly, as_instance, as_matrix, as_nonneg_int, describe
 from ..algebra import nullspace, rank, reduce_trig
 from ..errors import InputError, InputTypeError
 from ..kinematics.contacts import ContactModel
@@ -64,8 +64,7 @@ def actuation(grasp: Grasp, S=None) -> tuple:
     ``S=None`` takes the hand's own coupling (``hand.coupling``, e.g. the BarrettHand's) when it has one and
     every joint as a motor otherwise (S = I); a matrix (or nested list) is taken as given, one row per joint.
     """
-    if not isinstance(grasp, Grasp):
-        raise InputTypeError(f"grasp: expected a Grasp, got {describe(grasp)}")
+    as_instance(grasp, Grasp, "grasp")
     nq = grasp.nq
     if S is None:
         if grasp.hand.coupling is not None:
@@ -137,6 +136,7 @@ def internal_forces(grasp: Grasp, S=None, trials: int = 3) -> InternalForces:
     ({'N(G)': 3, 'hyperstatic': 0, 'active': 3, 'still': 3}, True)
     """
     Sm, text = actuation(grasp, S)
+    trials = as_nonneg_int(trials, "trials")
     G, J = sp.Matrix(grasp.G), sp.Matrix(grasp.J)
     NG = nullspace(G, trials)
     JS = (J * Sm).applyfunc(reduce_trig) if J.cols and Sm.cols else sp.zeros(J.rows, 0)

@@ -237,10 +237,14 @@ def grasp_at_tips(hand: Hand, shape, model="HF", posture=None, fingers=None, sym
         raise InputTypeError(f"hand: expected a Hand, got {describe(hand)}")
     if not hasattr(shape, "normal"):
         raise InputTypeError(f"shape: expected a Sphere, Box, Cylinder or AimedAt, got {describe(shape)}")
+    if isinstance(posture, str) and posture not in hand.postures:
+        raise InputError(f"posture: the hand has the postures {sorted(hand.postures)}, got {posture!r}")
+    if not isinstance(posture, (str, dict, type(None))):
+        raise InputTypeError(f"posture: expected a posture's name or a dict {{symbol: value}}, got {describe(posture)}")
     values = hand.posture(posture) if isinstance(posture, str) else as_values(dict(posture or {}), "posture")
     if not symbolic and values:
         hand, values = hand.subs(values), {}        # the hand in the posture: nothing symbolic is built
-    picked = range(1, len(hand.fingers) + 1) if fingers is None else [hand.finger_index(k) + 1 for k in fingers]
+    picked = range(1, len(hand.fingers) + 1) if fingers is None else [hand._finger_at(k, "fingers") + 1 for k in fingers]
     models = [model] * len(picked) if isinstance(model, str) or not hasattr(model, "__iter__") else list(model)
     if len(models) != len(picked):
         raise InputError(f"model: expected one model or {len(picked)}, got {len(models)}")

@@ -8,6 +8,8 @@ Hands are read-only values: ``subs`` and ``moved`` make new ones.
 """
 from __future__ import annotations
 
+import numbers
+
 import sympy as sp
 from sympy.printing.defaults import Printable
 
@@ -47,8 +49,13 @@ class Hand(ReadOnly, Printable):
             if coupling.rows != nq:
                 raise InputError(f"coupling: expected S with one row per joint ({nq}), got {coupling.shape}")
         self.coupling = coupling
+        if postures is not None and not isinstance(postures, dict):
+            raise InputTypeError(f"postures: expected a dict {{name: joint values}}, got {describe(postures)}")
         checked = {}
         for key, values in (postures or {}).items():
+            if not isinstance(values, (list, tuple)) and not (isinstance(values, sp.MatrixBase) and 1 in values.shape):
+                raise InputTypeError(f"postures[{key!r}]: expected {nq} joint values (a list or tuple), "
+                                     f"got {describe(values)}")
             values = tuple(as_expr(v, f"postures[{key!r}]") for v in values)
             if len(values) != nq:
                 raise InputError(f"postures[{key!r}]: expected {nq} joint values, got {len(values)}")
@@ -58,8 +65,12 @@ class Hand(ReadOnly, Printable):
 
     def posture(self, key) -> dict:
         """The named posture as a substitution {q_j: value} (for ``subs`` and ``Grasp.at``)."""
-        if key not in self.postures:
-            raise InputError(f"posture: the hand has the postures {sorted(self.postures)}, got {key!r}")
+        try:
+            known = key in self.postures
+        except TypeError:                                  # unhashable: no posture's name
+            known = False
+        if not known:
+            raise InputError(f"key: the hand has the postures {sorted(self.postures)}, got {key!r}")
         return {qj: v for qj, v in zip(self.q, self.postures[key]) if isinstance(qj, sp.Symbol)}
 
     def subs(self, values: dict) -> "Hand":
@@ -88,12 +99,16 @@ class Hand(ReadOnly, Printable):
 
     def finger_index(self, key) -> int:
         """Position in ``fingers`` of the finger numbered ``key`` (from 1) or named ``key``."""
+        return self._finger_at(key, "key")
+
+    def _finger_at(self, key, name: str) -> int:
+        """:meth:`finger_index`, the argument called ``name`` in an error."""
         if isinstance(key, int) and not isinstance(key, bool) and 1 <= key <= len(self.fingers):
             return key - 1
         for k, f in enumerate(self.fingers):
             if f.name is not None and f.name == key:
                 return k
-        raise InputError(f"finger: the hand has fingers 1..{len(self.fingers)}"
+        raise InputError(f"{name}: the hand has fingers 1..{len(self.fingers)}"
                          f"{' named ' + str([f.name for f in self.fingers]) if any(f.name for f in self.fingers) else ''}, "
                          f"got finger {key!r}")
 
@@ -102,7 +117,13 @@ class Hand(ReadOnly, Printable):
         return self.fingers[self.finger_index(key)]
 
     def offset(self, finger: int) -> int:
-        """Column of the finger's first joint in q."""
+        """Column of the finger's first joint in q (``finger`` counted from 0, as in ``fingers``)."""
+        n = len(self.fingers)
+        if isinstance(finger, bool) or not isinstance(finger, numbers.Integral):
+            raise InputTypeError(f"finger: expected a finger's position in fingers (an integer 0..{n - 1}), "
+                                 f"got {describe(finger)}")
+        if not -n <= finger <= n:
+            raise InputError(f"finger: expected a finger's position 0..{n - 1} (the hand has {n} fingers), got {finger}")
         return sum(f.n for f in self.fingers[:finger])
 
     def Z(self, on, c) -> sp.Matrix:
@@ -116,7 +137,9 @@ class Hand(ReadOnly, Printable):
         Z = sp.zeros(6, self.nq)
         if on == "palm":
             return Z
-        fi = self.finger_index(on[0])
+        if not (isinstance(on, (tuple, list)) and len(on) == 2 and isinstance(on[1], numbers.Integral)):
+            raise InputTypeError(f"on: expected 'palm' or a pair (finger, link), got {describe(on)}")
+        fi = self._finger_at(on[0], "on")
         finger = self.fingers[fi]
         if not 1 <= on[1] <= finger.n:
             raise InputError(f"on: finger {on[0]!r} has links 1..{finger.n}, got link {on[1]}")

@@ -25,6 +25,7 @@ from sympy.printing.defaults import Printable
 from ..errors import InputError, InputTypeError
 from ..algebra import nullspace, rank, readable
 from ..algebra.entries import has_floats, matrix_of
+from .._checks import as_instance, as_nonneg_int
 from .joints import JointKind
 from .mechanism import Mechanism
 from ..numeric.evaluate import DEFAULT_RTOL, numeric_rank
@@ -128,7 +129,7 @@ def singular_set(M, trials: int = 3) -> tuple:
         minor (and per branch of its zero set), with the nullity there.
     """
     M = matrix_of(M)
-    ns = nullspace(M, trials)
+    ns = nullspace(M, as_nonneg_int(trials, "trials"))
     generic = ns.nullity
     conds = []
     if ns.pivot_minor.free_symbols:
@@ -161,7 +162,8 @@ class MobilityAnalysis(Printable):
     """
 
     def __init__(self, mechanism, trials=3, rtol: float = DEFAULT_RTOL):
-        self.mechanism = mechanism
+        self.mechanism = as_instance(mechanism, Mechanism, "mechanism")
+        trials = as_nonneg_int(trials, "trials")
         self.count = mechanism.grubler()
         A = mechanism.constraint_matrix()
         self.numeric, self.rtol, self.singular_values, self.threshold = has_floats(A), None, (), None
