@@ -51,6 +51,17 @@ def _joint_kind(kind, k: int) -> JointKind:
     return found
 
 
+
+def _values(values, name: str) -> list:
+    """One scalar per joint or link: a list, tuple or vector of numbers or expressions (no strings)."""
+    if isinstance(values, sp.MatrixBase) and 1 in values.shape:
+        values = list(values)
+    elif hasattr(values, "tolist") and getattr(values, "ndim", None) == 1:      # a numpy vector
+        values = values.tolist()
+    if not isinstance(values, (list, tuple)):
+        raise InputTypeError(f"{name}: expected a list of values, one per joint, got {describe(values)}")
+    return [as_expr(v, f"{name}[{k}]") for k, v in enumerate(values)]
+
 class Finger(ReadOnly, Printable):
     """A serial chain of revolute (R) and prismatic (P) joints (read-only once built).
 
@@ -225,7 +236,7 @@ class Finger(ReadOnly, Printable):
                 axis, value = (0, 0, -1), -value           # θ = −q + c: the same motion about −ẑ by q − c
             steps.append((kind, var, value, pre, axis, post))
         if tip is not None:
-            a, alpha, d, theta = (as_expr(v, f"tip[{i}]") for i, v in enumerate(tip))
+            a, alpha, d, theta = as_vector(tip, "tip", 4)
             last = transform(rot_x(alpha)) * transform(p=(a, 0, 0)) * transform(rot_z(theta)) * transform(p=(0, 0, d))
             kind, var, value, pre, axis, post = steps[-1]
             steps[-1] = (kind, var, value, pre, axis, post * last)
@@ -238,11 +249,11 @@ class Finger(ReadOnly, Printable):
         ``base`` is the first joint's position in the plane, ``base_angle`` the
         direction of link 1 at q = 0.
         """
-        lengths, q = list(lengths), list(q)
+        lengths, q = _values(lengths, "lengths"), _values(q, "q")
         if len(lengths) != len(q):
             raise InputError(f"q: expected one joint variable per link ({len(lengths)}), got {len(q)}")
         bx, by = as_vector(base, "base", 2)
-        T = transform(rot_z(base_angle), (bx, by, 0))
+        T = transform(rot_z(as_expr(base_angle, "base_angle")), (bx, by, 0))
         return cls([(qk, 0, lk, 0) for lk, qk in zip(lengths, q)], base=T, name=name, planar=True)
 
     def subs(self, values: dict) -> "Finger":
@@ -277,11 +288,11 @@ class Finger(ReadOnly, Printable):
 
     def shifted(self, dq) -> "Finger":
         """The finger with every joint moved on by ``dq`` (one value per joint): q_j → q_j + dq_j."""
-        dq = list(dq)
+        dq = _values(dq, "dq")
         if len(dq) != self.n:
             raise InputError(f"dq: expected {self.n} values (one per joint), got {len(dq)}")
         if self.steps is not None:
-            steps = [(kind, qk, v + as_expr(d, "dq"), pre, axis, post)
+            steps = [(kind, qk, v + d, pre, axis, post)
                      for (kind, qk, v, pre, axis, post), d in zip(self.steps, dq)]
             return Finger(None, base=self.base, name=self.name, planar=self.planar, _steps=steps)
         rows = [((th + d, dd, a, al) if kind is JointKind.R else (th, dd + d, a, al)) + (kind,)

@@ -58,6 +58,14 @@ class GrublerCount(Printable):
     """
 
     def __init__(self, m, N, freedoms, kinds=None):
+        if m not in (3, 6) or isinstance(m, bool):
+            raise InputError(f"m: expected 3 (planar) or 6 (spatial), got {describe(m)}")
+        if isinstance(freedoms, (str, bytes)) or not hasattr(freedoms, "__iter__"):
+            raise InputTypeError(f"freedoms: expected a list of each joint's freedoms, got {describe(freedoms)}")
+        freedoms = list(freedoms)
+        for j, f in enumerate(freedoms):
+            as_nonneg_int(f, f"freedoms[{j}]")
+        as_nonneg_int(N, "N")
         self.m, self.N, self.freedoms = m, N, tuple(freedoms)
         self.kinds = tuple(kinds) if kinds is not None else self.freedoms
         self.J = len(self.freedoms)

@@ -17,11 +17,13 @@ M = [cos(q1 + q2), 1]
 from __future__ import annotations
 
 import math
+import numbers
 
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from .._checks import as_matrix
+from ..errors import InputError, InputTypeError
+from .._checks import as_matrix, describe
 from ..algebra import readable
 from ..algebra.entries import entry
 from .printers import _Latex, _Str, latex, name_latex  # (latex: the notebooks write gs.display.latex)
@@ -44,9 +46,11 @@ class Shown(Printable):
 
     def __init__(self, M, name=None, col_groups=None, col_labels=None, row_groups=None, row_labels=None,
                  budget: float = WIDTH, text_name=None, cse: bool = False, common_factor: bool = False):
+        self.M = as_matrix(M, "M") if not isinstance(M, sp.MatrixBase) else M
+        _check_layout(self.M.shape, name=name, text_name=text_name, budget=budget, col_groups=col_groups,
+                      row_groups=row_groups, col_labels=col_labels, row_labels=row_labels)
         self.name, self.budget = name, budget
         self.text_name = text_name or name
-        self.M = as_matrix(M, "M") if not isinstance(M, sp.MatrixBase) else M
         self.factor = _rational_content(self.M) if common_factor else sp.Integer(1)
         self.where, self.lines, self.entries = [], [], self.M
         if 0 in self.M.shape:                           # J of a palm-only grasp: no joints, nothing to fit
@@ -300,6 +304,28 @@ def _rational_content(M) -> sp.Rational:
 def _column_range(cols) -> str:
     a, b = cols[0] + 1, cols[-1] + 1
     return f"column {a}" if a == b else f"columns {a}–{b}"
+
+
+def _check_layout(shape, budget, col_groups, row_groups, **texts) -> None:
+    """Shown's layout options checked: names and labels text, groups lists of indices, a positive budget."""
+    for what, text in texts.items():
+        labels = text if what.endswith("labels") else [text]
+        if what.endswith("labels") and text is not None and not isinstance(text, (list, tuple)):
+            raise InputTypeError(f"{what}: expected a list of strings (one per group), got {describe(text)}")
+        for k, t in enumerate(labels or ()):
+            if t is not None and not isinstance(t, str):
+                raise InputTypeError(f"{what}{f'[{k}]' if what.endswith('labels') else ''}: expected a string "
+                                     f"(LaTeX) or None, got {describe(t)}")
+    if isinstance(budget, bool) or not isinstance(budget, numbers.Real) or not budget > 0:
+        raise InputTypeError(f"budget: expected a positive number (points per line), got {describe(budget)}")
+    for what, groups, n in (("col_groups", col_groups, shape[1]), ("row_groups", row_groups, shape[0])):
+        if groups is None:
+            continue
+        if not isinstance(groups, (list, tuple)) or not all(isinstance(g, (list, tuple, range)) for g in groups):
+            raise InputTypeError(f"{what}: expected a list of lists of indices, got {describe(groups)}")
+        for k, g in enumerate(groups):
+            if not all(isinstance(i, numbers.Integral) and not isinstance(i, bool) and 0 <= i < n for i in g):
+                raise InputError(f"{what}[{k}]: expected indices in 0..{n - 1}, got {describe(g)}")
 
 
 def show(M, name: str | None = None, **layout) -> Shown:

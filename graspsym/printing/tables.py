@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from sympy.printing.defaults import Printable
 
-from ..errors import InputError
+from ..errors import InputError, InputTypeError
+from .._checks import describe
 from .display import WIDTH
 from .printers import _Latex, escape_text, wrap
 from .typeset import width
@@ -27,6 +28,13 @@ class Table(Printable):
     """
 
     def __init__(self, header, rows, note: str | None = None):
+        for what, cells in [("header", header), ("rows", rows)] + [(f"rows[{k}]", r) for k, r in enumerate(
+                rows if isinstance(rows, (list, tuple)) else ())]:
+            if not isinstance(cells, (list, tuple)):
+                raise InputTypeError(f"{what}: expected a list of {'rows' if what == 'rows' else 'cells'}, "
+                                     f"got {describe(cells)}")
+        if note is not None and not isinstance(note, str):
+            raise InputTypeError(f"note: expected a string or None, got {describe(note)}")
         self.header, self.rows, self.note = list(header), [list(r) for r in rows], note
         if any(len(r) != len(self.header) for r in self.rows):
             raise InputError(f"rows: expected {len(self.header)} cells per row, got {[len(r) for r in self.rows]}")
