@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from .._checks import as_expr, as_matrix, as_vector, describe
+from .._checks import as_expr, as_instance, as_matrix, as_vector, describe
 from ..algebra.entries import has_floats
 from ..errors import InputError, InputTypeError
 from .grasp import Grasp
@@ -76,7 +76,7 @@ def _spd(K, n: int, name: str) -> sp.Matrix:
 
 def contact_stiffness(grasp: Grasp, K_c) -> sp.Matrix:
     """K_c, block diagonal over the contacts: one number (same everywhere), one per contact, or a matrix."""
-    n = grasp.J.rows
+    n = as_instance(grasp, Grasp, "grasp").J.rows
     if isinstance(K_c, (list, tuple)) and len(K_c) == len(grasp.contacts) and len(grasp.contacts) != n:
         return sp.diag(*[_spd(k, c.l, f"K_c[{i}]") for i, (k, c) in enumerate(zip(K_c, grasp.contacts))])
     return _spd(K_c, n, "K_c")
@@ -84,7 +84,7 @@ def contact_stiffness(grasp: Grasp, K_c) -> sp.Matrix:
 
 def joint_stiffness(grasp: Grasp, K_q) -> sp.Matrix:
     """K_q (n_q x n_q): a number, the diagonal, or a matrix."""
-    return _spd(K_q, grasp.nq, "K_q")
+    return _spd(K_q, as_instance(grasp, Grasp, "grasp").nq, "K_q")
 
 
 def _as_field(*Ms):
@@ -169,8 +169,7 @@ class QuasiStatic:
 
 
 def _check(grasp):
-    if not isinstance(grasp, Grasp):
-        raise InputTypeError(f"grasp: expected a Grasp, got {describe(grasp)}")
+    as_instance(grasp, Grasp, "grasp")
     if grasp.G.free_symbols or grasp.J.free_symbols:
         raise InputError("grasp: the quasi-static model needs numbers; G and J have the symbols "
                          f"{sorted(map(str, grasp.G.free_symbols | grasp.J.free_symbols))} (use grasp.at({{...}}))")

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from .._checks import as_instance
 from ..kinematics.contacts import ContactModel
 from ..kinematics.spatial import matmul
 from .grasp import Grasp
@@ -29,7 +30,7 @@ def world_constraints(grasp: Grasp) -> tuple:
     PwoF rows are unchanged.  ``blocks`` pairs each finger's contact rows with
     its joint columns (palm contacts have none).
     """
-    Qs = _rotations(grasp)
+    Qs = _rotations(as_instance(grasp, Grasp, "grasp"))
     A = grasp.A
     nonzero = {}                   # row -> {column: entry}
     for (i, j), x in A.todok().items():

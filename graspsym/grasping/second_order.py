@@ -30,11 +30,12 @@ gives both.
 from __future__ import annotations
 
 import enum
+import numbers
 
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from .._checks import ReadOnly, as_vector, describe
+from .._checks import ReadOnly, as_instance, as_vector, describe
 from ..algebra.entries import has_floats
 from ..algebra.lp import LPError, feasible, sign
 from ..errors import InputError, InputTypeError
@@ -67,6 +68,7 @@ def normal_wrenches(grasp: Grasp) -> sp.Matrix:
     >>> normal_wrenches(models.square_four_fingers())[:, 0].T       # the finger on the side x = 1 pushes along −x̂
     Matrix([[-1, 0, 0]])
     """
+    as_instance(grasp, Grasp, "grasp")
     return sp.Matrix.hstack(*[grasp.G[:, k] for k in _offsets(grasp)])
 
 
@@ -77,7 +79,12 @@ def hessians(grasp: Grasp, contacts=None) -> list:
     >>> [H[2, 2] for H in hessians(models.disk_three_fingers())]   # turning a disk about its centre: d'' = 0
     [0, 0, 0]
     """
-    idx = range(len(grasp.contacts)) if contacts is None else contacts
+    as_instance(grasp, Grasp, "grasp")
+    n = len(grasp.contacts)
+    idx = range(n) if contacts is None else contacts
+    if not isinstance(idx, (list, tuple, range)) or not all(
+            isinstance(i, numbers.Integral) and not isinstance(i, bool) and 0 <= i < n for i in idx):
+        raise InputTypeError(f"contacts: expected a list of contact indices 0..{n - 1}, got {describe(contacts)}")
     return [contact_hessian(grasp.contacts[i], grasp.p) for i in idx]
 
 
@@ -89,7 +96,7 @@ def check_outline(grasp: Grasp) -> None:
     >>> from graspsym import models
     >>> check_outline(models.square_four_fingers())                 # midpoints of straight sides, declared flat
     """
-    shape = grasp.shape
+    shape = as_instance(grasp, Grasp, "grasp").shape
     if shape is None or shape[0] not in ("polygon", "circle"):
         return
     for k, c in enumerate(grasp.contacts):
@@ -159,6 +166,9 @@ class SecondOrderMotion(ReadOnly, Printable):
         if self.acceleration is None:
             raise InputError("contact: this motion has no certificate path (it penetrates or is decided at first "
                              "order)")
+        if isinstance(contact, bool) or not isinstance(contact, numbers.Integral) or contact not in self.curvature:
+            raise InputError(f"contact: expected an active contact (numbered from 1): one of {sorted(self.curvature)}, "
+                             f"got {describe(contact)}")
         w = normal_wrenches(self.grasp)[:, contact - 1]
         return sp.cancel((w.T * self.acceleration)[0] + self.curvature[contact])
 

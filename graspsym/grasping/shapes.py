@@ -25,6 +25,7 @@ Matrix([[-1, 0, 0]])
 from __future__ import annotations
 
 import math
+import numbers
 
 import sympy as sp
 
@@ -51,12 +52,20 @@ def _same(a, b, what: str) -> None:
         raise InputError(f"point: not on the surface ({what}: off by {d} ≈ {float(d):.3g})")
 
 
+def _angle(value, name: str) -> float:
+    """A positive, finite tolerance in radians, as a float."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not 0 < float(value) < math.inf:
+        raise InputTypeError(f"{name}: expected a positive number (radians), got {describe(value)}")
+    return float(value)
+
+
 def rational_direction(v, within: float) -> sp.Matrix:
     """A rational unit vector within ``within`` radians of the direction of ``v`` (3-vector of numbers).
 
     The inverse stereographic projection of a rational point is a rational unit vector; the point
     is the projection of v/‖v‖ rounded to finer and finer grids until the angle is small enough.
     """
+    within = _angle(within, "within")
     x = [float(sp.N(c)) for c in as_vector(v, "v", 3)]
     n = math.sqrt(sum(c * c for c in x))
     if n == 0:
@@ -237,6 +246,8 @@ def grasp_at_tips(hand: Hand, shape, model="HF", posture=None, fingers=None, sym
         raise InputTypeError(f"hand: expected a Hand, got {describe(hand)}")
     if not hasattr(shape, "normal"):
         raise InputTypeError(f"shape: expected a Sphere, Box, Cylinder or AimedAt, got {describe(shape)}")
+    if rational is not None:
+        _angle(rational, "rational")
     if isinstance(posture, str) and posture not in hand.postures:
         raise InputError(f"posture: the hand has the postures {sorted(hand.postures)}, got {posture!r}")
     if not isinstance(posture, (str, dict, type(None))):

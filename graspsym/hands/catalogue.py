@@ -37,8 +37,8 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from ..errors import InputError
-from .._checks import written_decimal
+from ..errors import InputError, InputTypeError
+from .._checks import as_expr, as_matrix, describe, written_decimal
 from .fingers import Finger
 from .hand import Hand
 from ..kinematics.spatial import rot_z, transform
@@ -126,7 +126,10 @@ def cayley_rotation(R, digits: int = 3) -> sp.Matrix:
     [1,  0, 0],
     [0,  0, 1]]), True)
     """
-    M = np.array(R, dtype=float)
+    exact = as_matrix(R, "R", (3, 3))
+    if exact.free_symbols:
+        raise InputError(f"R: expected numbers, got the symbols {sorted(map(str, exact.free_symbols))}")
+    M = np.array([[float(x) for x in row] for row in exact.tolist()], dtype=float)
     if M.shape != (3, 3) or abs(np.linalg.det(M) - 1) > 1e-3 or np.abs(M.T @ M - np.eye(3)).max() > 1e-3:
         raise InputError(f"R: expected a 3x3 rotation to a few digits, got {M.tolist()}")
     exact = sp.Matrix(3, 3, [written_decimal(v, "R") for v in M.flat])
@@ -184,6 +187,13 @@ def barrett_hand(dims: dict | None = None) -> Hand:
     motors): one spread for F1 and F2, and per finger Θ_k3 = (4/3) Θ_k2.  ``dims`` overrides
     :data:`BARRETT`.  Postures ``"open"`` and ``"cylinder"`` (spread 0, Θ_k2 = π/4, Θ_k3 = π/3).
     """
+    if dims is not None and not isinstance(dims, dict):
+        raise InputTypeError(f"dims: expected a dict overriding some of {sorted(BARRETT)}, got {describe(dims)}")
+    unknown = [k for k in dims or {} if k not in BARRETT]
+    if unknown:
+        raise InputError(f"dims: expected keys among {sorted(BARRETT)}, got {unknown[0]!r}")
+    for k, v in (dims or {}).items():
+        as_expr(v, f"dims[{k!r}]")
     d = dict(BARRETT, **(dims or {}))
     fingers = []
     for k, (r, j) in enumerate(((-1, 1), (1, 1), (0, -1))):

@@ -268,6 +268,8 @@ def contact_hessian(contact, p) -> sp.Matrix:
     >>> contact_hessian(side, (0, 0))[2, 2]          # a point on a flat side at distance 1: d'' = −ω²
     -1
     """
+    if not hasattr(contact, "curvature_forms"):          # (Contact itself imports this module)
+        raise InputTypeError(f"contact: expected a Contact, got {describe(contact)}")
     if contact.object_surface is None:
         who = f"contact {contact.name!r}" if contact.name else "contact"
         raise InputError(f"{who}: carries no curvature; build it with object_surface= and finger_surface= "

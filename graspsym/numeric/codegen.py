@@ -36,14 +36,16 @@ from __future__ import annotations
 
 import ctypes
 import hashlib
+import numbers
 import sys
 
 import numpy as np
 import sympy as sp
 from sympy.printing.c import C99CodePrinter
 
+from .._checks import describe
 from ..algebra.entries import matrix_of
-from ..errors import CompilerMissing, InputError, UnsafeCache
+from ..errors import CompilerMissing, InputError, InputTypeError, UnsafeCache
 from .arguments import positional, symbol_list
 from .cache import cached_module
 from .lanes import WIDTHS, _lane_flags, lane_section, lane_width
@@ -165,6 +167,8 @@ def c_source(M: sp.Matrix, symbols, module: str = "closed", lanes: bool | int = 
     configuration) when the source is built with ``-DGRASPSYM_LANES`` and the CPU has
     the width's instructions, and ``eval_body`` otherwise.
     """
+    if not isinstance(lanes, numbers.Integral):                  # (bools are integers: False, True)
+        raise InputTypeError(f"lanes: expected False, True or one of {sorted(WIDTHS)}; got {describe(lanes)}")
     L = lane_width() if lanes is True else int(lanes)
     if L and L not in WIDTHS:
         raise InputError(f"lanes: expected False, True or one of {sorted(WIDTHS)}; got {lanes!r}")

@@ -37,7 +37,7 @@ class Table(Printable):
             raise InputTypeError(f"note: expected a string or None, got {describe(note)}")
         self.header, self.rows, self.note = list(header), [list(r) for r in rows], note
         if any(len(r) != len(self.header) for r in self.rows):
-            raise InputError(f"rows: expected {len(self.header)} cells per row, got {[len(r) for r in self.rows]}")
+            raise InputError(f"rows: expected {len(self.header)} cells per row (one per header cell), got {[len(r) for r in self.rows]}")
 
     @staticmethod
     def _cell(x, printer) -> str:
