@@ -92,3 +92,22 @@ def test_draws_are_fresh_unless_a_seed_is_asked_for(monkeypatch):
         R.drawn()
     with pytest.raises(TypeError, match="seed: expected an integer or None"):
         rank(sp.Matrix([[x]]), seed=1.5)
+
+
+_q = sp.Symbol("q")
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: rank(sp.Matrix([[_q, 1]]), trials="x"), "trials: expected a non-negative integer, got 'x'"),
+    (lambda: rank(sp.Matrix([[_q, 1]]), trials=-1), "trials: expected a non-negative integer, got -1"),
+    (lambda: __import__("graspsym").nullspace(sp.Matrix([[_q, 1]]), trials=2.5), "trials: expected a non-negative"),
+    (lambda: __import__("graspsym").nullspace(sp.Matrix([[_q, 1]]), blocks="x"), "blocks: expected a list"),
+    (lambda: __import__("graspsym").nullspace(sp.Matrix([[_q, 1]]), blocks=[([0], [5])]), r"blocks\[0\]: expected "
+     r"columns indices in 0..1"),
+    (lambda: __import__("graspsym").singular_set(sp.Matrix([[_q, 1]]), trials=[3]), "trials: expected"),
+])
+def test_bad_trials_and_blocks_are_named(call, message):
+    """A count or a block layout that is not one: refused with the argument named, not a TypeError from inside."""
+    with pytest.raises((TypeError, ValueError), match=message) as info:
+        call()
+    assert type(info.value).__module__ == "graspsym.errors"

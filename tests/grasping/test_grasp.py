@@ -324,3 +324,23 @@ def test_at_keeps_an_outline_of_vertices():
     a = sp.Symbol("a", positive=True)
     square = models.square_four_contacts()
     assert square.at({a: 1}).shape == ("polygon", ((-1, -1), (1, -1), (1, 1), (-1, 1)))
+
+
+@pytest.mark.parametrize("method", ["G_i", "J_i", "G_tilde_i", "J_tilde_i"])
+@pytest.mark.parametrize("i, error, message", [("x", TypeError, r"i: expected a contact index \(an integer 0..1\)"),
+                                               (2, ValueError, "i: expected a contact index 0..1 .*, got 2")])
+def test_a_contact_index_is_checked(method, i, error, message):
+    with pytest.raises(error, match=message):
+        getattr(models.disk_two_contacts(), method)(i)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda g: __import__("graspsym").analyze(g, trials="3"), "trials: expected a non-negative integer"),
+    (lambda g: __import__("graspsym").GraspAnalysis("g"), "grasp: expected a Grasp, got 'g'"),
+    (lambda g: __import__("graspsym").internal_forces(g, trials=None), "trials: expected a non-negative integer"),
+    (lambda g: __import__("graspsym").second_order.normal_wrenches("g"), "grasp: expected a Grasp"),
+    (lambda g: __import__("graspsym").compliance.joint_stiffness("g", 2), "grasp: expected a Grasp"),
+])
+def test_grasp_functions_name_a_bad_argument(call, message):
+    with pytest.raises(TypeError, match=message):
+        call(models.disk_two_contacts())

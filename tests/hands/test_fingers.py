@@ -139,3 +139,16 @@ def test_chains_refuse_what_is_not_a_chain():
     assert g.subs({q: sp.pi / 2}).tip().T == sp.Matrix([[0, 1, 0]])
     assert g.moved(transform(p=(0, 0, 5))).tip()[2] == 5
     assert "axis=[0, 0, 1]" in str(g) and r"\hat z_j" in sp.latex(g)
+
+
+@pytest.mark.parametrize("call, error, message", [
+    (lambda f: f.shifted([1, "x"]), TypeError, r"dq\[1\]: expected a number or SymPy expression, got the string 'x'"),
+    (lambda f: f.shifted("xy"), TypeError, "dq: expected a list of values"),
+    (lambda f: Finger.planar([1], [sp.Symbol("q")], base_angle="x"), TypeError, "base_angle: expected a number"),
+    (lambda f: Finger.planar("12", [1, 2]), TypeError, "lengths: expected a list of values"),
+    (lambda f: Finger.modified_dh([(0, 0, 0, sp.Symbol("q"))], tip={1: 2}), TypeError, "tip: expected a vector of "
+     "length 4"),
+])
+def test_bad_arguments_are_named(call, error, message):
+    with pytest.raises(error, match=message):
+        call(Finger.planar([1, 1], sp.symbols("q1 q2")))

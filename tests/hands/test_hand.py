@@ -46,3 +46,19 @@ def test_a_coupling_or_a_point_given_as_text_is_refused_not_run(tmp_path):
         Hand([f]).Z((1, 2), np.array([payload, 0, 0], dtype=object))
     assert not mark.exists()
     assert Hand([f]).Z((1, 2), (2, 0, 0)) == Hand([f]).Z((1, 2), sp.Matrix([2, 0, 0]))
+
+
+@pytest.mark.parametrize("call, error, message", [
+    (lambda h: h.offset("x"), TypeError, "finger: expected a finger's position in fingers"),
+    (lambda h: h.offset(7), ValueError, "finger: expected a finger's position 0..4"),
+    (lambda h: h.posture({"open"}), ValueError, r"key: the hand has the postures \['curled', 'open', 'pinch'\]"),
+    (lambda h: h.finger("x"), ValueError, "key: the hand has fingers 1..5"),
+    (lambda h: h.Z({1, 3}, (0, 0, 0)), TypeError, r"on: expected 'palm' or a pair \(finger, link\)"),
+    (lambda h: h.Z(("x", 1), (0, 0, 0)), ValueError, "on: the hand has fingers 1..5"),
+    (lambda h: Hand(h.fingers, postures="open"), TypeError, "postures: expected a dict"),
+    (lambda h: Hand(h.fingers, postures={"open": "0"}), TypeError, r"postures\['open'\]: expected 20 joint values"),
+])
+def test_bad_arguments_are_named(call, error, message):
+    from graspsym import catalogue
+    with pytest.raises(error, match=message):
+        call(catalogue.paradigmatic_hand())

@@ -57,3 +57,14 @@ def test_grubler_latex_and_text_show_the_formula():
     neg = grubler(4, ["R", "R"] + ["HF"] * 4, planar=True)
     assert sp.latex(neg) == r"F \geq 3(4 - 6 - 1) + 2(1) + 4(1) = -3\quad (\text{negative: it gives only } F \geq 0)"
     assert str(neg) == "F ≥ 3(4 − 6 − 1) + 2(1) + 4(1) = −3 (negative: it gives only F ≥ 0)"
+
+
+@pytest.mark.parametrize("args, error, message", [
+    (("x", 4, [1]), ValueError, "m: expected 3 .planar. or 6 .spatial., got 'x'"),
+    ((3, "4", [1]), TypeError, "N: expected a non-negative integer, got '4'"),
+    ((3, 4, [1, "x"]), TypeError, r"freedoms\[1\]: expected a non-negative integer"),
+])
+def test_a_count_from_bad_numbers_is_refused(args, error, message):
+    from graspsym import GrublerCount
+    with pytest.raises(error, match=message):
+        GrublerCount(*args)

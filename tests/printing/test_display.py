@@ -116,3 +116,15 @@ def test_show_never_parses_a_string_inside_a_container(tmp_path):
     with pytest.raises(TypeError, match=r"M: expected a number or SymPy expression, got \("):
         show((payload,), "x")
     assert not mark.exists()
+
+
+@pytest.mark.parametrize("layout, error, message", [
+    (dict(name=("M",)), TypeError, r"name: expected a string \(LaTeX\) or None, got \('M',\)"),
+    (dict(col_labels={"a"}), TypeError, "col_labels: expected a list of strings"),
+    (dict(col_groups="x"), TypeError, "col_groups: expected a list of lists of indices"),
+    (dict(col_groups=[[0, 5]]), ValueError, r"col_groups\[0\]: expected indices in 0..1"),
+    (dict(budget="x"), TypeError, "budget: expected a positive number"),
+])
+def test_bad_layout_is_named(layout, error, message):
+    with pytest.raises(error, match=message):
+        show(sp.Matrix([[1, 2]]), **layout)

@@ -14,3 +14,13 @@ def test_table_typesets_as_an_array_and_splits_when_wide():
     assert wide._repr_latex_().count(r"\begin{array}") >= 2
     with pytest.raises(ValueError, match="rows: expected 3 cells"):
         table(["a", "b", "c"], [[1, 2]])
+
+
+@pytest.mark.parametrize("header, rows, message", [
+    ("ab", [[1, 2]], "header: expected a list of cells, got 'ab'"),
+    (["a", "b"], [(1, 2), 3], r"rows\[1\]: expected a list of cells, got 3"),
+    (["a", "b"], "xy", "rows: expected a list of rows"),
+])
+def test_bad_header_or_rows_are_named(header, rows, message):
+    with pytest.raises(TypeError, match=message):
+        table(header, rows)
