@@ -11,7 +11,7 @@ import sympy as sp
 
 from .errors import InputError, InputTypeError
 from .algebra import is_zero
-from .algebra.entries import as_nonneg_int, finite, matrix_of, surely_real
+from .algebra.entries import as_nonneg_int, finite, matrix_of, shown, surely_real
 
 __all__ = ["as_vector", "as_expr", "as_matrix", "as_rotation", "as_rigid", "as_values", "as_nonneg_int", "as_instance",
            "describe", "vanishes", "substitute", "ReadOnly", "FLOAT_TOL"]
@@ -43,11 +43,9 @@ class ReadOnly:
 
 
 def describe(value) -> str:
-    """Short, readable description of ``value`` for error messages."""
-    text = repr(value)
-    if len(text) > 80:
-        text = text[:77] + "..."
-    return f"{text} ({type(value).__name__})"
+    """Short, readable description of ``value`` for error messages (a large expression described, not
+    printed: :func:`~graspsym.algebra.entries.shown`)."""
+    return f"{shown(value)} ({type(value).__name__})"
 
 
 def as_expr(value, name: str) -> sp.Expr:

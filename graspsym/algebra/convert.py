@@ -31,7 +31,7 @@ from ..errors import BudgetExceeded, NotDecidable
 from . import flintring, products
 from .angles import AngleBasis, AngleError
 from .constants import ConstantError, gauss_sum
-from .entries import entry
+from .entries import entry, shown
 from .scan import Refused, Scan, as_fraction, ring_context
 from .trig import TrigContext
 
@@ -44,7 +44,7 @@ class NotConvertible(NotDecidable):
     """Entry ``index`` (the expression ``expr``) is outside what the ring decides exactly; ``reason`` says why."""
 
     def __init__(self, index: int, expr, reason: str):
-        super().__init__(f"entry {index} ({expr}): {reason}")
+        super().__init__(f"entry {index} ({shown(expr, 300)}): {reason}")
         self.index, self.expr, self.reason = index, expr, reason
 
     def renamed(self, message: str) -> "NotConvertible":
@@ -245,7 +245,7 @@ def _power_budget(base, k: int, e) -> None:
     """Refuse ``base**k`` past ``MAX_POWER``, or past ``products.MAX_PRODUCT_TERMS`` terms: a sum of n terms to
     the k-th power has at most C(n + k − 1, k) (the monomials of degree k in n letters); before it is expanded."""
     if k > MAX_POWER and not (base.is_constant() if hasattr(base, "is_constant") else base.is_ground):
-        raise BudgetExceeded(f"{e}: the power {k} of a non-constant expression (more than MAX_POWER = {MAX_POWER}; "
+        raise BudgetExceeded(f"{shown(e, 300)}: the power {k} of a non-constant expression (more than MAX_POWER = {MAX_POWER}; "
                              "set graspsym.algebra.convert.MAX_POWER higher to allow more)", "power", MAX_POWER, k)
     if len(base) > 1:
         products.terms_budget(comb(len(base) + k - 1, k), f"expanding {e}, a sum of {len(base)} terms to the power {k},")
@@ -330,7 +330,7 @@ def from_exprs(exprs, compound: bool = False) -> tuple:
         if embed is not None:
             n, d = embed(n), (one if den is _ONE else embed(d))
         if not d:
-            raise NotConvertible(k, exprs[k], f"its denominator {den} is identically zero")
+            raise NotConvertible(k, exprs[k], f"its denominator {shown(den, 300)} is identically zero")
         out.append((n, d))
     return ctx, out
 

@@ -23,21 +23,48 @@ import sympy as sp
 
 from ..errors import InputError, InputTypeError
 
-__all__ = ["matrix_of", "entry", "as_nonneg_int", "has_floats", "float_in", "shown_float", "survey", "finite", "surely_real",
+__all__ = ["matrix_of", "entry", "as_nonneg_int", "shown", "SHOWN_NODES", "has_floats", "float_in", "shown_float", "survey", "finite", "surely_real",
            "INVERSE_TRIG"]
 
 _NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
 
 
-def _shown(value) -> str:
+#: the most nodes of an expression an error message prints (printing a 10⁵-node entry takes minutes)
+SHOWN_NODES = 300
+
+
+def shown(value, chars: int = 80) -> str:
+    """``value`` as an error message shows it: its repr, cut to ``chars``; an expression or matrix of more
+    than ``SHOWN_NODES`` nodes (or a sequence of more than that many items) is described, not printed.
+
+    >>> q = sp.Symbol("q")
+    >>> shown(sp.sin(q) + 1)
+    'sin(q) + 1'
+    >>> shown(sum(sp.sin(k * q) for k in range(1, 400)))
+    'an Add of 399 terms (more than 300 nodes, not printed)'
+    """
+    if isinstance(value, (sp.Basic, sp.MatrixBase)):
+        nodes = 0
+        walk = (x for e in value for x in sp.preorder_traversal(e)) if isinstance(value, sp.MatrixBase) else \
+            sp.preorder_traversal(value)
+        for _ in walk:
+            nodes += 1
+            if nodes > SHOWN_NODES:
+                what = f"a {value.rows} x {value.cols} matrix" if isinstance(value, sp.MatrixBase) else \
+                    f"an {type(value).__name__} of {len(value.args)} terms" if isinstance(value, sp.Add) else \
+                    f"a {type(value).__name__} of {len(value.args)} arguments"
+                return f"{what} (more than {SHOWN_NODES} nodes, not printed)"
+    elif isinstance(value, (list, tuple, dict, set)) and len(value) > SHOWN_NODES:
+        return f"a {type(value).__name__} of {len(value)} items (not printed)"
     text = repr(value)
-    return text if len(text) <= 80 else text[:77] + "..."
+    return text if len(text) <= chars else text[:chars - 3] + "..."
+
 
 
 def as_nonneg_int(value, name: str) -> int:
     """A non-negative Python int (bools refused): a count such as ``trials``."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise InputTypeError(f"{name}: expected a non-negative integer, got {_shown(value)} ({type(value).__name__})")
+        raise InputTypeError(f"{name}: expected a non-negative integer, got {shown(value)} ({type(value).__name__})")
     if value < 0:
         raise InputError(f"{name}: expected a non-negative integer, got {value}")
     return int(value)
@@ -51,7 +78,7 @@ def entry(value, where: str) -> sp.Expr:
         raise InputTypeError(f"{where}: expected a number or SymPy expression, got the string {value!r}; strings are "
                         "never parsed or evaluated: use sympy.Symbol, sympy.Rational or sympy.sqrt")
     if isinstance(value, (tuple, list, dict, set, frozenset)):     # strict sympify would still parse their strings
-        raise InputTypeError(f"{where}: expected a number or SymPy expression, got {_shown(value)} "
+        raise InputTypeError(f"{where}: expected a number or SymPy expression, got {shown(value)} "
                              f"({type(value).__name__})")
     try:
         e = sp.sympify(value, strict=True)
@@ -59,7 +86,7 @@ def entry(value, where: str) -> sp.Expr:
         raise InputTypeError(f"{where}: expected a number or SymPy expression, got {value!r} "
                         f"({type(value).__name__})") from exc
     if isinstance(e, sp.Basic) and not finite(e):
-        raise InputError(f"{where}: expected a finite value, got {e}")
+        raise InputError(f"{where}: expected a finite value, got {shown(e, 300)}")
     return e
 
 

@@ -24,7 +24,7 @@ from sympy.polys.polyerrors import BasePolynomialError
 from ..errors import InexactInput
 from .constants import MAX_ALGEBRAIC_DEGREE, algebraic_by_form, degree_bound
 from .convert import NotConvertible, from_exprs
-from .entries import entry, float_in, shown_float
+from .entries import entry, float_in, shown, shown_float
 
 __all__ = ["is_zero", "reduce_trig"]
 
@@ -62,7 +62,7 @@ def is_zero(expr, name: str = "expr") -> bool:
             raise InexactInput(f"{name}: expected an exact number or expression, got {got}: the exact engine decides "
                                f"only exact numbers (write it exactly, e.g. sympy.Rational('{shown_float(f)}'), or "
                                "use sympy.nsimplify)") from exc
-        raise exc.renamed(f"{name}: cannot decide exactly whether {expr} is zero: {exc.reason}") from exc
+        raise exc.renamed(f"{name}: cannot decide exactly whether {shown(expr, 300)} is zero: {exc.reason}") from exc
     return not num
 
 

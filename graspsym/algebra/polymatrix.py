@@ -21,6 +21,7 @@ from sympy.polys.matrices import DomainMatrix
 from ..errors import InputError
 from . import flintring
 from .convert import NotConvertible, from_exprs
+from .entries import shown
 from .trig import TrigContext
 
 __all__ = ["PolyMatrix", "ModPoint", "mod_point", "is_one"]
@@ -56,7 +57,7 @@ class PolyMatrix:
         except NotConvertible as exc:              # (a NotDecidable, a ValueError; a budget's stays a BudgetExceeded)
             i, j = divmod(exc.index, M.cols)
             raise exc.renamed(f"M[{i}, {j}]: expected a polynomial (or ratio of polynomials) in sin/cos of the "
-                              f"symbols, the symbols and algebraic numbers; got {M[i, j]}: {exc.reason}") from exc
+                              f"symbols, the symbols and algebraic numbers; got {shown(M[i, j], 300)}: {exc.reason}") from exc
         R = ctx.ring()
         rows, dens = [], []
         for i in range(M.rows):

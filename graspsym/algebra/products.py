@@ -14,6 +14,7 @@ True
 from __future__ import annotations
 
 from ..errors import BudgetExceeded
+from .entries import shown
 
 __all__ = ["product", "product_budget", "terms_budget", "MAX_PRODUCT_TERMS", "PIECES"]
 
@@ -34,7 +35,7 @@ def product_budget(a, b, what: str = "a product of ring elements", about=None) -
     ``what`` (and ``about``, an object shown after it, formatted only in the refusal) says where."""
     na, nb = _terms(a), _terms(b)
     if na * nb > MAX_PRODUCT_TERMS:
-        where = what if about is None else f"{what} {about}"
+        where = what if about is None else f"{what} {shown(about, 300)}"
         terms_budget(na * nb, f"{where}: multiplying polynomials of {na} and {nb} terms")
 
 
@@ -64,7 +65,7 @@ def product(a, b, what: str = "a product of ring elements", about=None):
         out = piece * b if out is None else out + piece * b
         used += len(piece)
         if len(out) > half:
-            where = what if about is None else f"{what} {about}"
+            where = what if about is None else f"{what} {shown(about, 300)}"
             terms_budget(len(out) * na // used, f"{where}: multiplying polynomials of {na} and {nb} terms "
                          f"(the first {used} terms of the first already gave {len(out)})")
     return out

@@ -67,3 +67,19 @@ def test_a_subtree_surveyed_once_still_marks_every_expression_that_holds_it():
         assert E.survey(e) == _walked(e), e
     assert E.survey(sp.Float(0.5) * sp.sin(q1) + q2) == {"float"}
     assert E.survey(sp.sin(q1) * q2 + 1) == frozenset()
+
+
+def test_a_refusal_describes_a_large_entry_instead_of_printing_it():
+    # printing a 10⁵-node entry into a refusal took minutes (a fuzzed hand: 200 s for a 10-million-character
+    # message); the message now says what the entry is
+    from graspsym.algebra import rank
+    from graspsym.algebra.entries import SHOWN_NODES, shown
+    from graspsym.errors import NotDecidable
+    q = sp.Symbol("q", real=True)
+    big = sum(sp.sin(k * q) * sp.sqrt(1 + q ** 2) for k in range(1, 200))      # a root of a symbol: refused
+    assert shown(big) == f"an Add of 199 terms (more than {SHOWN_NODES} nodes, not printed)"
+    assert shown(sp.Matrix([[big]])) == f"a 1 x 1 matrix (more than {SHOWN_NODES} nodes, not printed)"
+    assert shown(sp.sin(q) + 1) == "sin(q) + 1"
+    with pytest.raises(NotDecidable) as info:
+        rank(sp.Matrix([[big, 1], [1, q]]))
+    assert "M[0, 0]" in str(info.value) and "not printed" in str(info.value) and len(str(info.value)) < 2000
