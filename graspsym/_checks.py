@@ -6,6 +6,7 @@ the argument, says what was expected and shows what was given.
 from __future__ import annotations
 
 import math
+import numbers
 
 import sympy as sp
 
@@ -14,6 +15,7 @@ from .algebra import is_zero
 from .algebra.entries import as_nonneg_int, finite, matrix_of, surely_real
 
 __all__ = ["as_vector", "as_expr", "as_matrix", "as_rotation", "as_rigid", "as_values", "as_nonneg_int", "as_instance",
+           "as_real", "as_positive_int", "as_flag",
            "describe", "vanishes", "substitute", "ReadOnly", "FLOAT_TOL"]
 
 
@@ -172,6 +174,45 @@ def as_instance(value, cls, name: str):
     """``value`` itself when it is a ``cls`` (a Grasp, a Contact ...), else an error naming ``name``."""
     if not isinstance(value, cls):
         raise InputTypeError(f"{name}: expected a {cls.__name__}, got {describe(value)}")
+    return value
+
+
+def as_real(value, name: str, positive: bool = False):
+    """``value`` itself when it is a finite real number (an int, a float, a NumPy or a SymPy number such as
+    ``pi/4``; bools and text refused), and, with ``positive``, > 0; else an error naming ``name``.
+
+    >>> as_real(0.25, "eps"), as_real(sp.pi / 4, "phi")
+    (0.25, pi/4)
+    >>> as_real("0.25", "eps")
+    Traceback (most recent call last):
+    ...
+    graspsym.errors.InputTypeError: eps: expected a real number, got '0.25' (str)
+    """
+    if isinstance(value, bool) or not (isinstance(value, numbers.Real) or isinstance(value, sp.Expr)):
+        raise InputTypeError(f"{name}: expected a real number, got {describe(value)}")
+    if isinstance(value, sp.Expr) and not (value.is_number and value.is_real):
+        raise InputTypeError(f"{name}: expected a real number, got {describe(value)}")
+    x = float(value)
+    if not math.isfinite(x):
+        raise InputError(f"{name}: expected a finite number, got {value}")
+    if positive and not x > 0:
+        raise InputError(f"{name}: expected a number > 0, got {value}")
+    return value
+
+
+def as_positive_int(value, name: str) -> int:
+    """A count of at least one (bools and non-integers refused, naming it)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise InputTypeError(f"{name}: expected a positive integer, got {describe(value)}")
+    if value < 1:
+        raise InputError(f"{name}: expected a positive integer, got {value}")
+    return int(value)
+
+
+def as_flag(value, name: str):
+    """``value`` itself when it is True or False (a NumPy bool too), else an error naming ``name``."""
+    if not (isinstance(value, bool) or type(value).__name__ == "bool_"):
+        raise InputTypeError(f"{name}: expected True or False, got {describe(value)}")
     return value
 
 

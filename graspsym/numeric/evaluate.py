@@ -17,7 +17,7 @@ import random
 import numpy as np
 import sympy as sp
 
-from .._checks import describe
+from .._checks import as_positive_int, describe
 from ..algebra import Nullspace
 from ..algebra.entries import matrix_of
 from ..errors import InputError, InputTypeError
@@ -40,15 +40,6 @@ def _tolerance(value, name: str) -> float:
     if not (math.isfinite(x) and x >= 0):
         raise InputError(f"{name}: expected a finite number ≥ 0, got {value}")
     return x
-
-
-def _positive_int(value, name: str) -> int:
-    """A count of at least one (bools and non-integers refused, naming it)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise InputTypeError(f"{name}: expected a positive integer, got {describe(value)}")
-    if value < 1:
-        raise InputError(f"{name}: expected a positive integer, got {value}")
-    return int(value)
 
 
 def _arguments(M, symbols) -> list:
@@ -236,7 +227,7 @@ def compile_batch(M, symbols=None, chunk: int = 2048, backend: str = "numpy") ->
         return compile_c(M, syms, lanes=True)[1], syms
     if backend != "numpy":
         raise InputError(f"backend: expected 'numpy' or 'c', got {backend!r}")
-    chunk = _positive_int(chunk, "chunk")
+    chunk = as_positive_int(chunk, "chunk")
     args, entries = lambdify_args(M, syms, "numpy")
     where = [(i, j) for i in range(M.rows) for j in range(M.cols) if M[i, j] != 0]
     g = sp.lambdify(args, [entries[i * M.cols + j] for i, j in where], modules="numpy", cse=True)
@@ -282,7 +273,7 @@ def svd_crosscheck(M, ns, samples: int = 5, seed: int = 0, rtol: float = 1e-9) -
     At ``samples`` random configurations: relative residual ‖M B‖ / (‖M‖ ‖B‖)
     of the evaluated basis B, and numeric nullity (SVD, ``rtol``) vs len(basis).
     """
-    samples = _positive_int(samples, "samples")
+    samples = as_positive_int(samples, "samples")
     rtol = _tolerance(rtol, "rtol")
     M = matrix_of(M)
     B = ns.matrix()
