@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from ..._checks import as_expr, as_vector, describe
+from ..._checks import as_expr, as_flag, as_positive_int, as_real, as_vector, describe
 from ...errors import InputTypeError
 
 __all__ = ["COLORS", "figure_grid"]
@@ -46,9 +46,41 @@ def _checked_scalar(value, name: str):
     return value
 
 
+def _options(flags=(), sizes=(), reals=(), **given) -> None:
+    """A figure's options checked by name: ``flags`` True or False, ``sizes`` numbers > 0 (lengths, points),
+    ``reals`` any finite real number (``None`` allowed where the option's default is None)."""
+    for name in flags:
+        as_flag(given[name], name)
+    for names, positive in ((sizes, True), (reals, False)):
+        for name in names:
+            if given[name] is not None:
+                as_real(given[name], name, positive=positive)
+
+
+def _checked_reals(value, name: str, n: int, positive: bool = False):
+    """``value`` itself when it is ``n`` real numbers (a list, tuple or array; each > 0 where ``positive``)."""
+    if not isinstance(value, (list, tuple, np.ndarray)) or len(value) != n:
+        raise InputTypeError(f"{name}: expected {n} numbers (a list or tuple), got {describe(value)}")
+    for k, v in enumerate(value):
+        as_real(v, f"{name}[{k}]", positive=positive)
+    return value
+
+
+def _checked_ax(ax, name: str = "ax", three_d: bool = False):
+    """``ax`` itself when it is None or matplotlib axes (3-D ones where ``three_d``), else an error naming ``name``."""
+    if ax is None:
+        return ax
+    from matplotlib.axes import Axes
+    if not isinstance(ax, Axes):
+        raise InputTypeError(f"{name}: expected matplotlib axes or None, got {describe(ax)}")
+    if three_d and getattr(ax, "name", None) != "3d":
+        raise InputTypeError(f"{name}: expected 3-D axes (add_subplot(projection='3d')) or None, got {describe(ax)}")
+    return ax
+
+
 def _ax(ax, three_d=False):
     import matplotlib.pyplot as plt
-    if ax is not None:
+    if _checked_ax(ax, three_d=three_d) is not None:
         return ax
     fig = plt.figure(figsize=(5, 4))
     return fig.add_subplot(projection="3d") if three_d else fig.add_subplot()
@@ -57,6 +89,7 @@ def _ax(ax, three_d=False):
 def figure_grid(n: int, width: float = 4.0, height: float = 3.4) -> tuple:
     """A row of ``n`` axes, equal aspect: ``(fig, axes)``."""
     import matplotlib.pyplot as plt
+    as_positive_int(n, "n"), as_real(width, "width", positive=True), as_real(height, "height", positive=True)
     fig, axes = plt.subplots(1, n, figsize=(width * n, height))
     return fig, list(np.atleast_1d(axes))
 

@@ -7,8 +7,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...errors import InputError
-from .canvas import COLORS, _ax
+from ...errors import InputError, InputTypeError
+from ..._checks import describe
+from .canvas import COLORS, _ax, _checked_ax, _checked_reals, _options
 
 __all__ = ["draw_contact_models", "draw_one_contact"]
 
@@ -32,7 +33,14 @@ def draw_contact_models(models=("PwoF", "HF", "SF"), axes=None, label_size: floa
     """
     import matplotlib.pyplot as plt
     from ...kinematics.contacts import ContactModel
+    if isinstance(models, (str, bytes)) or not isinstance(models, (list, tuple)):
+        raise InputTypeError(f"models: expected a list of contact models (e.g. ['PwoF', 'HF']), got {describe(models)}")
     kinds = [ContactModel.parse(m, "models") for m in models]
+    _options(sizes=("label_size",), label_size=label_size)
+    if axes is not None:
+        for k, a in enumerate(np.ravel(axes) if isinstance(axes, np.ndarray) else
+                              axes if isinstance(axes, (list, tuple)) else [axes]):
+            _checked_ax(a, f"axes[{k}]")
     if axes is None:
         _, axes = plt.subplots(1, len(kinds), figsize=(1.95 * len(kinds), 2.2))
         axes[0].figure.subplots_adjust(wspace=0.02, left=0.0, right=1.0)
@@ -122,6 +130,8 @@ def draw_one_contact(ax=None, lengths=(2.0, 1.4), q=(0.95, -1.25), phi=-0.5, lab
     drawing (radians); every label is symbolic.
     """
     import matplotlib.patches as mp
+    _checked_ax(ax), _checked_reals(lengths, "lengths", 2, positive=True), _checked_reals(q, "q", 2)
+    _options(reals=("phi",), sizes=("label_size",), phi=phi, label_size=label_size)
     ax = _ax(ax)
     l1, l2 = (float(v) for v in lengths)
     q1, q2, phi = float(q[0]), float(q[1]), float(phi)

@@ -15,9 +15,11 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
-from ...errors import InputError
+from ..._checks import as_instance, describe
+from ...errors import InputError, InputTypeError
+from ...grasping.design_range import ImmobilityRange
 from ...grasping.grasp import Grasp
-from .canvas import COLORS, _ax, _checked_vector, _f
+from .canvas import COLORS, _ax, _checked_ax, _checked_reals, _checked_vector, _f, _options
 
 __all__ = ["draw_curvature", "plot_distances", "plot_design_range", "VERDICT_COLORS"]
 
@@ -33,6 +35,10 @@ CENTRE_OBJ, CENTRE_FGR = "#8e44ad", "#34495e"
 def _outline(grasp, outline):
     """The object's outline as an (n, 2) array (or a circle as ('circle', centre, r)), or None."""
     if outline is not None:
+        if not isinstance(outline, (list, tuple, np.ndarray)):
+            raise InputTypeError(f"outline: expected a list of points (x, y), got {describe(outline)}")
+        for k, pt in enumerate(outline):
+            _checked_reals(pt, f"outline[{k}]", 2)
         return np.array([(float(x), float(y)) for x, y in outline])
     shape = grasp.shape
     if shape is None:
@@ -127,7 +133,9 @@ def draw_curvature(grasp: Grasp, ax=None, outline=None, twist=None, acceleration
         raise InputError("grasp: draw_curvature needs every contact to carry its surfaces (object_surface=, "
                          "finger_surface=)")
     import matplotlib.patches as mp
-    _checked_vector(twist, "twist"), _checked_vector(acceleration, "acceleration")
+    _checked_vector(twist, "twist"), _checked_vector(acceleration, "acceleration"), _checked_ax(ax)
+    _options(flags=("centres", "labels", "legend"), reals=("eps",), sizes=("arrow",), centres=centres, labels=labels,
+             legend=legend, eps=eps, arrow=arrow)
     ax = _ax(ax)
     drawn = {"object": None, "fingers": [], "normals": [], "ghosts": [], "centre": None}
     pts = _outline(grasp, outline)
@@ -208,7 +216,8 @@ def plot_distances(grasp: Grasp, twist, acceleration=None, ax=None, t_max: float
     The coefficients are exact (:func:`graspsym.second_order_motion`): d_i'' = w_iᵀν̇ + νᵀH_iν.
     """
     from ...grasping.second_order import normal_wrenches, second_order_motion
-    _checked_vector(acceleration, "acceleration")
+    _checked_vector(acceleration, "acceleration"), _checked_ax(ax)
+    _options(sizes=("t_max",), t_max=t_max)
     m = second_order_motion(grasp, twist)
     if not m.screw:
         raise InputError(f"twist: the motion {m.verdict}; second order has nothing to add, nothing to plot")
@@ -254,6 +263,8 @@ def plot_design_range(rng, ax=None, upper: float | None = None) -> dict:
     """The verdict of :func:`graspsym.immobility_range` along its parameter: coloured bars for the open cells,
     dots for the isolated values, a legend of the verdicts."""
     from matplotlib.lines import Line2D
+    as_instance(rng, ImmobilityRange, "rng"), _checked_ax(ax)
+    _options(sizes=("upper",), upper=upper)
     ax = _ax(ax)
     finite = [_f(c.sample) for c, _ in rng.pieces if c.kind == "point"]
     hi = upper if upper is not None else (1.5 * max(finite) if finite else 2.0)

@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..._checks import as_instance
 from ...errors import InputError
 from ...grasping.grasp import Grasp
-from .canvas import COLORS, _ax, _checked_scalar, _checked_vector, _f, _free_spot, _unit_axes, mu_text
+from .canvas import COLORS, _ax, _checked_ax, _checked_scalar, _checked_vector, _f, _free_spot, _options, _unit_axes, mu_text
 from .contact_figures import draw_contact_models, draw_one_contact
 from .fingers import displaced_finger, finger_points, off_link
 from .sections import draw_section
@@ -37,7 +38,10 @@ def draw_grasp(grasp: Grasp, ax=None, motion=None, eps: float = 0.25, frames: bo
     that the geometry can be read off the figure.  Contact names are ``label_size`` points, placed
     clear of the links, the arrows, the other names, the ground, the object and the palm.
     """
+    as_instance(grasp, Grasp, "grasp"), _checked_ax(ax)
     _checked_vector(motion, "motion"), _checked_scalar(mu, "mu")        # never parsed: sp.N(text) runs it
+    _options(flags=("frames", "labels", "legend", "axes"), sizes=("arrow", "label_size"), reals=("eps",),
+             frames=frames, labels=labels, legend=legend, axes=axes, arrow=arrow, label_size=label_size, eps=eps)
     if not grasp.planar:
         raise InputError("grasp: draw_grasp draws planar grasps; use draw_spatial for spatial ones")
     ax = _ax(ax)

@@ -7,18 +7,26 @@ import numpy as np
 import sympy as sp
 
 from ...errors import InputError, InputTypeError
-from ..._checks import as_expr, as_matrix, as_values
+from ..._checks import as_expr, as_matrix, as_positive_int, as_values, describe
 from ...algebra.entries import matrix_of
 from ...grasping.grasp import Grasp
-from .canvas import COLORS, _ax, _checked_vector, _f
+from .canvas import COLORS, _ax, _checked_ax, _checked_vector, _f, _options
 
 __all__ = ["draw_ellipse", "draw_ellipsoid", "draw_wrench_space", "plot_measure"]
+
+
+def _checked_shape(ax, M, centre, scale, three_d: bool = False) -> None:
+    """An ellipse's or ellipsoid's arguments: axes (given: they are drawn on), a matrix, a centre, a scale > 0."""
+    if ax is None:
+        raise InputTypeError("ax: expected the matplotlib axes to draw on, got None")
+    _checked_ax(ax, three_d=three_d), as_matrix(M, "M"), _checked_vector(centre, "centre")
+    _options(sizes=("scale",), scale=scale)
 
 
 def draw_ellipse(ax, M, centre, scale: float = 1.0, **style):
     """The ellipse {x : (x − c)ᵀ M (x − c) ≤ scale²} of a 2 x 2 symmetric positive definite ``M`` (e.g. a
     manipulability ellipsoid's translational part), drawn as an outline at ``centre``."""
-    as_matrix(M, "M"), _checked_vector(centre, "centre")
+    _checked_shape(ax, M, centre, scale)
     M = np.array(M, dtype=float)
     if M.shape != (2, 2) or not np.allclose(M, M.T) or np.linalg.eigvalsh(M).min() <= 0:
         raise InputError(f"M: expected a symmetric positive definite 2 x 2 matrix, got {M.tolist()}")
@@ -39,6 +47,7 @@ def draw_wrench_space(grasp: Grasp, mu, ax=None, kind: str = "L1", edges: int = 
     if not isinstance(grasp, Grasp) or not grasp.planar:
         raise InputError(f"grasp: draw_wrench_space draws planar grasps (a slice of the 3-D wrench space), "
                          f"got {grasp!r}")
+    _checked_ax(ax)
     hull = quality.wrench_space(grasp, mu, edges=edges, kind=kind, rho=rho)
     ax = _ax(ax)
     eps = quality.epsilon(hull)                              # from the same hull: Qhull runs once
@@ -75,6 +84,9 @@ def plot_measure(M, q, at=None, span=(0, 2 * sp.pi), measure: str = "sigma_min",
     from ...kinematics.mobility import singular_set
     if measure not in ("sigma_min", "isotropy"):
         raise InputError(f"measure: expected 'sigma_min' or 'isotropy', got {measure!r}")
+    _checked_ax(ax), as_positive_int(samples, "samples")
+    if not isinstance(span, (list, tuple)) or len(span) != 2:
+        raise InputTypeError(f"span: expected two angles (lo, hi), got {describe(span)}")
     M = matrix_of(M, "M").subs(as_values(at or {}, "at"))       # (strings refused: never parsed)
     if not isinstance(q, sp.Symbol):
         raise InputTypeError(f"q: expected the SymPy symbol of an angle, got {q!r}")
@@ -118,7 +130,7 @@ def draw_ellipsoid(ax, M, centre, scale: float = 1.0, **style):
     translational shadow of a spatial manipulability ellipsoid), as a wire frame at ``centre`` on 3-D axes.
 
     With a ``label`` the ellipsoid joins the axes' legend (the one :func:`draw_spatial` drew, if any)."""
-    as_matrix(M, "M"), _checked_vector(centre, "centre")
+    _checked_shape(ax, M, centre, scale, three_d=True)
     M = np.array(M, dtype=float)
     if M.shape != (3, 3) or not np.allclose(M, M.T) or np.linalg.eigvalsh(M).min() <= 0:
         raise InputError(f"M: expected a symmetric positive definite 3 x 3 matrix, got {M.tolist()}")

@@ -12,7 +12,8 @@ import sympy as sp
 
 from ...errors import InputError, InputTypeError
 from ...kinematics.mechanism import GROUND, Mechanism
-from .canvas import COLORS, _ax, _checked_vector, _f
+from ..._checks import describe
+from .canvas import COLORS, _ax, _checked_ax, _checked_vector, _f, _options
 
 __all__ = ["draw_mechanism", "draw_planar_body"]
 
@@ -55,8 +56,12 @@ def draw_mechanism(mech: Mechanism, ax=None, motion=None, scale: float = 0.5, la
         raise InputError("mech: draw_mechanism draws planar mechanisms; use draw_spatial for spatial ones")
     if joint_labels is not None and (isinstance(joint_labels, str) or len(joint_labels) != len(mech.joints)):
         raise InputError(f"joint_labels: expected one name per joint ({len(mech.joints)}), got {joint_labels!r}")
+    _checked_vector(motion, "motion"), _checked_ax(ax)
+    _options(flags=("labels", "coordinates", "legend"), sizes=("scale", "fontsize"), labels=labels,
+             coordinates=coordinates, legend=legend, scale=scale, fontsize=fontsize)
+    if not isinstance(motion_label, str):
+        raise InputTypeError(f"motion_label: expected a string, got {describe(motion_label)}")
     fontsize = max(FONT, float(fontsize))
-    _checked_vector(motion, "motion")
     ax = _ax(ax)
     drawn = {"bodies": [], "joints": [], "arrows": [], "labels": []}
     pts = {b: [] for b in mech.bodies}
@@ -187,8 +192,9 @@ def draw_planar_body(pose=(1.6, 0.9, 0.5), ax=None, pin=None, pinned: bool = Fal
     pose of a body pinned there satisfies (x, y) + R(θ) r = 0).
     """
     import matplotlib.patches as mpatches
+    _checked_vector(pose, "pose"), _checked_vector(pin, "pin"), _checked_ax(ax)
+    _options(flags=("pinned",), sizes=("fontsize",), pinned=pinned, fontsize=fontsize)
     fontsize = max(FONT, float(fontsize))
-    _checked_vector(pose, "pose"), _checked_vector(pin, "pin")
     ax = _ax(ax)
     x, y, th = (_f(v) for v in pose)
     R = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])

@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...errors import InputError
+from ..._checks import as_instance, describe
+from ...errors import InputError, InputTypeError
 from ...grasping.grasp import Grasp
-from .canvas import COLORS, _ax, _f, _free_spot, _unit_axes
+from .canvas import COLORS, _ax, _checked_ax, _checked_vector, _f, _free_spot, _options, _unit_axes
 
 __all__ = ["draw_section"]
 
@@ -32,6 +33,11 @@ def draw_section(grasp: Grasp, plane: str = "xz", ax=None, arrow: float = 0.4, l
     read off).  ``points``: ``(name, point)`` pairs to mark and name as well (a joint ζ_1, say).
     Refuses a planar grasp and a grasp that leaves the plane.
     """
+    as_instance(grasp, Grasp, "grasp"), _checked_ax(ax), _checked_points(points)
+    _options(flags=("legend", "axes", "frames", "names"), sizes=("arrow", "label_size"), legend=legend, axes=axes,
+             frames=frames, names=names, arrow=arrow, label_size=label_size)
+    if not isinstance(plane, str):
+        raise InputTypeError(f"plane: expected one of {sorted(_SECTIONS)}, got {describe(plane)}")
     if grasp.planar:
         raise InputError("grasp: draw_section draws a section of a spatial grasp; use draw_grasp for a planar one")
     if plane not in _SECTIONS:
@@ -63,6 +69,16 @@ def draw_section(grasp: Grasp, plane: str = "xz", ax=None, arrow: float = 0.4, l
         out = "−" + names_ij[k] if out_sign < 0 else names_ij[k]
         drawn["legend"] = _section_legend(ax, colours, out, axes)
     return drawn
+
+
+def _checked_points(points) -> None:
+    """``points`` as :func:`draw_section` takes them: ``(name, point)`` pairs, a name a string, a point a 3-vector."""
+    if not isinstance(points, (list, tuple)):
+        raise InputTypeError(f"points: expected a list of (name, point) pairs, got {describe(points)}")
+    for k, pair in enumerate(points):
+        if not isinstance(pair, (list, tuple)) or len(pair) != 2 or not isinstance(pair[0], str):
+            raise InputTypeError(f"points[{k}]: expected a (name, point) pair, got {describe(pair)}")
+        _checked_vector(pair[1], f"points[{k}][1]")
 
 
 def _frame_colours() -> dict:

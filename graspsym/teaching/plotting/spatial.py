@@ -6,12 +6,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..._checks import describe
+from ..._checks import as_nonneg_int, describe
 from ...errors import InputError, InputTypeError
 from ...grasping.grasp import Grasp
 from ...hands.fingers import Finger
 from ...hands.hand import Hand
-from .canvas import COLORS, _ax, _checked_scalar, _checked_vector, _f, mu_text
+from .canvas import COLORS, _ax, _checked_ax, _checked_scalar, _options, _checked_vector, _f, mu_text
 from .fingers import finger_points, off_link
 
 __all__ = ["draw_spatial"]
@@ -41,7 +41,10 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
     handout prints nothing below 7 pt), equal aspect; labels with a subscript at 10 pt (the
     subscript prints at 7).  ``units``: the length unit the axes are named with ("mm": "x (mm)").
     """
-    _checked_scalar(mu, "mu"), _checked_scalar(base_frame, "base_frame")
+    _checked_scalar(mu, "mu"), _checked_scalar(base_frame, "base_frame"), _checked_ax(ax, three_d=True)
+    _options(flags=("readable", "legend"), reals=("elev", "azim"), sizes=("ticks",), readable=readable, legend=legend,
+             elev=elev, azim=azim, ticks=ticks)
+    _checked_chain_options(joint_labels, colors, names)
     if sphere is not None:
         if not isinstance(sphere, (tuple, list)) or len(sphere) != 2:
             raise InputTypeError(f"sphere: expected (centre, radius), got {describe(sphere)}")
@@ -85,6 +88,27 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
     if legend:
         _legend(ax, drawn, names, colors)
     return drawn
+
+
+def _checked_chain_options(joint_labels, colors, names) -> None:
+    """draw_spatial's per-chain options: ``joint_labels`` True, False or chain indices; ``colors`` colours;
+    ``names`` strings (their number is checked against the chains later)."""
+    from matplotlib.colors import is_color_like
+    if not isinstance(joint_labels, bool) and joint_labels is not None:
+        if not isinstance(joint_labels, (list, tuple, set, range)):
+            raise InputTypeError(f"joint_labels: expected True, False or a list of chain indices, got "
+                                 f"{describe(joint_labels)}")
+        for k in joint_labels:
+            as_nonneg_int(k, "joint_labels[...]")
+    for what, given, ok, expected in (("colors", colors, is_color_like, "a colour"),
+                                      ("names", names, lambda x: isinstance(x, str), "a string")):
+        if given is None:
+            continue
+        if isinstance(given, str) or not isinstance(given, (list, tuple)):
+            raise InputTypeError(f"{what}: expected a list, one per chain, got {describe(given)}")
+        for k, x in enumerate(given):
+            if not ok(x):
+                raise InputTypeError(f"{what}[{k}]: expected {expected}, got {describe(x)}")
 
 
 def _scene(obj, sphere):
