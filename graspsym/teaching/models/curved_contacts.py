@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ..._checks import as_expr
+from ..._checks import as_expr, as_positive_int, as_real
 from ...grasping.grasp import Grasp
 from ...hands.hand import Hand
 from ...kinematics.contacts import Contact
@@ -111,6 +111,7 @@ def roof_ellipse() -> Grasp:
 def ellipse_outline(a=2, b=1, n: int = 120) -> list:
     """Points (floats) around the ellipse x²/a² + y²/b² = 1, for figures."""
     import math
+    as_real(a, "a", positive=True), as_real(b, "b", positive=True), as_positive_int(n, "n")
     return [(float(a) * math.cos(2 * math.pi * k / n), float(b) * math.sin(2 * math.pi * k / n)) for k in range(n)]
 
 
@@ -118,6 +119,7 @@ def roof_outline(n: int = 160) -> list:
     """Points (floats) around the body of :func:`roof_ellipse`: the ellipse below the two roof lines
     4y = 5 ± 3x, which meet the ellipse at x = ±(15 + 32√3)/73 and at the apex (0, 5/4)."""
     import math
+    as_positive_int(n, "n")
     xr = (15 + 32 * math.sqrt(3)) / 73
     yr = (5 - 3 * xr) / 4
     pts = ellipse_outline(1, 2, n)

@@ -98,7 +98,7 @@ def square_hard_fingers(third: str | None = None) -> Grasp:
     pts = [((-1, half), (1, 0)), ((1, -half), (-1, 0))]
     extra = {"top": ((-half, 1), (0, -1)), "left": ((-1, -half), (1, 0))}
     if third is not None:
-        if third not in extra:
+        if not isinstance(third, str) or third not in extra:
             raise InputError(f"third: expected None, 'top' or 'left', got {third!r}")
         pts.append(extra[third])
     square = ("polygon", [(-1, -1), (1, -1), (1, 1), (-1, 1)])

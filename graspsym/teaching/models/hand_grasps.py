@@ -13,12 +13,13 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...errors import InputError
+from ..._checks import as_expr, as_flag, as_positive_int, as_vector, describe
+from ...errors import InputError, InputTypeError
 from ...grasping.grasp import Grasp
 from ...hands.catalogue import three_fingered_hand
 from ...hands.fingers import Finger
 from ...hands.hand import Hand
-from ...kinematics.contacts import Contact
+from ...kinematics.contacts import Contact, ContactModel
 from ...kinematics.spatial import rot_x, transform
 
 __all__ = ["basketball_palming", "palm_two_fingers", "two_finger_disk", "fingers_on_sphere", "three_finger_sphere",
@@ -40,6 +41,10 @@ def basketball_palming(models=("HF", "HF")) -> Grasp:
     the frictionless force passes through the centre, so the other must too, and
     its horizontal component can then be balanced by nothing.
     """
+    if not isinstance(models, (list, tuple)) or len(models) != 2:
+        raise InputTypeError(f"models: expected two contact models (the palm's, the finger's), got {describe(models)}")
+    for k, m in enumerate(models):
+        ContactModel.parse(m, f"models[{k}]")
     s3 = sp.sqrt(3)
     base = transform(rot_x(-pi / 2), (2, 0, 1))            # finger plane = world xz, y_base = −z
     finger = Finger([(pi / 2, 0, half, 0), (pi / 2, 0, 2 - s3 / 2, 0)], base=base, name="finger")
@@ -168,6 +173,7 @@ def fingers_on_sphere(n_fingers: int = 3, model="HF", symbolic: bool = False, jo
 
 def _sphere_request(n_fingers, model, symbolic, joints, symbolic_lengths, directions) -> tuple:
     """Check a :func:`fingers_on_sphere` request: ``(models, directions)``, one per finger."""
+    as_positive_int(n_fingers, "n_fingers"), as_flag(symbolic, "symbolic"), as_flag(symbolic_lengths, "symbolic_lengths")
     models = [model] * n_fingers if isinstance(model, str) or not hasattr(model, "__iter__") else list(model)
     if len(models) != n_fingers:
         raise InputError(f"model: expected one model or {n_fingers}, got {len(models)}")
@@ -179,8 +185,12 @@ def _sphere_request(n_fingers, model, symbolic, joints, symbolic_lengths, direct
                          "does not touch the sphere)")
     if directions is None:
         directions = [(sp.cos(2 * pi * k / n_fingers), sp.sin(2 * pi * k / n_fingers)) for k in range(n_fingers)]
+    if not isinstance(directions, (list, tuple)):
+        raise InputTypeError(f"directions: expected {n_fingers} (cos, sin) pairs, got {describe(directions)}")
     if len(directions) != n_fingers:
         raise InputError(f"directions: expected {n_fingers} (cos, sin) pairs, got {len(directions)}")
+    for k, d in enumerate(directions):
+        as_vector(d, f"directions[{k}]", dims=2)
     return models, list(directions)
 
 
@@ -219,13 +229,14 @@ def closing_on_sphere(model="HF", q=None, n_fingers: int = 3) -> Grasp:
     >>> g.p.T, g.shape[2]
     (Matrix([[0, 0, sqrt(3)]]), 1)
     """
+    as_positive_int(n_fingers, "n_fingers")
     if q is None:
         q = sp.symbols("q2 q3", real=True)
         symbolic = True
     else:
         if not isinstance(q, (tuple, list)) or len(q) != 2:
             raise InputError(f"q: expected the two flexion angles (q_2, q_3) every finger shares, got {q!r}")
-        q = tuple(sp.sympify(x, strict=True) for x in q)
+        q = tuple(as_expr(x, f"q[{k}]") for k, x in enumerate(q))
         if any(x.free_symbols or not x.is_real for x in q):
             raise InputError(f"q: expected two exact real angles (or None for the symbols q2, q3), got {q!r}")
         symbolic = False

@@ -16,7 +16,7 @@ from __future__ import annotations
 import sympy as sp
 
 from ...errors import InputError
-from ..._checks import as_expr
+from ..._checks import as_expr, as_vector
 from ...hands.fingers import Finger, dh_transform
 from ...kinematics.mechanism import GROUND, Mechanism
 
@@ -60,6 +60,8 @@ def four_bar(O=(0, 0), A=(1, 2), B=(4, 3), Q=(4, 0)) -> Mechanism:
     Counted body by body: 4 bodies × 3 = 12 dof, 4 pins × 2 + 3 (ground fixed) = 11
     constraints, 1 dof.  The default geometry is a generic (non-singular) one.
     """
+    for name, P in (("O", O), ("A", A), ("B", B), ("Q", Q)):
+        as_vector(P, name, dims=2)
     m = Mechanism(planar=True, bodies=["link 1", "link 2", "link 3"], name="four-bar")
     m.add_joint("R", GROUND, "link 1", point=O)
     m.add_joint("R", "link 1", "link 2", point=A)
@@ -86,6 +88,7 @@ def three_bar(apex=(1, 1), base=2) -> Mechanism:
     the apex may move instantaneously normal to the line, mobility 1, though
     the links cannot actually move (finite mobility 0).
     """
+    as_vector(apex, "apex", dims=2), as_expr(base, "base")
     m = Mechanism(planar=True, bodies=["link A", "link B"], name="three-bar")
     m.add_joint("R", GROUND, "link A", point=(0, 0))
     m.add_joint("R", "link A", "link B", point=apex)
