@@ -49,7 +49,8 @@ from functools import lru_cache
 import sympy as sp
 from sympy.printing.defaults import Printable
 
-from ..errors import BudgetExceeded, InputError, NotFound
+from .._checks import describe
+from ..errors import BudgetExceeded, InputError, InputTypeError, NotFound
 from ..printing.printers import escape_text as _escape_text
 from .answers.comparing import compare, same_span
 from .answers.reading import parse_answer, read_answer  # noqa: F401 (parse_answer: graspsym.exercises.parse_answer)
@@ -70,6 +71,12 @@ class Verdict(Printable):
     _MARKS = {"correct": r"\checkmark", "incorrect": r"\times", "cannot check": "?", "not given": r"\cdot"}
 
     def __init__(self, ok, message, status: str | None = None):
+        if ok is not None and not isinstance(ok, bool):
+            raise InputTypeError(f"ok: expected True, False or None, got {describe(ok)}")
+        if not isinstance(message, str):
+            raise InputTypeError(f"message: expected a string, got {describe(message)}")
+        if status is not None and (not isinstance(status, str) or status not in self._MARKS):
+            raise InputError(f"status: expected one of {sorted(self._MARKS)} or None, got {describe(status)}")
         self.ok, self.message = ok, message
         self.status = status or {True: "correct", False: "incorrect", None: "not given"}[ok]
 

@@ -25,7 +25,8 @@ import os
 import numpy as np
 import sympy as sp
 
-from ..errors import InputTypeError
+from .._checks import as_real, describe
+from ..errors import InputError, InputTypeError
 from ..algebra import rank
 from ..grasping.analysis import analyze
 from ..grasping.grasp import Grasp
@@ -37,6 +38,9 @@ __all__ = ["explore", "reading", "frames", "FrameStrip"]
 
 def reading(system, values: dict) -> dict:
     """Ranks at ``values`` (numeric), the generic ranks, and whether the configuration is singular."""
+    if values is None:
+        raise InputTypeError("values: expected a dict {symbol: number}, got None")
+    _checked_at(values, "values")
     if isinstance(system, Mechanism):
         A = system.constraint_matrix()
         at = A.subs(values)
@@ -79,8 +83,31 @@ def _sliders(system, values, ranges):
         raise InputTypeError(f"system: expected a Mechanism or a Grasp, got {type(system).__name__}")
     A = system.constraint_matrix() if isinstance(system, Mechanism) else system.A
     symbols = sorted(A.free_symbols, key=str)
+    _checked_at(values, "values", symbols), _checked_at(ranges, "ranges", symbols, pairs=True)
     values = {s: float((values or {}).get(s, 0.4)) for s in symbols}
     return symbols, values, {s: (ranges or {}).get(s, (-np.pi, np.pi)) for s in symbols}
+
+
+def _checked_at(given, name: str, symbols=None, pairs: bool = False) -> None:
+    """``values`` ({symbol: number}) or ``ranges`` ({symbol: (lo, hi)}), None too: keys SymPy symbols, among
+    ``symbols`` when given (another would be ignored without a word), values real numbers."""
+    if given is None:
+        return
+    if not isinstance(given, dict):
+        raise InputTypeError(f"{name}: expected a dict {{symbol: {'(lo, hi)' if pairs else 'number'}}}, "
+                             f"got {describe(given)}")
+    for k, v in given.items():
+        if not isinstance(k, sp.Symbol):
+            raise InputTypeError(f"{name}: keys must be SymPy symbols, got {describe(k)}")
+        if symbols is not None and k not in symbols:
+            raise InputError(f"{name}: {describe(k)} is not a symbol of the system; its symbols: "
+                             f"{[str(s) for s in symbols]}")
+        if not pairs:
+            as_real(v, f"{name}[{k}]")
+        elif not isinstance(v, (list, tuple)) or len(v) != 2:
+            raise InputTypeError(f"{name}[{k}]: expected a range (lo, hi), got {describe(v)}")
+        else:
+            as_real(v[0], f"{name}[{k}][0]"), as_real(v[1], f"{name}[{k}][1]")
 
 
 def _figure(system, at: dict):

@@ -32,6 +32,7 @@ from typing import Callable, Mapping
 
 import sympy as sp
 
+from ..._checks import as_expr, describe
 from ...algebra.entries import matrix_of
 from ...errors import InputError, InputTypeError
 
@@ -88,6 +89,21 @@ def seed_of(seed) -> int | None:
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise InputError(f"seed: expected None, an integer ≥ 0 or a student id (a string), got {seed!r}")
     return seed
+
+
+def _like(value, printed, name: str) -> None:
+    """``value`` of the printed parameter's kind: a string for a string, a tuple of as many for a tuple (each
+    alike), else a number or expression (:func:`graspsym._checks.as_expr`); an error naming ``name`` otherwise."""
+    if isinstance(printed, str):
+        if not isinstance(value, str):
+            raise InputTypeError(f"{name}: expected a string like {printed!r}, got {describe(value)}")
+    elif isinstance(printed, (tuple, list)):
+        if not isinstance(value, (tuple, list)) or len(value) != len(printed):
+            raise InputTypeError(f"{name}: expected {len(printed)} values like {printed!r}, got {describe(value)}")
+        for k, (v, p) in enumerate(zip(value, printed)):
+            _like(v, p, f"{name}[{k}]")
+    else:
+        as_expr(value, name)
 
 
 def _inexact(value):
@@ -206,7 +222,13 @@ class Exercise:
         return dict(drawn)
 
     def _params(self, seed, params) -> dict:
-        return self.variant(seed) if params is None else dict(params)
+        if params is None:
+            return self.variant(seed)
+        if not isinstance(params, Mapping) or set(params) != set(self.params):
+            raise InputError(f"params: expected a dict with the names {sorted(self.params)}, got {describe(params)}")
+        for name, value in params.items():
+            _like(value, self.params[name], f"params[{name!r}]")
+        return dict(params)
 
     def ask(self, seed=None, params=None) -> str:
         """The question as Markdown, for ``seed`` (or explicit ``params``)."""

@@ -40,8 +40,10 @@ import re
 
 import sympy as sp
 
+from ..._checks import describe
 from ...algebra.entries import entry
-from . import LECTURES, get
+from ...errors import InputTypeError, NotFound
+from . import EXERCISES, LECTURES, get
 
 __all__ = ["printed_forms", "leaked_answers", "SMALL_INTEGERS"]
 
@@ -131,6 +133,16 @@ def leaked_answers(text: str, lecture: int | None = None, keys=None, seed=None) 
 
     ``seed``: look for that student's variant (default: the printed parameters).
     """
+    if not isinstance(text, str):
+        raise InputTypeError(f"text: expected the text (a string) to search, got {describe(text)}")
+    if lecture is not None and (isinstance(lecture, bool) or not isinstance(lecture, int)):
+        raise InputTypeError(f"lecture: expected a lecture's number or None, got {describe(lecture)}")
+    if keys is not None:
+        if isinstance(keys, str) or not isinstance(keys, (list, tuple, set, frozenset)):
+            raise InputTypeError(f"keys: expected a list of exercise keys, got {describe(keys)}")
+        for k in keys:
+            if not isinstance(k, str) or k not in EXERCISES:
+                raise NotFound(f"keys: no exercise {k!r}; known: {sorted(EXERCISES)}")
     if keys is None:
         keys = LECTURES.get(lecture, ()) if lecture is not None else [k for ks in LECTURES.values() for k in ks]
     text = _clean(text)
