@@ -241,3 +241,17 @@ def test_printed_forms_never_parse_a_string(tmp_path):
             printed_forms(bad)
     assert not mark.exists()
     assert "1/3" in printed_forms(sp.Rational(1, 3))
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda ex: ex.ask(params={"x": 1}), "params: expected a dict with the names"),
+    (lambda ex: ex.answer(params="n=5"), "params: expected a dict with the names"),
+    (lambda ex: ex.solution(params={k: "1" for k in ex.params}), r"params\['.*'\]: expected"),
+    (lambda ex: leaked_answers(("text",)), "text: expected the text"),
+    (lambda ex: leaked_answers("", lecture="8"), "lecture: expected a lecture's number"),
+    (lambda ex: leaked_answers("", keys=["no-such-key"]), "keys: no exercise")])
+def test_a_bad_argument_of_the_book_is_named(call, message):
+    ex = next(e for e in EXERCISES.values() if e.params and not isinstance(e.question, str)
+              and not any(isinstance(v, str) for v in e.params.values()))
+    with pytest.raises((TypeError, ValueError, KeyError), match=message):
+        call(ex)

@@ -246,3 +246,12 @@ def test_a_symbol_is_the_exercises_symbol_of_its_name_whatever_its_assumptions()
     assert check(sp.sqrt(ro**2 - 2 * rho * (ro - rho) * (1 - sp.cos(th))) - ro, "11-point-on-disk").ok
     assert check(ro - ro * sp.cos(th), "11-point-on-disk").status == "incorrect"
     assert check(None, "12-equator-squeeze").message.startswith("μ* and the least squeeze")
+
+
+@pytest.mark.parametrize("args, message", [
+    (("yes", "fine"), "ok: expected True, False or None"),
+    ((True, 3), "message: expected a string"),
+    ((False, "x", "wrong"), "status: expected one of")])
+def test_a_bad_verdict_is_named(args, message):
+    with pytest.raises((TypeError, ValueError), match=message):
+        Verdict(*args)

@@ -79,6 +79,20 @@ def test_frames_refuse_a_count_that_is_not_a_small_integer():
         frames(models.three_bar((x, y), 2), n=10**6)
 
 
+@pytest.mark.parametrize("call, message", [
+    (lambda f, m, x: f.frames(m, "x=1"), "values: expected a dict"),
+    (lambda f, m, x: f.frames(m, {x: "1"}), r"values\[x\]: expected a real number"),
+    (lambda f, m, x: f.frames(m, {"x": 1.0}), "values: keys must be SymPy symbols"),
+    (lambda f, m, x: f.frames(m, ranges={x: (0,)}), r"ranges\[x\]: expected a range"),
+    (lambda f, m, x: f.reading(m, {x: (1,)}), r"values\[x\]: expected a real number")])
+def test_frames_and_reading_name_a_bad_value(call, message):
+    import sympy as sp
+    from graspsym.teaching import interactive, models
+    x, y = sp.symbols("x y")
+    with pytest.raises((TypeError, ValueError), match=message):
+        call(interactive, models.three_bar((x, y), 2), x)
+
+
 def test_a_page_holds_no_widget_state_that_would_fetch_a_widget_manager():
     nb = _lecture()
     nb.metadata["widgets"] = {"application/vnd.jupyter.widget-state+json": {"state": {}}}

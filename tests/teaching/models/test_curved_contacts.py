@@ -22,3 +22,14 @@ def test_a_radius_given_as_text_is_refused_not_run(tmp_path):
     assert not mark.exists()
     hollow = Surface.hollow(3)
     assert models.ellipse_pinch(hollow).contacts[0].finger_surface is hollow          # a Surface as given
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: models.ellipse_outline(a="2"), "a: expected a real number"),
+    (lambda: models.ellipse_outline(b=0), "b: expected a number > 0"),
+    (lambda: models.ellipse_outline(n=2.5), "n: expected a positive integer"),
+    (lambda: models.roof_outline("160"), "n: expected a positive integer"),
+    (lambda: models.square_hard_fingers({"top"}), "third: expected None, 'top' or 'left'")])
+def test_a_bad_argument_of_an_outline_or_model_is_named(call, message):
+    with pytest.raises((TypeError, ValueError), match=message):
+        call()

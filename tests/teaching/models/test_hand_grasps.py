@@ -95,3 +95,15 @@ def test_box_on_palm_slides_to_finger_1s_knuckle_and_stops():
     assert hf.constraint_count().raw == -3 and analyze(hf).hyperstatic == 3
     with pytest.raises(ValueError, match="n_contacts: expected 4 or 5"):
         models.box_on_palm(3)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: models.fingers_on_sphere("3"), "n_fingers: expected a positive integer"),
+    (lambda: models.fingers_on_sphere(2, directions=[(1,), (0, 1)]), r"directions\[0\]: expected a vector"),
+    (lambda: models.fingers_on_sphere(3, symbolic="yes"), "symbolic: expected True or False"),
+    (lambda: models.closing_on_sphere(q=("pi/2", 0)), r"q\[0\]: expected a number"),
+    (lambda: models.basketball_palming(("HF", "rubber")), r"models\[1\]: expected a contact model"),
+    (lambda: models.basketball_palming("HF"), "models: expected two contact models")])
+def test_a_bad_argument_of_a_hand_grasp_is_named(call, message):
+    with pytest.raises((TypeError, ValueError), match=message):
+        call()

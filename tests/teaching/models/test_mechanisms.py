@@ -70,3 +70,13 @@ def test_a_spatial_four_r_loop_moves_with_parallel_axes_and_is_rigid_when_one_ti
     assert models.spatial_four_r(axes=((0, 0, 1),) * 3 + ((0, 1, 1),)).mobility() == 0
     with pytest.raises(ValueError, match="points, axes: expected four joints"):
         models.spatial_four_r(points=((0, 0, 0),) * 3)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: models.four_bar(A=("1", 2)), r"A\[0\]: expected a number"),
+    (lambda: models.four_bar(Q=(4, 0, 0)), "Q: expected a vector of length 2"),
+    (lambda: models.three_bar(apex="apex"), "apex: expected a vector"),
+    (lambda: models.three_bar(base=[2]), "base: expected a scalar")])
+def test_a_bad_point_of_a_lecture_mechanism_is_named(call, message):
+    with pytest.raises((TypeError, ValueError), match=message):
+        call()

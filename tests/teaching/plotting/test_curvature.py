@@ -65,3 +65,16 @@ def test_a_string_in_a_twist_or_an_acceleration_is_never_parsed(tmp_path):
         plot_distances(g, [0, 0, 1], acceleration=[payload, 0, 0])
     plt.close("all")
     assert not mark.exists()
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda g: draw_curvature(g, outline=[("1",)]), r"outline\[0\]: expected 2 numbers"),
+    (lambda g: draw_curvature(g, outline="ellipse"), "outline: expected a list of points"),
+    (lambda g: draw_curvature(g, arrow="big"), "arrow: expected a real number"),
+    (lambda g: draw_curvature(g, centres="no"), "centres: expected True or False"),
+    (lambda g: plot_distances(g, [0, 0, 1], t_max="1"), "t_max: expected a real number"),
+    (lambda g: plot_distances(g, [0, 0, 1], ax=1), "ax: expected matplotlib axes"),
+    (lambda g: plot_design_range("range"), "rng: expected a ImmobilityRange")])
+def test_a_bad_argument_of_a_curvature_figure_is_named(call, message):
+    with pytest.raises((TypeError, ValueError), match=message):
+        call(models.ellipse_pinch(Surface.hollow(1)))

@@ -125,3 +125,45 @@ def test_draw_grasp_and_draw_spatial_never_parse_a_string(tmp_path):
             call()
         plt.close("all")
     assert not mark.exists()
+
+
+BAD_PLANAR = [("grasp", dict(grasp="disk"), "grasp: expected a Grasp"),
+              ("ax", dict(ax="axes"), "ax: expected matplotlib axes"),
+              ("arrow", dict(arrow="0.4"), "arrow: expected a real number"),
+              ("arrow", dict(arrow=-1), "arrow: expected a number > 0"),
+              ("label_size", dict(label_size=[10]), "label_size: expected a real number"),
+              ("frames", dict(frames="yes"), "frames: expected True or False"),
+              ("eps", dict(eps=float("nan")), "eps: expected a finite number")]
+
+
+@pytest.mark.parametrize("name, bad, message", BAD_PLANAR, ids=[f"{b[0]}-{i}" for i, b in enumerate(BAD_PLANAR)])
+def test_a_bad_argument_of_draw_grasp_is_named(name, bad, message):
+    kwargs = {"grasp": models.disk_two_contacts(), **bad}
+    with pytest.raises((TypeError, ValueError), match=message):
+        draw_grasp(**kwargs)
+
+
+@pytest.mark.parametrize("bad, message", [
+    (dict(plane={"xz"}), "plane: expected one of"),
+    (dict(points=[("z1",)]), r"points\[0\]: expected a \(name, point\) pair"),
+    (dict(points=[("z1", ("0", 0, 0))]), r"points\[0\]\[1\]\[0\]: expected a number"),
+    (dict(label_size="big"), "label_size: expected a real number"),
+    (dict(names=1), "names: expected True or False")])
+def test_a_bad_argument_of_draw_section_is_named(bad, message):
+    from graspsym.teaching.plotting import draw_section
+    with pytest.raises((TypeError, ValueError), match=message):
+        draw_section(models.basketball_palming(), **bad)
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda f: f.draw_one_contact(lengths=("2", 1)), r"lengths\[0\]: expected a real number"),
+    (lambda f: f.draw_one_contact(q=(1,)), "q: expected 2 numbers"),
+    (lambda f: f.draw_one_contact(phi="x"), "phi: expected a real number"),
+    (lambda f: f.draw_contact_models(axes=["ax"]), r"axes\[0\]: expected matplotlib axes"),
+    (lambda f: f.draw_contact_models("HF"), "models: expected a list of contact models"),
+    (lambda f: f.figure_grid("2"), "n: expected a positive integer"),
+    (lambda f: f.figure_grid(2, width=0), "width: expected a number > 0")])
+def test_a_bad_argument_of_the_sketches_is_named(call, message):
+    from graspsym.teaching import plotting
+    with pytest.raises((TypeError, ValueError), match=message):
+        call(plotting)

@@ -114,3 +114,16 @@ def test_draw_ellipse_never_parses_a_string(tmp_path):
         draw_ellipsoid(plt.figure().add_subplot(projection="3d"), [[1, 0, 0], [0, 2, 0], [0, 0, 3]], ((payload,), 0, 0))
     plt.close("all")
     assert not mark.exists()
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda p, ax: p.draw_ellipse(ax, [[1, 0], [0, 1]], (0, 0), scale="2"), "scale: expected a real number"),
+    (lambda p, ax: p.draw_ellipse(None, [[1, 0], [0, 1]], (0, 0)), "ax: expected the matplotlib axes"),
+    (lambda p, ax: p.draw_ellipsoid(ax, [[1, 0, 0], [0, 1, 0], [0, 0, 1]], (0, 0, 0)), "ax: expected 3-D axes"),
+    (lambda p, ax: p.draw_wrench_space(models.disk_two_contacts(), 1, ax="ax"), "ax: expected matplotlib axes"),
+    (lambda p, ax: p.plot_measure([[1]], None, samples="400"), "samples: expected a positive integer"),
+    (lambda p, ax: p.plot_measure([[1]], None, span=(0,)), r"span: expected two angles")])
+def test_a_bad_argument_of_a_measure_figure_is_named(call, message):
+    from graspsym.teaching import plotting
+    with pytest.raises((TypeError, ValueError), match=message):
+        call(plotting, plt.figure().add_subplot())

@@ -66,3 +66,15 @@ def test_a_string_in_a_motion_or_a_pose_is_never_parsed(tmp_path):
         draw_planar_body(pin=(payload, 0))
     plt.close("all")
     assert not mark.exists()
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: draw_mechanism(models.four_bar(), ax="ax"), "ax: expected matplotlib axes"),
+    (lambda: draw_mechanism(models.four_bar(), fontsize="9"), "fontsize: expected a real number"),
+    (lambda: draw_mechanism(models.four_bar(), scale=0), "scale: expected a number > 0"),
+    (lambda: draw_mechanism(models.four_bar(), motion_label=3), "motion_label: expected a string"),
+    (lambda: draw_planar_body(pinned="no"), "pinned: expected True or False"),
+    (lambda: draw_planar_body(fontsize=[10]), "fontsize: expected a real number")])
+def test_a_bad_argument_of_a_mechanism_figure_is_named(call, message):
+    with pytest.raises((TypeError, ValueError), match=message):
+        call()

@@ -88,3 +88,16 @@ def test_axes_are_named_with_their_unit_and_a_unit_must_be_a_name():
     assert (ax.get_xlabel(), ax.get_ylabel(), ax.get_zlabel()) == ("x (mm)", "y (mm)", "z (mm)")
     with pytest.raises(InputTypeError, match="units"):
         draw_spatial(models.three_finger_sphere("HF"), ax=plt.figure().add_subplot(projection="3d"), units=1)
+
+
+@pytest.mark.parametrize("bad, message", [
+    (dict(ax=plt.figure().add_subplot()), "ax: expected 3-D axes"),
+    (dict(elev="22"), "elev: expected a real number"),
+    (dict(ticks=0), "ticks: expected a number > 0"),
+    (dict(readable=None), "readable: expected True or False"),
+    (dict(joint_labels=[[0]]), r"joint_labels\[...\]: expected a non-negative integer"),
+    (dict(colors=[("red",)]), r"colors\[0\]: expected a colour"),
+    (dict(names=["a", 1]), r"names\[1\]: expected a string")])
+def test_a_bad_argument_of_draw_spatial_is_named(bad, message):
+    with pytest.raises((TypeError, ValueError), match=message):
+        draw_spatial(models.three_finger_sphere(), **bad)
