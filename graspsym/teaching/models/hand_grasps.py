@@ -173,7 +173,8 @@ def fingers_on_sphere(n_fingers: int = 3, model="HF", symbolic: bool = False, jo
 
 def _sphere_request(n_fingers, model, symbolic, joints, symbolic_lengths, directions) -> tuple:
     """Check a :func:`fingers_on_sphere` request: ``(models, directions)``, one per finger."""
-    as_positive_int(n_fingers, "n_fingers"), as_flag(symbolic, "symbolic"), as_flag(symbolic_lengths, "symbolic_lengths")
+    as_positive_int(n_fingers, "n_fingers")
+    as_flag(symbolic, "symbolic"), as_flag(symbolic_lengths, "symbolic_lengths")
     models = [model] * n_fingers if isinstance(model, str) or not hasattr(model, "__iter__") else list(model)
     if len(models) != n_fingers:
         raise InputError(f"model: expected one model or {n_fingers}, got {len(models)}")

@@ -17,7 +17,8 @@ import numpy as np
 from ..._checks import as_instance
 from ...errors import InputError
 from ...grasping.grasp import Grasp
-from .canvas import COLORS, _ax, _checked_ax, _checked_scalar, _checked_vector, _f, _free_spot, _options, _unit_axes, mu_text
+from .canvas import (COLORS, _ax, _checked_ax, _checked_scalar, _checked_vector, _f, _free_spot, _options, _unit_axes,
+                     mu_text)
 from .contact_figures import draw_contact_models, draw_one_contact
 from .fingers import displaced_finger, finger_points, off_link
 from .sections import draw_section

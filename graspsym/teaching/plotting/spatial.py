@@ -45,10 +45,7 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
     _options(flags=("readable", "legend"), reals=("elev", "azim"), sizes=("ticks",), readable=readable, legend=legend,
              elev=elev, azim=azim, ticks=ticks)
     _checked_chain_options(joint_labels, colors, names)
-    if sphere is not None:
-        if not isinstance(sphere, (tuple, list)) or len(sphere) != 2:
-            raise InputTypeError(f"sphere: expected (centre, radius), got {describe(sphere)}")
-        _checked_vector(sphere[0], "sphere[0]"), _checked_scalar(sphere[1], "sphere[1]")
+    _checked_sphere(sphere)
     ax = _ax(ax, three_d=True)
     drawn = {"links": [], "contacts": [], "sphere": None, "palm": None, "axes": [], "cones": [], "labels": [],
              "frame": []}
@@ -88,6 +85,14 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
     if legend:
         _legend(ax, drawn, names, colors)
     return drawn
+
+
+def _checked_sphere(sphere) -> None:
+    """``sphere`` None or ``(centre, radius)``, a vector and a scalar."""
+    if sphere is not None:
+        if not isinstance(sphere, (tuple, list)) or len(sphere) != 2:
+            raise InputTypeError(f"sphere: expected (centre, radius), got {describe(sphere)}")
+        _checked_vector(sphere[0], "sphere[0]"), _checked_scalar(sphere[1], "sphere[1]")
 
 
 def _checked_chain_options(joint_labels, colors, names) -> None:
