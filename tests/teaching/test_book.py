@@ -236,7 +236,9 @@ def test_printed_forms_never_parse_a_string(tmp_path):
     """printed_forms sympified every value (not strict): a string, or one inside a tuple or matrix, ran."""
     mark = tmp_path / "payload_ran"
     payload = f"__import__('pathlib').Path({str(mark)!r}).touch()"
-    for bad in (payload, (payload, 1), ((payload,), 1)):
+    assert printed_forms(payload)[0] == payload                  # a label (an answer's "SF"): itself, never run
+    assert printed_forms(("SF", 1))[0] == "(SF, 1)"
+    for bad in (((payload,), 1), [sp.Matrix([[1]]), {payload: 1}]):
         with pytest.raises(InputTypeError, match=r"value: expected a number or SymPy expression, got"):
             printed_forms(bad)
     assert not mark.exists()
@@ -255,3 +257,9 @@ def test_a_bad_argument_of_the_book_is_named(call, message):
               and not any(isinstance(v, str) for v in e.params.values()))
     with pytest.raises((TypeError, ValueError, KeyError), match=message):
         call(ex)
+
+
+def test_the_leak_finder_reads_every_exercises_answer():
+    # an answer holding a label ("SF") was refused as text by the leak finder, which stopped the page check
+    for lecture in range(1, 13):
+        assert leaked_answers("a sheet with no answer on it", lecture) == {}

@@ -61,7 +61,9 @@ def _unicode(s: str) -> str:
 
 def _scalar(x, small: bool) -> list:
     """The forms of one number or expression (``small``: search small integers too, inside a tuple)."""
-    x = entry(x, "value")                        # never a string: sympify would parse (and run) it
+    if isinstance(x, str):                       # a label in an answer (a contact model, "SF"): itself, never parsed
+        return [x] * 4
+    x = entry(x, "value")                        # anything else never a string: sympify would parse (and run) it
     if not small and x.is_Integer and int(x) in SMALL_INTEGERS:
         return []
     forms = [sp.sstr(x), _unicode(sp.sstr(x))]
