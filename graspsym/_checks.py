@@ -12,7 +12,7 @@ import sympy as sp
 
 from .errors import InputError, InputTypeError
 from .algebra import is_zero
-from .algebra.entries import as_nonneg_int, finite, matrix_of, shown, surely_real
+from .algebra.entries import as_int_at_least, as_nonneg_int, finite, matrix_of, shown, surely_real
 
 __all__ = ["as_vector", "as_expr", "as_matrix", "as_rotation", "as_rigid", "as_values", "as_nonneg_int", "as_instance",
            "as_real", "as_positive_int", "as_flag",
@@ -200,11 +200,7 @@ def as_real(value, name: str, positive: bool = False):
 
 def as_positive_int(value, name: str) -> int:
     """A count of at least one (bools and non-integers refused, naming it)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise InputTypeError(f"{name}: expected a positive integer, got {describe(value)}")
-    if value < 1:
-        raise InputError(f"{name}: expected a positive integer, got {value}")
-    return int(value)
+    return as_int_at_least(value, name, 1)
 
 
 def as_flag(value, name: str):

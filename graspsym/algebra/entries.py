@@ -23,8 +23,8 @@ import sympy as sp
 
 from ..errors import InputError, InputTypeError
 
-__all__ = ["matrix_of", "entry", "as_nonneg_int", "shown", "SHOWN_NODES", "has_floats", "float_in", "shown_float", "survey", "finite", "surely_real",
-           "INVERSE_TRIG"]
+__all__ = ["matrix_of", "entry", "scalar", "as_int_at_least", "as_nonneg_int", "shown", "SHOWN_NODES", "has_floats",
+           "float_in", "shown_float", "survey", "finite", "surely_real", "INVERSE_TRIG"]
 
 _NON_FINITE = (sp.nan, sp.zoo, sp.oo, sp.S.NegativeInfinity)
 
@@ -60,31 +60,43 @@ def shown(value, chars: int = 80) -> str:
     return text if len(text) <= chars else text[:chars - 3] + "..."
 
 
-
-def as_nonneg_int(value, name: str) -> int:
-    """A non-negative Python int (bools refused): a count such as ``trials``."""
+def as_int_at_least(value, name: str, low: int) -> int:
+    """A Python int ≥ ``low`` (bools refused), else an error naming ``name``: a count such as ``trials`` (0) or
+    ``samples`` (1)."""
+    what = {0: "a non-negative integer", 1: "a positive integer"}.get(low, f"an integer ≥ {low}")
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise InputTypeError(f"{name}: expected a non-negative integer, got {shown(value)} ({type(value).__name__})")
-    if value < 0:
-        raise InputError(f"{name}: expected a non-negative integer, got {value}")
+        raise InputTypeError(f"{name}: expected {what}, got {shown(value)} ({type(value).__name__})")
+    if value < low:
+        raise InputError(f"{name}: expected {what}, got {value}")
     return int(value)
 
 
-def entry(value, where: str) -> sp.Expr:
-    """One matrix entry: never a string (strings are not parsed), always finite."""
-    if isinstance(value, sp.Rational):             # SymPy's integers and rationals (most entries): as they are
-        return value
+def as_nonneg_int(value, name: str) -> int:
+    """A non-negative Python int (bools refused): a count such as ``trials``."""
+    return as_int_at_least(value, name, 0)
+
+
+def scalar(value, where: str):
+    """``value`` as strict sympify reads it, never parsing text: a string is refused, and so is a tuple, list,
+    dict or set, whose strings strict sympify would still parse (and run); the error names ``where``."""
     if isinstance(value, (str, bytes)):
         raise InputTypeError(f"{where}: expected a number or SymPy expression, got the string {value!r}; strings are "
-                        "never parsed or evaluated: use sympy.Symbol, sympy.Rational or sympy.sqrt")
-    if isinstance(value, (tuple, list, dict, set, frozenset)):     # strict sympify would still parse their strings
+                             "never parsed or evaluated: use sympy.Symbol, sympy.Rational or sympy.sqrt")
+    if isinstance(value, (tuple, list, dict, set, frozenset)):
         raise InputTypeError(f"{where}: expected a number or SymPy expression, got {shown(value)} "
                              f"({type(value).__name__})")
     try:
-        e = sp.sympify(value, strict=True)
+        return sp.sympify(value, strict=True)
     except (sp.SympifyError, TypeError) as exc:
-        raise InputTypeError(f"{where}: expected a number or SymPy expression, got {value!r} "
-                        f"({type(value).__name__})") from exc
+        raise InputTypeError(f"{where}: expected a number or SymPy expression, got {shown(value)} "
+                             f"({type(value).__name__})") from exc
+
+
+def entry(value, where: str) -> sp.Expr:
+    """One matrix entry: never a string (strings are not parsed, :func:`scalar`), always finite."""
+    if isinstance(value, sp.Rational):             # SymPy's integers and rationals (most entries): as they are
+        return value
+    e = scalar(value, where)
     if isinstance(e, sp.Basic) and not finite(e):
         raise InputError(f"{where}: expected a finite value, got {shown(e, 300)}")
     return e

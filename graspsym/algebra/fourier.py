@@ -24,8 +24,8 @@ from __future__ import annotations
 import sympy as sp
 from sympy.core.exprtools import decompose_power
 
-from ..errors import InputTypeError
 from .convert import NotConvertible, from_exprs
+from .entries import scalar
 from .factor import trig_factors
 from .trig import TrigContext
 
@@ -154,17 +154,9 @@ def _coefficient(c):
     return f if sp.count_ops(f) < sp.count_ops(c) else c
 
 
-def _strict(expr):
-    """``sympify(expr, strict=True)``, which refuses a string but still parses the strings inside a tuple, a
-    dict or a set: those are refused too."""
-    if isinstance(expr, (str, bytes, tuple, list, dict, set, frozenset)):
-        raise InputTypeError(f"expr: expected a SymPy expression, got {type(expr).__name__} {str(expr)[:60]!r}")
-    return sp.sympify(expr, strict=True)
-
-
 def sum_of_angles(expr) -> sp.Expr:
     """``expr`` (a trigonometric polynomial) written uniquely as Σ A_n cos(n·θ) + B_n sin(n·θ)."""
-    expr = _strict(expr)
+    expr = scalar(expr, "expr")               # never parsed: strict sympify reads a tuple's strings
     if not expr.has(sp.sin, sp.cos):
         return expr
     ctx, [(num, den)] = from_exprs([expr])
@@ -196,7 +188,7 @@ def readable(expr) -> sp.Expr:
     outside the exact ring, or larger than ``MAX_OPS`` operations (a long basis
     entry is named, not expanded) come back unchanged.
     """
-    expr = _strict(expr)
+    expr = scalar(expr, "expr")               # never parsed: strict sympify reads a tuple's strings
     if expr.is_Atom or sp.count_ops(expr) > MAX_OPS:
         return expr
     if not expr.has(sp.sin, sp.cos):           # lengths and constants: expanded when that is shorter

@@ -34,9 +34,9 @@ from math import lcm
 import sympy as sp
 from sympy.polys.constructor import construct_domain
 
-from ..errors import InputTypeError, NotDecidable
+from ..errors import NotDecidable
 from .constants import cyclotomic_degree
-from .entries import has_floats
+from .entries import has_floats, scalar
 from .identities import is_zero
 
 __all__ = ["Feasibility", "feasible", "LPError", "MAX_DEGREE", "sign"]
@@ -68,9 +68,7 @@ def sign(value, digits: int = 30, name: str = "value") -> int:
     >>> sign(sp.sqrt(2) - sp.Rational(99, 70)), sign(sp.Integer(0))      # 99/70 = 1.41428… > √2
     (-1, 0)
     """
-    if isinstance(value, (str, bytes, tuple, list, dict, set, frozenset)):   # strict sympify parses their strings
-        raise InputTypeError(f"{name}: expected a number or SymPy expression, got {type(value).__name__}")
-    value = sp.sympify(value, strict=True)
+    value = scalar(value, name)                 # never parsed: strict sympify reads a tuple's strings
     if value.is_Rational:
         return int(sp.sign(value))
     if is_zero(value, name):

@@ -35,8 +35,7 @@ def product_budget(a, b, what: str = "a product of ring elements", about=None) -
     ``what`` (and ``about``, an object shown after it, formatted only in the refusal) says where."""
     na, nb = _terms(a), _terms(b)
     if na * nb > MAX_PRODUCT_TERMS:
-        where = what if about is None else f"{what} {shown(about, 300)}"
-        terms_budget(na * nb, f"{where}: multiplying polynomials of {na} and {nb} terms")
+        terms_budget(na * nb, f"{_where(what, about)}: multiplying polynomials of {na} and {nb} terms")
 
 
 def product(a, b, what: str = "a product of ring elements", about=None):
@@ -65,10 +64,14 @@ def product(a, b, what: str = "a product of ring elements", about=None):
         out = piece * b if out is None else out + piece * b
         used += len(piece)
         if len(out) > half:
-            where = what if about is None else f"{what} {shown(about, 300)}"
-            terms_budget(len(out) * na // used, f"{where}: multiplying polynomials of {na} and {nb} terms "
+            terms_budget(len(out) * na // used, f"{_where(what, about)}: multiplying polynomials of {na} and {nb} terms "
                          f"(the first {used} terms of the first already gave {len(out)})")
     return out
+
+
+def _where(what: str, about) -> str:
+    """Where a refused product was formed: ``what``, and ``about`` (shown, not printed whole) when given."""
+    return what if about is None else f"{what} {shown(about, 300)}"
 
 
 def _pieces(a, step: int):

@@ -123,7 +123,8 @@ class Hand(ReadOnly, Printable):
             raise InputTypeError(f"finger: expected a finger's position in fingers (an integer 0..{n - 1}), "
                                  f"got {describe(finger)}")
         if not -n <= finger <= n:
-            raise InputError(f"finger: expected a finger's position 0..{n - 1} (the hand has {n} fingers), got {finger}")
+            raise InputError(f"finger: expected a finger's position 0..{n - 1} (or {n}, past the last; the hand has {n} "
+                             f"fingers), got {finger}")
         return sum(f.n for f in self.fingers[:finger])
 
     def Z(self, on, c) -> sp.Matrix:

@@ -10,6 +10,7 @@ import numpy as np
 import sympy as sp
 
 from ..._checks import as_expr, as_flag, as_positive_int, as_real, as_vector, describe
+from ...algebra.entries import scalar
 from ...errors import InputTypeError
 
 __all__ = ["COLORS", "figure_grid"]
@@ -21,13 +22,7 @@ COLORS = {"link": "#1f4e79", "joint": "#ffffff", "ground": "#555555", "object": 
 def _f(x, name: str = "value") -> float:
     """An exact number (or a float) as the float drawn.  Never parsed: ``sp.N(text)`` runs text as Python, and
     even strict sympify reads a tuple's or a dict's strings, so only scalars reach it."""
-    if isinstance(x, (str, bytes, tuple, list, dict, set)):
-        raise InputTypeError(f"{name}: expected a number or SymPy expression, got {describe(x)}")
-    try:
-        e = sp.sympify(x, strict=True)
-    except sp.SympifyError:
-        raise InputTypeError(f"{name}: expected a number or SymPy expression, got {describe(x)}") from None
-    return float(sp.N(e, 15))
+    return float(sp.N(scalar(x, name), 15))
 
 
 def _checked_vector(value, name: str):

@@ -46,6 +46,8 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
              elev=elev, azim=azim, ticks=ticks)
     _checked_chain_options(joint_labels, colors, names)
     _checked_sphere(sphere)
+    if units is not None and not isinstance(units, str):
+        raise InputTypeError(f"units: expected a unit's name such as 'mm', got {describe(units)}")
     ax = _ax(ax, three_d=True)
     drawn = {"links": [], "contacts": [], "sphere": None, "palm": None, "axes": [], "cones": [], "labels": [],
              "frame": []}
@@ -77,8 +79,6 @@ def draw_spatial(obj, ax=None, sphere=None, elev: float = 22, azim: float = -60,
         allp += corners
     if sphere is not None:
         allp += _draw_sphere(ax, sphere, readable, drawn)
-    if units is not None and not isinstance(units, str):
-        raise InputTypeError(f"units: expected a unit's name such as 'mm', got {describe(units)}")
     _frame_3d(ax, allp, elev, azim, 7 if ticks is None else ticks, units)
     if readable and contacts:
         _legend_3d(ax, mu if drawn["cones"] else None)
